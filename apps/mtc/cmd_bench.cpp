@@ -1,0 +1,116 @@
+// `mtc bench`: runs the registered google-benchmark cases in this process and writes
+// bench/results/<machine>/ring.csv (one row per case) so regressions can be diffed.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "io/machine.h"
+#include "io/output_dir.h"
+#include "sim_cases.h"
+
+namespace mtc::app {
+namespace {
+
+struct BenchOptions {
+  bool json = false;
+  std::string results_dir = "bench/results";
+  std::string filter = ".*";
+  double min_time_s = 1.0;
+};
+
+struct Row {
+  std::string name;
+  int64_t iterations;
+  double ns_per_iter;
+  double steps_per_s;
+  double vehicle_steps_per_s;
+};
+
+// Collects google-benchmark's runs instead of printing its console table.
+class Collector : public benchmark::BenchmarkReporter {
+ public:
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      if (r.error_occurred) continue;
+      Row row{r.benchmark_name(), r.iterations, r.GetAdjustedRealTime(), 0.0, 0.0};
+      if (auto it = r.counters.find("steps_per_s"); it != r.counters.end()) {
+        row.steps_per_s = it->second.value;
+      }
+      if (auto it = r.counters.find("vehicle_steps_per_s"); it != r.counters.end()) {
+        row.vehicle_steps_per_s = it->second.value;
+      }
+      rows.push_back(row);
+    }
+  }
+  std::vector<Row> rows;
+};
+
+void run_bench(const BenchOptions& o) {
+  const std::string machine = io::machine_name();
+  const std::string dir = (std::filesystem::path(o.results_dir) / machine).string();
+  io::ensure_writable_dir(dir);
+
+  bench::register_sim_cases();
+  std::vector<std::string> args_store = {"mtc-bench",
+                                         fmt::format("--benchmark_min_time={}", o.min_time_s),
+                                         "--benchmark_filter=" + o.filter};
+  std::vector<char*> argv;
+  for (auto& a : args_store) argv.push_back(a.data());
+  int argc = static_cast<int>(argv.size());
+  benchmark::Initialize(&argc, argv.data());
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  benchmark::ClearRegisteredBenchmarks();
+
+  const std::string rev = io::git_revision();
+  const std::string when = io::utc_timestamp();
+  std::string csv =
+      "case,iterations,ns_per_iteration,steps_per_s,vehicle_steps_per_s,machine,git_rev,date\n";
+  nlohmann::json j = {{"machine", machine}, {"git_rev", rev}, {"date", when}, {"cases", {}}};
+  for (const Row& r : o.json ? collector.rows : collector.rows) {
+    csv += fmt::format("{},{},{:.2f},{:.0f},{:.0f},{},{},{}\n", r.name, r.iterations, r.ns_per_iter,
+                       r.steps_per_s, r.vehicle_steps_per_s, machine, rev, when);
+    j["cases"].push_back({{"case", r.name},
+                          {"iterations", r.iterations},
+                          {"ns_per_iteration", r.ns_per_iter},
+                          {"steps_per_s", r.steps_per_s},
+                          {"vehicle_steps_per_s", r.vehicle_steps_per_s}});
+  }
+  // Reference speeds of the engines mtc replaces, as measured on this machine type and
+  // quoted in ../shared/spec/DEPENDENCIES.md (the SUMO backend will measure them in-process).
+  j["reference_quoted"] = {{"sumo_1_15_libsumo_ring_steps_per_s", 27000},
+                           {"flow_traci_ring_steps_per_s", 740}};
+  const std::string path = (std::filesystem::path(dir) / "ring.csv").string();
+  io::write_file_atomic(path, csv);
+  if (o.json) {
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    for (const Row& r : collector.rows) {
+      fmt::print("{:<22} {:>12.1f} ns/iter  {:>14.0f} steps/s  {:>14.0f} vehicle-steps/s\n",
+                 r.name, r.ns_per_iter, r.steps_per_s, r.vehicle_steps_per_s);
+    }
+    fmt::print("wrote {}\n", path);
+  }
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Benchmark the simulator (single env, one core)");
+  cmd->add_flag("--json", o->json, "Print results as JSON");
+  cmd->add_option("--results-dir", o->results_dir, "Where <machine>/ring.csv goes");
+  cmd->add_option("--filter", o->filter, "Regex of cases to run");
+  cmd->add_option("--min-time", o->min_time_s, "Minimum seconds per case")
+      ->check(CLI::Range(0.01, 600.0));
+  cmd->callback([o] { run_bench(*o); });
+}
+
+}  // namespace mtc::app

@@ -1,0 +1,11 @@
+#pragma once
+// One function per subcommand: each registers its flags on the app and a callback.
+#include <CLI/CLI.hpp>
+
+namespace mtc::app {
+
+void add_simulate_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+void add_envs_command(CLI::App& app);
+
+}  // namespace mtc::app

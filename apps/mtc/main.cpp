@@ -1,0 +1,31 @@
+// mtc: mixed traffic control from pixels. Entry point: subcommands live in cmd_*.cpp.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"mtc: train robot vehicles to control mixed traffic from bird's-eye-view pixels"};
+  app.require_subcommand(1);
+  mtc::app::add_simulate_command(app);
+  mtc::app::add_bench_command(app);
+  mtc::app::add_envs_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One readable line and a non-zero exit for any bad flag or value.
+    fmt::print(stderr, "mtc: {} (see 'mtc --help')\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "mtc: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,14 @@
+// Standalone google-benchmark binary with every mtc case (`mtc bench` runs the same cases
+// and writes bench/results/<machine>/*.csv).
+#include <benchmark/benchmark.h>
+
+#include "sim_cases.h"
+
+int main(int argc, char** argv) {
+  mtc::bench::register_sim_cases();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,61 @@
+#include "io/machine.h"
+
+#include <cctype>
+#include <fstream>
+#include <string>
+#include <thread>
+
+namespace mtc::io {
+
+std::string machine_name() {
+  std::string model = "unknown-cpu";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) model = line.substr(colon + 1);
+      break;
+    }
+  }
+  std::string slug;
+  for (char c : model) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) {
+      slug += static_cast<char>(std::tolower(u));
+    } else if (!slug.empty() && slug.back() != '-') {
+      slug += '-';
+    }
+  }
+  while (!slug.empty() && slug.back() == '-') slug.pop_back();
+  return slug + "-" + std::to_string(std::thread::hardware_concurrency()) + "cpu";
+}
+
+}  // namespace mtc::io
+
+#include <cstdio>
+#include <ctime>
+
+namespace mtc::io {
+
+std::string git_revision() {
+  std::FILE* p = popen("git rev-parse --short HEAD 2>/dev/null", "r");
+  if (!p) return "unknown";
+  char buf[64] = {0};
+  std::string rev;
+  if (std::fgets(buf, sizeof buf, p)) rev = buf;
+  pclose(p);
+  while (!rev.empty() && (rev.back() == '\n' || rev.back() == '\r')) rev.pop_back();
+  return rev.empty() ? "unknown" : rev;
+}
+
+std::string utc_timestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace mtc::io

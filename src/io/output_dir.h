@@ -1,0 +1,15 @@
+#pragma once
+// Output folders: created on demand and checked for writability up front, so a long run
+// never fails at its end because of a typo in --out.
+#include <string>
+
+namespace mtc::io {
+
+// Creates `dir` (and parents) and checks a file can be written in it.
+// Throws std::runtime_error("cannot write to output folder '<dir>': <reason>").
+void ensure_writable_dir(const std::string& dir);
+
+// Writes `text` to `path` via a temporary file and rename, so readers never see half a file.
+void write_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace mtc::io

@@ -1,0 +1,64 @@
+#include "scenarios/registry.h"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+
+namespace mtc::scenarios {
+namespace {
+
+constexpr std::array<EnvironmentInfo, 5> kEnvironments = {{
+    {"ring", true, "one-lane ring road, 21 HVs + 1 RV, stop-and-go waves"},
+    {"figure_eight", false, "two loops joined by a crossing, 13 HVs + 1 RV"},
+    {"intersection", false, "one-lane 4-way priority junction with inflows"},
+    {"merge", false, "highway with two on-ramps"},
+    {"bottleneck", false, "heterogeneous 4-2-1 lane bottleneck"},
+}};
+
+// Levenshtein distance, for "did you mean" hints on typos.
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::array<size_t, 64> prev{}, cur{};
+  if (b.size() >= prev.size()) return b.size();
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    prev = cur;
+  }
+  return prev[b.size()];
+}
+
+}  // namespace
+
+std::span<const EnvironmentInfo> environments() { return kEnvironments; }
+
+const EnvironmentInfo& require_environment(std::string_view name) {
+  std::string known;
+  const EnvironmentInfo* closest = nullptr;
+  size_t best = 3;  // suggest only names within two edits
+  for (const EnvironmentInfo& e : kEnvironments) {
+    if (e.name == name) {
+      if (!e.implemented) {
+        throw std::invalid_argument("environment '" + std::string(name) +
+                                    "' is not implemented yet (implemented: ring)");
+      }
+      return e;
+    }
+    if (!known.empty()) known += ", ";
+    known += e.name;
+    const size_t d = edit_distance(name, e.name);
+    if (d < best) {
+      best = d;
+      closest = &e;
+    }
+  }
+  std::string msg = "unknown environment '" + std::string(name) + "'";
+  if (closest) msg += " (did you mean '" + std::string(closest->name) + "'?)";
+  msg += "; known: " + known;
+  throw std::invalid_argument(msg);
+}
+
+}  // namespace mtc::scenarios

@@ -1,0 +1,155 @@
+#include "sim/network.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mtc::sim {
+namespace {
+
+double segment_length(Vec2 a, Vec2 b) { return std::hypot(b.x - a.x, b.y - a.y); }
+
+// Finds the segment holding geometric distance d along a lane's shape.
+struct ShapeHit {
+  Vec2 a, b;
+  double t;  // fraction along segment a->b
+};
+
+ShapeHit locate(const Network& net, const Lane& lane, double s_m) {
+  const double scale = lane.length_m > 0.0 ? lane.shape_length_m / lane.length_m : 0.0;
+  double d = std::clamp(s_m, 0.0, lane.length_m) * scale;
+  const Vec2* p = net.shape_points.data() + lane.shape.begin;
+  for (int32_t k = 0; k + 1 < lane.shape.count; ++k) {
+    const double len = segment_length(p[k], p[k + 1]);
+    if (d <= len || k + 2 == lane.shape.count) {
+      return {p[k], p[k + 1], len > 0.0 ? std::clamp(d / len, 0.0, 1.0) : 0.0};
+    }
+    d -= len;
+  }
+  return {p[0], p[0], 0.0};
+}
+
+}  // namespace
+
+int32_t Network::find_link(int32_t from_lane, int32_t to_lane) const {
+  const Range r = lanes[from_lane].links;
+  for (int32_t k = r.begin; k < r.end(); ++k) {
+    if (links[k].to_lane == to_lane) return k;
+  }
+  return -1;
+}
+
+Vec2 Network::position(int32_t lane, double s_m) const {
+  const ShapeHit h = locate(*this, lanes[lane], s_m);
+  return {h.a.x + h.t * (h.b.x - h.a.x), h.a.y + h.t * (h.b.y - h.a.y)};
+}
+
+double Network::heading(int32_t lane, double s_m) const {
+  const ShapeHit h = locate(*this, lanes[lane], s_m);
+  return std::atan2(h.b.y - h.a.y, h.b.x - h.a.x);
+}
+
+double Network::total_length_m() const {
+  double total = 0.0;
+  for (const Lane& l : lanes) {
+    if (!l.internal) total += l.length_m;
+  }
+  return total;
+}
+
+int32_t NetworkBuilder::add_lane(std::string edge_id, int32_t lane_number, double length_m,
+                                 double speed_limit_mps, const std::vector<Vec2>& shape,
+                                 bool internal, double width_m) {
+  if (!(length_m > 0.0)) {
+    throw std::invalid_argument("lane '" + edge_id + "': length must be > 0");
+  }
+  if (!(speed_limit_mps > 0.0)) {
+    throw std::invalid_argument("lane '" + edge_id + "': speed limit must be > 0");
+  }
+  if (shape.size() < 2) {
+    throw std::invalid_argument("lane '" + edge_id + "': shape needs at least 2 points");
+  }
+  Lane lane;
+  lane.edge_id = std::move(edge_id);
+  lane.lane_number = lane_number;
+  lane.internal = internal;
+  lane.length_m = length_m;
+  lane.speed_limit_mps = speed_limit_mps;
+  lane.width_m = width_m;
+  lane.shape = {static_cast<int32_t>(net_.shape_points.size()), static_cast<int32_t>(shape.size())};
+  double geometric = 0.0;
+  for (size_t k = 0; k < shape.size(); ++k) {
+    if (k > 0) geometric += segment_length(shape[k - 1], shape[k]);
+    net_.shape_points.push_back(shape[k]);
+  }
+  lane.shape_length_m = geometric;
+  net_.lanes.push_back(std::move(lane));
+  return net_.num_lanes() - 1;
+}
+
+int32_t NetworkBuilder::connect(int32_t from_lane, int32_t to_lane, LinkRule rule) {
+  if (from_lane < 0 || from_lane >= net_.num_lanes() || to_lane < 0 ||
+      to_lane >= net_.num_lanes()) {
+    throw std::invalid_argument("connect: lane index out of range");
+  }
+  pending_links_.push_back({from_lane, to_lane, rule});
+  return static_cast<int32_t>(pending_links_.size()) - 1;
+}
+
+int32_t NetworkBuilder::add_route(std::string name, const std::vector<int32_t>& lanes,
+                                  int32_t loop_to) {
+  if (lanes.empty()) throw std::invalid_argument("route '" + name + "' has no lanes");
+  if (loop_to >= static_cast<int32_t>(lanes.size())) {
+    throw std::invalid_argument("route '" + name + "': loop_to beyond its last lane");
+  }
+  pending_routes_.push_back(lanes);
+  route_meta_.emplace_back(std::move(name), loop_to);
+  return static_cast<int32_t>(pending_routes_.size()) - 1;
+}
+
+Network NetworkBuilder::build() {
+  Network net = std::move(net_);
+  // Links grouped by source lane (stable: insertion order within a lane is kept).
+  std::vector<PendingLink> sorted = pending_links_;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const PendingLink& a, const PendingLink& b) { return a.from < b.from; });
+  for (Lane& l : net.lanes) l.links = {0, 0};
+  for (const PendingLink& p : sorted) {
+    Lane& from = net.lanes[p.from];
+    if (from.links.count == 0) from.links.begin = static_cast<int32_t>(net.links.size());
+    ++from.links.count;
+    net.links.push_back({p.from, p.to, p.rule, {0, 0}});
+  }
+  for (size_t r = 0; r < pending_routes_.size(); ++r) {
+    const std::vector<int32_t>& lanes = pending_routes_[r];
+    Route route;
+    route.name = route_meta_[r].first;
+    route.loop_to = route_meta_[r].second;
+    route.lanes = {static_cast<int32_t>(net.route_lanes.size()),
+                   static_cast<int32_t>(lanes.size())};
+    double offset = 0.0;
+    for (size_t k = 0; k < lanes.size(); ++k) {
+      const int32_t lane = lanes[k];
+      if (lane < 0 || lane >= net.num_lanes()) {
+        throw std::invalid_argument("route '" + route.name + "': lane index out of range");
+      }
+      const bool last = k + 1 == lanes.size();
+      const int32_t next = last ? (route.loop_to >= 0 ? lanes[route.loop_to] : -1) : lanes[k + 1];
+      if (next >= 0 && net.find_link(lane, next) < 0) {
+        throw std::invalid_argument("route '" + route.name + "': no link from lane '" +
+                                    net.lanes[lane].edge_id + "' to '" +
+                                    net.lanes[next].edge_id + "'");
+      }
+      net.route_lanes.push_back(lane);
+      net.route_offsets_m.push_back(offset);
+      offset += net.lanes[lane].length_m;
+    }
+    if (route.loop_to >= 0) {
+      route.loop_length_m = offset - net.route_offsets_m[route.lanes.begin + route.loop_to];
+    }
+    net.routes.push_back(std::move(route));
+  }
+  return net;
+}
+
+}  // namespace mtc::sim

@@ -1,0 +1,118 @@
+#include "sim/state.h"
+
+#include <cstring>
+
+namespace mtc::sim {
+
+State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64_t seed) {
+  State s;
+  const auto n = static_cast<size_t>(capacity);
+  s.active.assign(n, 0);
+  s.type.assign(n, 0);
+  s.is_rv.assign(n, 0);
+  s.serial.assign(n, 0);
+  s.route.assign(n, -1);
+  s.route_pos.assign(n, 0);
+  s.lane.assign(n, -1);
+  s.pos_m.assign(n, 0.0);
+  s.speed_mps.assign(n, 0.0);
+  s.accel_mps2.assign(n, 0.0);
+  s.odometer_m.assign(n, 0.0);
+  s.speed_factor.assign(n, 1.0);
+  s.control.assign(n, static_cast<uint8_t>(Control::kDriver));
+  s.command.assign(n, 0.0);
+  s.leader.assign(n, -1);
+  s.gap_m.assign(n, kNoGap);
+  s.lane_order.assign(n, 0);
+  s.scratch.assign(n, 0);
+  s.lane_cursor.assign(static_cast<size_t>(net.num_lanes()), 0);
+  s.lane_start.assign(static_cast<size_t>(net.num_lanes()) + 1, 0);
+  s.pending.assign(n, 0);
+  s.next_serial.assign(static_cast<size_t>(num_types), 0);
+  s.seed = seed;
+  return s;
+}
+
+int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
+  int32_t id = -1;
+  for (int32_t i = 0; i < s.capacity(); ++i) {
+    if (!s.active[i]) {
+      id = i;
+      break;
+    }
+  }
+  if (id < 0) return -1;
+  s.active[id] = 1;
+  s.type[id] = spec.type;
+  s.is_rv[id] = spec.is_rv ? 1 : 0;
+  s.route[id] = spec.route;
+  s.route_pos[id] = spec.route_pos;
+  s.lane[id] = net.route_lane(spec.route, spec.route_pos);
+  s.pos_m[id] = spec.pos_m;
+  s.speed_mps[id] = spec.speed_mps;
+  s.accel_mps2[id] = 0.0;
+  s.odometer_m[id] = 0.0;
+  s.speed_factor[id] = spec.speed_factor;
+  s.control[id] = static_cast<uint8_t>(Control::kDriver);
+  s.command[id] = 0.0;
+  s.leader[id] = -1;
+  s.gap_m[id] = kNoGap;
+  // Serial numbers count vehicles of the same type ever added, for stable names.
+  s.serial[id] = s.next_serial[spec.type]++;
+  s.pending[s.num_pending++] = id;
+  ++s.num_active;
+  return id;
+}
+
+namespace {
+struct Fnv {
+  uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (size_t k = 0; k < n; ++k) {
+      h ^= b[k];
+      h *= 1099511628211ull;
+    }
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    const uint64_t n = v.size();
+    bytes(&n, sizeof n);
+    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
+  }
+  template <class T>
+  void scalar(const T& v) {
+    bytes(&v, sizeof v);
+  }
+};
+}  // namespace
+
+uint64_t hash(const State& s) {
+  Fnv f;
+  f.vec(s.active);
+  f.vec(s.type);
+  f.vec(s.is_rv);
+  f.vec(s.serial);
+  f.vec(s.route);
+  f.vec(s.route_pos);
+  f.vec(s.lane);
+  f.vec(s.pos_m);
+  f.vec(s.speed_mps);
+  f.vec(s.accel_mps2);
+  f.vec(s.odometer_m);
+  f.vec(s.speed_factor);
+  f.vec(s.control);
+  f.vec(s.command);
+  f.vec(s.leader);
+  f.vec(s.gap_m);
+  f.scalar(s.seed);
+  f.scalar(s.step);
+  f.scalar(s.collisions);
+  f.scalar(s.last_step_collisions);
+  f.scalar(s.arrivals);
+  f.scalar(s.num_active);
+  f.vec(s.next_serial);
+  return f.h;
+}
+
+}  // namespace mtc::sim

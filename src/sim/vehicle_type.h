@@ -1,0 +1,36 @@
+#pragma once
+// Vehicle types: geometry and the human-driver model's parameters.
+#include <string>
+
+namespace mtc::sim {
+
+// Intelligent Driver Model (Treiber, Hennecke, Helbing 2000), in FLOW's form:
+//   a = a_max [1 - (v/v0)^delta - (s*/s)^2],  s* = s0 + max(0, v T + v (v - v_lead) / (2 sqrt(a b)))
+struct IdmParams {
+  double v0_mps = 30.0;       // desired speed
+  double time_headway_s = 1.0;  // T
+  double accel_mps2 = 1.0;    // a
+  double decel_mps2 = 1.5;    // b (comfortable deceleration)
+  double delta = 4.0;         // acceleration exponent
+  double min_gap_m = 2.0;     // s0
+};
+
+struct VehicleType {
+  std::string name = "human";
+  double length_m = 5.0;
+  double width_m = 1.8;
+  IdmParams idm;
+  // Std of the Gaussian acceleration noise; each step adds sqrt(dt) * N(0, sigma^2) (FLOW).
+  double noise_sigma = 0.2;
+  // Deceleration the safe-speed cap assumes this vehicle can brake with (SUMO vType decel).
+  double safe_decel_mps2 = 4.5;
+  double max_speed_mps = 30.0;
+  // Desired speed is min(max speed, speed factor x lane limit); the factor is drawn per
+  // vehicle from N(mean, dev) truncated to [0.2, 2] (SUMO's speedFactor/speedDev). dev 0 = fixed.
+  double speed_factor_mean = 1.0;
+  double speed_factor_dev = 0.0;
+  // IDM v0 follows the lane limit x speed factor (SUMO-driven types) instead of idm.v0_mps.
+  bool v0_from_lane = false;
+};
+
+}  // namespace mtc::sim

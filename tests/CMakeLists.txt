@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(mtc_tests
+  rng_test.cpp
+  network_test.cpp
+  driver_test.cpp
+  ring_test.cpp
+  determinism_test.cpp
+  speed_stats_test.cpp
+  registry_test.cpp)
+target_link_libraries(mtc_tests PRIVATE mtc_env mtc_io GTest::gtest GTest::gtest_main)
+gtest_discover_tests(mtc_tests DISCOVERY_TIMEOUT 60)
+
+# The command line as a user meets it: error lines, exit codes, files written.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtc>)

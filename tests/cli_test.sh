@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The command line as a user meets it: one clear error line and a non-zero exit for bad
+# input, and the promised files and JSON keys for a real run.
+set -uo pipefail
+MTC="$1"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fails=0
+
+expect_error() {  # expect_error <pattern> <args...>
+  local pattern="$1"; shift
+  local out rc
+  out=$("$MTC" "$@" 2>&1 >/dev/null); rc=$?
+  if [[ $rc -eq 0 ]]; then echo "FAIL: mtc $* exited 0"; fails=$((fails+1)); return; fi
+  if [[ $(printf '%s\n' "$out" | wc -l) -ne 1 ]]; then
+    echo "FAIL: mtc $* printed more than one error line:"; printf '%s\n' "$out"; fails=$((fails+1)); return
+  fi
+  if ! grep -qE -- "$pattern" <<<"$out"; then
+    echo "FAIL: mtc $*: '$out' does not match '$pattern'"; fails=$((fails+1)); return
+  fi
+  echo "ok: mtc $* -> $out"
+}
+
+expect_error "unknown environment 'rnig' \(did you mean 'ring'\?\)" simulate rnig --out "$TMP/x"
+expect_error "not implemented yet" simulate merge --out "$TMP/x"
+expect_error "length" simulate ring --length abc --out "$TMP/x"
+expect_error "length" simulate ring --length -5 --out "$TMP/x"
+expect_error "hv-noise" simulate ring --hv-noise -1 --out "$TMP/x"
+expect_error "cannot hold 22 vehicles" simulate ring --length 100 --out "$TMP/x"
+expect_error "steps" simulate ring --steps 0 --out "$TMP/x"
+touch "$TMP/file"
+expect_error "cannot write to output folder" simulate ring --out "$TMP/file/sub"
+expect_error "--bogus" simulate ring --bogus
+
+# A short real run: JSON keys, emission columns, time-space files.
+if ! "$MTC" simulate ring --steps 1200 --seed 3 --out "$TMP/run" --json >"$TMP/out.json"; then
+  echo "FAIL: simulate ring did not succeed"; fails=$((fails+1))
+else
+  for key in mean_speed_last_100s speed_std_last_100s min_speed_last_100s collisions steps_per_second; do
+    if ! grep -q "\"$key\"" "$TMP/out.json"; then echo "FAIL: JSON lacks $key"; fails=$((fails+1)); fi
+  done
+  header=$(head -1 "$TMP/run/emission.csv")
+  if [[ "$header" != "time,id,x,y,speed,headway,leader_id,edge_id,lane_number,relative_position" ]]; then
+    echo "FAIL: emission header '$header'"; fails=$((fails+1))
+  fi
+  rows=$(($(wc -l <"$TMP/run/emission.csv") - 1))
+  if [[ $rows -ne $((1201 * 22)) ]]; then echo "FAIL: emission has $rows rows"; fails=$((fails+1)); fi
+  for f in summary.json time_space.csv time_space.gp; do
+    [[ -s "$TMP/run/$f" ]] || { echo "FAIL: $f missing"; fails=$((fails+1)); }
+  done
+  if command -v gnuplot >/dev/null && [[ ! -s "$TMP/run/time_space.png" ]]; then
+    echo "FAIL: gnuplot present but time_space.png missing"; fails=$((fails+1))
+  fi
+  echo "ok: simulate ring wrote its files"
+fi
+
+# Same seed, same result; another seed, another result.
+h1=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/a" --json | grep state_hash)
+h2=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/b" --json | grep state_hash)
+h3=$("$MTC" simulate ring --steps 800 --seed 6 --no-emission --out "$TMP/c" --json | grep state_hash)
+[[ "$h1" == "$h2" ]] || { echo "FAIL: same seed gave $h1 vs $h2"; fails=$((fails+1)); }
+[[ "$h1" != "$h3" ]] || { echo "FAIL: different seeds gave the same hash"; fails=$((fails+1)); }
+
+if [[ $fails -ne 0 ]]; then echo "$fails CLI check(s) failed"; exit 1; fi
+echo "all CLI checks passed"
