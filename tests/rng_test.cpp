@@ -1,6 +1,8 @@
 #include "sim/rng.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -54,24 +56,42 @@ TEST(CounterRng, NormalMoments) {
   EXPECT_NEAR(beyond3 / double(n), 0.0027, 0.0006);
 }
 
-TEST(CounterRng, Normal4MomentsAndIndependentLanes) {
+// The ziggurat normals against the Gaussian CDF: moments, tails (which exercise the
+// slow path beyond r = 3.44) and a Kolmogorov-Smirnov distance on a fine grid.
+TEST(CounterRng, Normal4IsGaussian) {
   const CounterRng rng(2);
-  const int n = 100000;
-  double sum[4] = {0, 0, 0, 0}, sum2[4] = {0, 0, 0, 0}, cross = 0;
-  for (int k = 0; k < n; ++k) {
+  const int n = 1 << 20;
+  double sum = 0, sum2 = 0, sum4 = 0, cross = 0;
+  int beyond3 = 0, beyond_r = 0;
+  std::vector<int> hist(801, 0);  // bins of 0.01 on [-4, 4]
+  for (int k = 0; k < n / 4; ++k) {
     double z[4];
-    rng.normal4(Stream::kDriverNoise, static_cast<uint64_t>(k), 0, z);
-    for (int j = 0; j < 4; ++j) {
-      sum[j] += z[j];
-      sum2[j] += z[j] * z[j];
+    rng.normal4(Stream::kDriverNoise, static_cast<uint64_t>(k), 7, z);
+    cross += z[0] * z[1];
+    for (double v : z) {
+      sum += v;
+      sum2 += v * v;
+      sum4 += v * v * v * v;
+      beyond3 += std::abs(v) > 3.0;
+      beyond_r += std::abs(v) > 3.442619855899;
+      const int bin = static_cast<int>(std::floor((v + 4.0) * 100.0));
+      if (bin >= 0 && bin < 801) ++hist[bin];
     }
-    cross += z[0] * z[1];  // the two outputs of one Box-Muller pair are uncorrelated
   }
-  for (int j = 0; j < 4; ++j) {
-    EXPECT_NEAR(sum[j] / n, 0.0, 0.02) << j;
-    EXPECT_NEAR(sum2[j] / n, 1.0, 0.03) << j;
+  EXPECT_NEAR(sum / n, 0.0, 0.005);
+  EXPECT_NEAR(sum2 / n, 1.0, 0.007);
+  EXPECT_NEAR(sum4 / n, 3.0, 0.05);
+  EXPECT_NEAR(cross / (n / 4), 0.0, 0.01);
+  EXPECT_NEAR(beyond3 / double(n), 0.0026998, 0.0003);
+  EXPECT_NEAR(beyond_r / double(n), 0.000576, 0.0001);
+  double cdf = 0, ks = 0;
+  for (int b = 0; b < 800; ++b) {
+    cdf += hist[b];
+    const double x = -4.0 + (b + 1) * 0.01;
+    const double exact = 0.5 * std::erfc(-x / std::sqrt(2.0));
+    ks = std::max(ks, std::abs(cdf / n - (exact - 0.5 * std::erfc(4.0 / std::sqrt(2.0)))));
   }
-  EXPECT_NEAR(cross / n, 0.0, 0.02);
+  EXPECT_LT(ks, 1.5 / std::sqrt(n));  // ~99.99 % quantile of the KS statistic is 2.0/sqrt(n)
 }
 
 TEST(CounterRng, UniformInOpenInterval) {

@@ -37,7 +37,22 @@ struct Philox4x32 {
 };
 
 // Streams separate independent uses of one seed (noise, speed factors, demand, ...).
-enum class Stream : uint32_t { kDriverNoise = 1, kSpeedFactor = 2, kDemand = 3, kScenario = 4 };
+enum class Stream : uint32_t {
+  kDriverNoise = 1,
+  kSpeedFactor = 2,
+  kDemand = 3,
+  kScenario = 4,
+  kZigguratTail = 5,  // extra words for the ziggurat's rare slow path (see normal4)
+};
+
+// Tables of the 128-layer ziggurat (Marsaglia & Tsang, J. Stat. Software 5(8), 2000),
+// built once from the paper's constants r = 3.442619855899, v = 9.91256303526217e-3.
+struct ZigguratTables {
+  uint32_t k[128];
+  double w[128];
+  double f[128];
+  static const ZigguratTables& get();
+};
 
 // A keyed generator: draws are addressed by (stream, a, b), e.g. (noise, step, vehicle).
 class CounterRng {
@@ -61,19 +76,19 @@ class CounterRng {
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
   }
 
-  // Four standard normals from one Philox block: two Box-Muller pairs on 32-bit uniforms
-  // (tails reach 6.5 sigma, far beyond what driver noise needs). 4x fewer Philox calls
-  // and 2x fewer log/sqrt than normal(), for the per-vehicle noise of the hot loop.
+  // Four standard normals from one Philox block by the ziggurat method: each 32-bit word
+  // is one sample on the fast path (98.8 %); the rest draw extra words from the
+  // kZigguratTail stream at the same (a, b), so every sample stays a pure function of
+  // (seed, stream, a, b). ~5x cheaper than Box-Muller, which needs log and sincos.
   void normal4(Stream stream, uint64_t a, uint32_t b, double out[4]) const {
     uint32_t w[4];
     draw(stream, a, b, w);
-    for (int pair = 0; pair < 2; ++pair) {
-      const double u1 = (static_cast<double>(w[2 * pair]) + 0.5) * 0x1.0p-32;
-      const double u2 = (static_cast<double>(w[2 * pair + 1]) + 0.5) * 0x1.0p-32;
-      const double r = std::sqrt(-2.0 * std::log(u1));
-      const double t = kTwoPi * u2;
-      out[2 * pair] = r * std::cos(t);
-      out[2 * pair + 1] = r * std::sin(t);
+    const ZigguratTables& z = ZigguratTables::get();
+    for (int j = 0; j < 4; ++j) {
+      const auto hz = static_cast<int32_t>(w[j]);
+      const uint32_t iz = w[j] & 127u;
+      const uint32_t mag = hz < 0 ? 0u - static_cast<uint32_t>(hz) : static_cast<uint32_t>(hz);
+      out[j] = mag < z.k[iz] ? hz * z.w[iz] : ziggurat_slow(a, b * 4u + static_cast<uint32_t>(j), hz, iz);
     }
   }
 
@@ -90,6 +105,9 @@ class CounterRng {
     const uint64_t bits = ((uint64_t{hi} << 32) | lo) >> 11;  // 53 bits
     return (static_cast<double>(bits) + 0.5) * 0x1.0p-53;
   }
+
+  // The ziggurat's wedge and tail cases, with uniforms from the tail stream.
+  double ziggurat_slow(uint64_t a, uint32_t b, int32_t hz, uint32_t iz) const;
 
   uint32_t key0_, key1_;
 };

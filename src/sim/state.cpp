@@ -60,6 +60,7 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
   // Serial numbers count vehicles of the same type ever added, for stable names.
   s.serial[id] = s.next_serial[spec.type]++;
   s.pending[s.num_pending++] = id;
+  s.index_dirty = true;
   ++s.num_active;
   return id;
 }

@@ -55,6 +55,10 @@ struct State {
   int32_t num_indexed = 0;
   std::vector<int32_t> scratch;     // (capacity) work space of the index
   std::vector<int32_t> lane_cursor; // (num_lanes) work space of the index
+  // Set when a vehicle entered, left or changed lane since the last index. Without that,
+  // no vehicle can pass another within a lane (the safe speed forbids it), so the order
+  // of the last index still holds and the rebuild is skipped.
+  bool index_dirty = true;
   std::vector<int32_t> lane_start;  // (num_lanes + 1) bucket offsets into lane_order
   std::vector<int32_t> pending;     // (capacity) ids inserted since the last index, first num_pending
   int32_t num_pending = 0;

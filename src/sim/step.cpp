@@ -15,6 +15,8 @@ namespace {
 // Feeding last step's order into a stable counting sort keeps each bucket nearly sorted,
 // so the insertion sort touches only vehicles that crossed a lane boundary.
 void index_lanes(const Network& net, State& s) {
+  if (!s.index_dirty) return;
+  s.index_dirty = false;
   const int32_t num_lanes = net.num_lanes();
   int32_t* start = s.lane_start.data();
   int32_t* cursor = s.lane_cursor.data();
@@ -168,6 +170,7 @@ void move(const Network& net, const Params& params, State& s) {
     int32_t lane = s.lane[id];
     int32_t route_pos = s.route_pos[id];
     while (pos > net.lanes[lane].length_m) {
+      s.index_dirty = true;
       const NextLane next = next_on_route(net, s.route[id], route_pos);
       if (next.lane < 0) {  // front bumper passed the end of the route: the vehicle leaves
         s.active[id] = 0;
@@ -214,6 +217,7 @@ void validate(const Network& net, const Params& params, const State& s) {
 }
 
 void refresh(const Network& net, const Params& params, State& s) {
+  s.index_dirty = true;  // positions may have been edited by hand
   index_lanes(net, s);
   const int64_t before = s.collisions;
   find_leaders(net, params, s);
