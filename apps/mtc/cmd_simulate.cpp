@@ -33,6 +33,7 @@ struct SimulateOptions {
   std::string out;
   bool json = false;
   bool no_emission = false;
+  std::string rv_warmup = "paper";
 };
 
 void run_simulate(const SimulateOptions& o) {
@@ -40,6 +41,8 @@ void run_simulate(const SimulateOptions& o) {
   scenarios::RingDef def;
   def.length_m = o.length_m;
   def.hv_noise = o.hv_noise;
+  def.rv_warmup = o.rv_warmup == "reference" ? scenarios::RvWarmup::kReferenceSumoIdm
+                                             : scenarios::RvWarmup::kHuman;
   scenarios::Scenario sc = scenarios::build_ring(def, o.seed);
   const int64_t steps = o.steps > 0 ? o.steps : sc.warmup_steps + sc.horizon_steps;
   const std::string out = o.out.empty() ? "out/simulate-" + o.env : o.out;
@@ -105,6 +108,7 @@ void run_simulate(const SimulateOptions& o) {
       {"dt_s", dt},
       {"seed", o.seed},
       {"hv_noise", o.hv_noise},
+      {"rv_warmup", o.rv_warmup},
       {"mean_speed_last_100s", st.mean_mps},
       {"speed_std_last_100s", st.std_mps},
       {"min_speed_last_100s", st.min_mps},
@@ -145,6 +149,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder (default out/simulate-<env>)");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->add_flag("--no-emission", o->no_emission, "Skip the emission CSV");
+  cmd->add_option("--rv-warmup", o->rv_warmup,
+                  "How the RV drives before a policy does: paper (as an HV) or reference "
+                  "(SUMO's IDM, as the authors' code)")
+      ->check(CLI::IsMember({"paper", "reference"}));
   cmd->callback([o] { run_simulate(*o); });
 }
 
