@@ -107,18 +107,73 @@ int32_t NetworkBuilder::add_route(std::string name, const std::vector<int32_t>& 
   return static_cast<int32_t>(pending_routes_.size()) - 1;
 }
 
+void NetworkBuilder::add_crossing(int32_t link_a, int32_t link_b, double dist_a_m,
+                                  double dist_b_m, double half_a_m, double half_b_m) {
+  const auto n = static_cast<int32_t>(pending_links_.size());
+  if (link_a < 0 || link_a >= n || link_b < 0 || link_b >= n || link_a == link_b) {
+    throw std::invalid_argument("add_crossing: bad link indices");
+  }
+  pending_conflicts_.push_back({link_a, link_b, dist_a_m, dist_b_m, half_a_m, half_b_m, false});
+  pending_conflicts_.push_back({link_b, link_a, dist_b_m, dist_a_m, half_b_m, half_a_m, false});
+}
+
+void NetworkBuilder::add_merge(int32_t link_a, int32_t link_b) {
+  const auto n = static_cast<int32_t>(pending_links_.size());
+  if (link_a < 0 || link_a >= n || link_b < 0 || link_b >= n || link_a == link_b) {
+    throw std::invalid_argument("add_merge: bad link indices");
+  }
+  const double da = net_.lanes[pending_links_[link_a].to].length_m;
+  const double db = net_.lanes[pending_links_[link_b].to].length_m;
+  pending_conflicts_.push_back({link_a, link_b, da, db, 0.0, 0.0, true});
+  pending_conflicts_.push_back({link_b, link_a, db, da, 0.0, 0.0, true});
+}
+
 Network NetworkBuilder::build() {
   Network net = std::move(net_);
-  // Links grouped by source lane (stable: insertion order within a lane is kept).
-  std::vector<PendingLink> sorted = pending_links_;
-  std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const PendingLink& a, const PendingLink& b) { return a.from < b.from; });
+  // Links grouped by source lane (stable: insertion order within a lane is kept); the
+  // indices returned by connect() are remapped through `final_index`.
+  std::vector<int32_t> order(pending_links_.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int32_t>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
+    return pending_links_[a].from < pending_links_[b].from;
+  });
+  std::vector<int32_t> final_index(order.size());
   for (Lane& l : net.lanes) l.links = {0, 0};
-  for (const PendingLink& p : sorted) {
+  for (int32_t k : order) {
+    const PendingLink& p = pending_links_[k];
     Lane& from = net.lanes[p.from];
     if (from.links.count == 0) from.links.begin = static_cast<int32_t>(net.links.size());
     ++from.links.count;
+    final_index[k] = static_cast<int32_t>(net.links.size());
     net.links.push_back({p.from, p.to, p.rule, {0, 0}});
+  }
+  // Incoming links grouped by to_lane.
+  for (Lane& l : net.lanes) l.in_links = {0, 0};
+  for (size_t k = 0; k < net.links.size(); ++k) ++net.lanes[net.links[k].to_lane].in_links.count;
+  int32_t begin = 0;
+  for (Lane& l : net.lanes) {
+    l.in_links.begin = begin;
+    begin += l.in_links.count;
+    l.in_links.count = 0;
+  }
+  net.in_links.assign(net.links.size(), -1);
+  for (size_t k = 0; k < net.links.size(); ++k) {
+    Lane& to = net.lanes[net.links[k].to_lane];
+    net.in_links[to.in_links.begin + to.in_links.count++] = static_cast<int32_t>(k);
+  }
+  // Conflicts grouped by link.
+  std::vector<PendingConflict> conflicts = pending_conflicts_;
+  for (PendingConflict& c : conflicts) {
+    c.link = final_index[c.link];
+    c.other = final_index[c.other];
+  }
+  std::stable_sort(conflicts.begin(), conflicts.end(),
+                   [](const PendingConflict& a, const PendingConflict& b) { return a.link < b.link; });
+  for (const PendingConflict& c : conflicts) {
+    Link& link = net.links[c.link];
+    if (link.conflicts.count == 0) link.conflicts.begin = static_cast<int32_t>(net.conflicts.size());
+    ++link.conflicts.count;
+    net.conflicts.push_back({c.other, c.dist, c.other_dist, c.half, c.other_half, c.merge});
   }
   for (size_t r = 0; r < pending_routes_.size(); ++r) {
     const std::vector<int32_t>& lanes = pending_routes_[r];
@@ -142,6 +197,7 @@ Network NetworkBuilder::build() {
       }
       net.route_lanes.push_back(lane);
       net.route_offsets_m.push_back(offset);
+      net.route_links.push_back(next >= 0 ? net.find_link(lane, next) : -1);
       offset += net.lanes[lane].length_m;
     }
     if (route.loop_to >= 0) {

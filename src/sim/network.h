@@ -30,6 +30,7 @@ struct Lane {
   Range shape;                 // into Network::shape_points; >= 2 points
   double shape_length_m = 0.0; // geometric length of the polyline; positions scale onto it
   Range links;                 // outgoing links, into Network::links
+  Range in_links;              // incoming links, into Network::in_links (for upstream walks)
 };
 
 // How a link's traffic yields at its junction (filled in by the junction model).
@@ -47,20 +48,26 @@ struct Link {
   Range conflicts;             // into Network::conflicts
 };
 
-// One pair of links whose paths cross or merge. Distances are measured from the start of
-// each link's to_lane to the conflict point, so arrival times can be compared.
+// One pair of links whose paths cross or merge, stored once per side. Distances are
+// measured from the start of each link's to_lane (the internal junction lane) to the
+// conflict point, so both vehicles' arrival times can be compared.
 struct Conflict {
   int32_t other_link = -1;
   double distance_m = 0.0;        // along this link's to_lane
   double other_distance_m = 0.0;  // along the other link's to_lane
-  bool merge = false;             // both links lead into the same lane (vs. a crossing)
+  // Half the length of this link's path that lies inside the conflict area (the foe lane's
+  // half width plus half a vehicle width). A crossing is occupied while a body overlaps
+  // [distance - half, distance + half]. Unused for merges.
+  double half_length_m = 0.0;
+  double other_half_length_m = 0.0;
+  bool merge = false;             // both to_lanes end in the same lane (vs. a crossing)
 };
 
 // A fixed sequence of lanes. A looping route (ring, figure eight) continues at
 // lanes[loop_to] after its last lane; a route with loop_to = -1 ends and the vehicle leaves.
 struct Route {
   std::string name;
-  Range lanes;             // into Network::route_lanes (and route_offsets_m)
+  Range lanes;             // into Network::route_lanes, route_offsets_m and route_links
   int32_t loop_to = -1;
   double loop_length_m = 0.0;  // length of one lap from lanes[loop_to] (looping routes only)
 };
@@ -69,11 +76,13 @@ class Network {
  public:
   std::vector<Lane> lanes;
   std::vector<Link> links;
+  std::vector<int32_t> in_links;  // link ids grouped by to_lane
   std::vector<Conflict> conflicts;
   std::vector<Vec2> shape_points;
   std::vector<Route> routes;
   std::vector<int32_t> route_lanes;
   std::vector<double> route_offsets_m;  // distance from the route's start to each lane's start
+  std::vector<int32_t> route_links;     // link from each route lane to the next (-1 at the end)
 
   int32_t num_lanes() const { return static_cast<int32_t>(lanes.size()); }
   int32_t route_lane(int32_t route, int32_t pos) const {
@@ -82,6 +91,11 @@ class Network {
   double route_offset(int32_t route, int32_t pos) const {
     return route_offsets_m[routes[route].lanes.begin + pos];
   }
+  int32_t route_link(int32_t route, int32_t pos) const {
+    return route_links[routes[route].lanes.begin + pos];
+  }
+  // True if any link of the network has conflicts (rings have none: junction logic is skipped).
+  bool has_conflicts() const { return !conflicts.empty(); }
   // Index of the link from lane a to lane b, or -1.
   int32_t find_link(int32_t from_lane, int32_t to_lane) const;
 
@@ -102,6 +116,12 @@ class NetworkBuilder {
                    double width_m = 3.2);
   int32_t connect(int32_t from_lane, int32_t to_lane, LinkRule rule = LinkRule::kFree);
   int32_t add_route(std::string name, const std::vector<int32_t>& lanes, int32_t loop_to = -1);
+  // Records that links a and b (indices returned by connect) cross, at distances along their
+  // to_lanes, with the given half lengths of the conflict area on each.
+  void add_crossing(int32_t link_a, int32_t link_b, double dist_a_m, double dist_b_m,
+                    double half_a_m, double half_b_m);
+  // Records that the to_lanes of links a and b end in the same lane (merge at their ends).
+  void add_merge(int32_t link_a, int32_t link_b);
   Network build();
 
  private:
@@ -109,6 +129,12 @@ class NetworkBuilder {
     int32_t from, to;
     LinkRule rule;
   };
+  struct PendingConflict {
+    int32_t link, other;
+    double dist, other_dist, half, other_half;
+    bool merge;
+  };
+  std::vector<PendingConflict> pending_conflicts_;
   Network net_;
   std::vector<PendingLink> pending_links_;
   std::vector<std::vector<int32_t>> pending_routes_;

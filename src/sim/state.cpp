@@ -4,7 +4,8 @@
 
 namespace mtc::sim {
 
-State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64_t seed) {
+State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64_t seed,
+                 int32_t num_flows) {
   State s;
   const auto n = static_cast<size_t>(capacity);
   s.active.assign(n, 0);
@@ -23,6 +24,9 @@ State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64
   s.command.assign(n, 0.0);
   s.leader.assign(n, -1);
   s.gap_m.assign(n, kNoGap);
+  s.stop_dist_m.assign(n, kNoGap);
+  s.flow_inserted.assign(static_cast<size_t>(num_flows), 0);
+  s.lane_insert_step.assign(static_cast<size_t>(net.num_lanes()), -1);
   s.lane_order.assign(n, 0);
   s.scratch.assign(n, 0);
   s.lane_cursor.assign(static_cast<size_t>(net.num_lanes()), 0);
@@ -57,6 +61,7 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
   s.command[id] = 0.0;
   s.leader[id] = -1;
   s.gap_m[id] = kNoGap;
+  s.stop_dist_m[id] = kNoGap;
   // Serial numbers count vehicles of the same type ever added, for stable names.
   s.serial[id] = s.next_serial[spec.type]++;
   s.pending[s.num_pending++] = id;
@@ -106,11 +111,15 @@ uint64_t hash(const State& s) {
   f.vec(s.command);
   f.vec(s.leader);
   f.vec(s.gap_m);
+  f.vec(s.stop_dist_m);
+  f.vec(s.flow_inserted);
   f.scalar(s.seed);
   f.scalar(s.step);
   f.scalar(s.collisions);
   f.scalar(s.last_step_collisions);
   f.scalar(s.arrivals);
+  f.scalar(s.inserted);
+  f.scalar(s.backlog);
   f.scalar(s.num_active);
   f.vec(s.next_serial);
   return f.h;

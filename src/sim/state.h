@@ -41,6 +41,9 @@ struct State {
   // bumper-to-bumper gap to it; leader -1 and gap kNoGap when none within the lookahead.
   std::vector<int32_t> leader;
   std::vector<double> gap_m;
+  // Derived by the junction phase: distance from the front bumper to the point the vehicle
+  // must stop before (a stop line when yielding, an occupied crossing); kNoGap if none.
+  std::vector<double> stop_dist_m;
 
   // --- scalars ---
   uint64_t seed = 0;          // keys every random stream of this environment
@@ -48,7 +51,10 @@ struct State {
   int64_t collisions = 0;     // cumulative (vehicle, step) pairs with a negative gap
   int32_t last_step_collisions = 0;
   int64_t arrivals = 0;       // vehicles that reached the end of their route
+  int64_t inserted = 0;       // vehicles put into the network by inflows (not initial ones)
+  int64_t backlog = 0;        // vehicles due by their inflow but not inserted yet
   int32_t num_active = 0;
+  std::vector<int64_t> flow_inserted;  // (num_flows) vehicles each flow has inserted
 
   // --- lane index (derived): active vehicle ids grouped by lane, ascending position ---
   std::vector<int32_t> lane_order;  // (capacity), first num_indexed entries valid
@@ -63,12 +69,14 @@ struct State {
   std::vector<int32_t> pending;     // (capacity) ids inserted since the last index, first num_pending
   int32_t num_pending = 0;
   std::vector<int32_t> next_serial; // (num_types) serial the next vehicle of each type gets
+  std::vector<int64_t> lane_insert_step;  // (num_lanes) last step a vehicle was inserted there
 
   int32_t capacity() const { return static_cast<int32_t>(active.size()); }
 };
 
 // Makes an empty state with room for `capacity` vehicles on `net`.
-State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64_t seed);
+State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64_t seed,
+                 int32_t num_flows = 0);
 
 struct VehicleSpec {
   int32_t type = 0;

@@ -2,6 +2,7 @@
 // One simulation step for every scenario: sim::step(network, params, state).
 #include <vector>
 
+#include "sim/demand.h"
 #include "sim/network.h"
 #include "sim/state.h"
 #include "sim/vehicle_type.h"
@@ -13,6 +14,16 @@ struct Params {
   // How far ahead (m) the leader search follows the route; beyond it the road is free.
   double lookahead_m = 250.0;
   std::vector<VehicleType> types;
+  Demand demand;  // inflows; empty for closed networks (ring, figure eight)
+
+  // Junctions. A minor vehicle enters only if every major vehicle's occupation of the
+  // conflict point stays this far (s) from its own; vehicles look this far (m) ahead for
+  // junctions and this far upstream for foes.
+  double junction_gap_s = 1.0;
+  double junction_lookahead_m = 100.0;
+  // Zipper merges: within this distance of the merge point vehicles on both lanes order
+  // themselves by distance to it (SUMO's zipper look-ahead is 100 m as well).
+  double zipper_range_m = 100.0;
 };
 
 // Checks params against the network/state (throws std::invalid_argument): construction time.

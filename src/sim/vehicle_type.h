@@ -31,6 +31,8 @@ struct VehicleType {
   double speed_factor_dev = 0.0;
   // IDM v0 follows the lane limit x speed factor (SUMO-driven types) instead of idm.v0_mps.
   bool v0_from_lane = false;
+  // Yields at minor links (SUMO speed-mode bit 3). Occupied crossings are avoided regardless.
+  bool yields = true;
 };
 
 }  // namespace mtc::sim

@@ -1,0 +1,236 @@
+// Phase: junction right of way, after the leaders are known.
+//
+// Three rules, all driven by the network's conflict records (no scenario names here):
+//  - merges: a foe closer to the merge point is a (virtual) leader, by distance to that
+//    point. Zipper links order both approaches this way within zipper_range_m, which makes
+//    them alternate; at priority merges only foes already inside the junction count.
+//  - crossings: nobody enters a conflict area while a foe's body is inside it.
+//  - minor links: a yielding vehicle enters only if no major vehicle's occupation of the
+//    conflict point [earliest arrival, latest clearing] comes within junction_gap_s of its
+//    own [arrival, clearing] (SUMO's arrival/leave-time test); otherwise it stops at the
+//    stop line (or, already inside, before the conflict area).
+// Outputs: leader/gap replaced by closer merge foes, and stop_dist_m.
+#include <algorithm>
+#include <cmath>
+
+#include "sim/phases.h"
+
+namespace mtc::sim::detail {
+namespace {
+
+// Time to cover d metres from speed v accelerating at a up to vmax (the earliest arrival).
+double travel_time(double d, double v, double a, double vmax) {
+  if (d <= 0.0) return 0.0;
+  v = std::min(v, vmax);
+  const double t_acc = (vmax - v) / a;
+  const double d_acc = v * t_acc + 0.5 * a * t_acc * t_acc;
+  if (d <= d_acc) return (-v + std::sqrt(v * v + 2.0 * a * d)) / a;
+  return t_acc + (d - d_acc) / vmax;
+}
+
+// Slowest speed assumed for a foe's clearing time: a standing foe "clears" very late.
+constexpr double kCrawlMps = 0.5;
+
+struct Ctx {
+  const Network& net;
+  const Params& params;
+  State& s;
+
+  double max_speed(int32_t id) const {
+    const VehicleType& t = params.types[s.type[id]];
+    return std::min(t.max_speed_mps, s.speed_factor[id] * net.lanes[s.lane[id]].speed_limit_mps);
+  }
+  double length(int32_t id) const { return params.types[s.type[id]].length_m; }
+  int32_t lane_begin(int32_t lane) const { return s.lane_start[lane]; }
+  int32_t lane_end(int32_t lane) const { return s.lane_start[lane + 1]; }
+  int32_t successor(int32_t lane) const {
+    const Lane& l = net.lanes[lane];
+    return l.links.count > 0 ? net.links[l.links.begin].to_lane : -1;
+  }
+};
+
+// Calls fn(foe_id, distance from the foe's front to the conflict point) for every vehicle
+// heading for the conflict point on link `foe_link` at `point_m` along its to_lane: on the
+// internal lane before the point, on its approach lane and upstream up to `range_m`.
+template <class Fn>
+void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, double range_m,
+                              bool include_upstream, Fn&& fn) {
+  const Link& fl = c.net.links[foe_link];
+  for (int32_t k = c.lane_begin(fl.to_lane); k < c.lane_end(fl.to_lane); ++k) {
+    const int32_t id = c.s.lane_order[k];
+    const double d = point_m - c.s.pos_m[id];
+    if (d > 0.0) fn(id, d);
+  }
+  if (!include_upstream) return;
+  // Upstream walk: (lane, distance from that lane's end to the conflict point).
+  struct Item {
+    int32_t lane;
+    double to_point_m;
+  };
+  Item stack[16];
+  int top = 0;
+  stack[top++] = {fl.from_lane, point_m};
+  while (top > 0) {
+    const Item it = stack[--top];
+    const double len = c.net.lanes[it.lane].length_m;
+    for (int32_t k = c.lane_begin(it.lane); k < c.lane_end(it.lane); ++k) {
+      const int32_t id = c.s.lane_order[k];
+      const double d = it.to_point_m + len - c.s.pos_m[id];
+      if (d <= range_m) fn(id, d);
+    }
+    const double further = it.to_point_m + len;
+    if (further >= range_m) continue;
+    const Range in = c.net.lanes[it.lane].in_links;
+    for (int32_t k = in.begin; k < in.end() && top < 16; ++k) {
+      stack[top++] = {c.net.links[c.net.in_links[k]].from_lane, further};
+    }
+  }
+}
+
+// True if a body on the foe link's path overlaps [point - half, point + half].
+bool crossing_occupied(const Ctx& c, int32_t foe_link, double point_m, double half_m) {
+  const int32_t lane = c.net.links[foe_link].to_lane;
+  for (int32_t k = c.lane_begin(lane); k < c.lane_end(lane); ++k) {
+    const int32_t id = c.s.lane_order[k];
+    const double front = c.s.pos_m[id];
+    if (front >= point_m - half_m && front - c.length(id) <= point_m + half_m) return true;
+  }
+  // Vehicles whose front has left the internal lane but whose rear is still in the area.
+  const int32_t next = c.successor(lane);
+  if (next < 0) return false;
+  const double offset = c.net.lanes[lane].length_m;
+  constexpr double kLongestVehicleM = 30.0;  // beyond this no rear can reach back
+  for (int32_t k = c.lane_begin(next); k < c.lane_end(next); ++k) {
+    const int32_t id = c.s.lane_order[k];
+    const double front = offset + c.s.pos_m[id];
+    if (front - kLongestVehicleM > point_m + half_m) break;  // ascending positions
+    if (front - c.length(id) <= point_m + half_m) return true;
+  }
+  return false;
+}
+
+// The arrival/leave-time test of a minor vehicle against every major foe of a conflict.
+bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m,
+                  const Conflict& cf) {
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const double v = c.s.speed_mps[id], vmax = c.max_speed(id);
+  const double g = c.params.junction_gap_s;
+  const double t_arr = travel_time(to_point_m - half_m, v, t.idm.accel_mps2, vmax);
+  const double t_clear = travel_time(to_point_m + half_m + t.length_m, v, t.idm.accel_mps2, vmax);
+  bool ok = true;
+  for_each_approaching_foe(c, cf.other_link, cf.other_distance_m, c.params.junction_lookahead_m,
+                           /*include_upstream=*/true, [&](int32_t foe, double d) {
+    if (!ok) return;
+    const VehicleType& ft = c.params.types[c.s.type[foe]];
+    const double fv = c.s.speed_mps[foe];
+    const double half_f = cf.other_half_length_m;
+    if (d - half_f <= 0.0) {  // already in the area
+      ok = false;
+      return;
+    }
+    const double f_arr = travel_time(d - half_f, fv, ft.idm.accel_mps2, c.max_speed(foe));
+    const double f_clear = (d + half_f + ft.length_m) / std::max(fv, kCrawlMps);
+    if (f_arr < t_clear + g && t_arr - g < f_clear) ok = false;
+  });
+  return ok;
+}
+
+// At a merge, the foe closest ahead by distance to the merge point becomes the leader if
+// it is closer than the leader found along the route.
+void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
+                  const Conflict& cf) {
+  const Link& foe_link = c.net.links[cf.other_link];
+  const bool zipper = link.rule == LinkRule::kZipper && foe_link.rule == LinkRule::kZipper;
+  const double range = zipper ? c.params.zipper_range_m : c.params.junction_lookahead_m;
+  if (to_point_m > range) return;
+  int32_t best = -1;
+  double best_d = -1.0;
+  for_each_approaching_foe(c, cf.other_link, cf.other_distance_m, range, zipper,
+                           [&](int32_t foe, double d) {
+    const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
+    if (ahead && d > best_d) {
+      best_d = d;
+      best = foe;
+    }
+  });
+  if (best < 0) return;
+  const double gap = to_point_m - best_d - c.length(best);
+  if (gap < c.s.gap_m[id]) {
+    c.s.leader[id] = best;
+    c.s.gap_m[id] = gap;
+  }
+}
+
+// Applies the conflicts of one link on vehicle id's path; d0 = distance from the front
+// bumper to the start of the link's internal lane (negative once inside it).
+void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& stop) {
+  const Link& link = c.net.links[link_id];
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const bool committed = d0 <= 0.0;
+  for (int32_t k = link.conflicts.begin; k < link.conflicts.end(); ++k) {
+    const Conflict& cf = c.net.conflicts[k];
+    const double to_point = d0 + cf.distance_m;
+    const bool must_yield = link.rule == LinkRule::kMinor &&
+                            c.net.links[cf.other_link].rule == LinkRule::kMajor && t.yields;
+    if (cf.merge) {
+      merge_leader(c, id, link, to_point, cf);
+      if (must_yield && !committed && !gap_accepted(c, id, to_point, 0.0, cf)) {
+        stop = std::min(stop, d0);
+      }
+      continue;
+    }
+    const double half = cf.half_length_m;
+    if (to_point - half <= 0.0) continue;  // inside the area or past it: drive on
+    if (crossing_occupied(c, cf.other_link, cf.other_distance_m, cf.other_half_length_m)) {
+      stop = std::min(stop, to_point - half);
+      continue;
+    }
+    if (!must_yield) continue;
+    bool go = gap_accepted(c, id, to_point, half, cf);
+    if (go && !committed) {
+      // Do not enter if a standing queue beyond the junction would leave us in the area.
+      const int32_t leader = c.s.leader[id];
+      if (leader >= 0 && c.s.speed_mps[leader] < 1.0 &&
+          c.s.gap_m[id] < to_point + half + t.length_m + t.idm.min_gap_m) {
+        go = false;
+      }
+    }
+    if (!go) stop = std::min(stop, committed ? to_point - half : d0);
+  }
+}
+
+}  // namespace
+
+void resolve_junctions(const Network& net, const Params& params, State& s) {
+  if (!net.has_conflicts()) return;
+  const Ctx c{net, params, s};
+  for (int32_t id = 0; id < s.capacity(); ++id) {
+    if (!s.active[id]) continue;
+    double stop = kNoGap;
+    const int32_t route = s.route[id];
+    const int32_t lane = s.lane[id];
+    // Inside a junction: the link that led onto this internal lane.
+    if (net.lanes[lane].internal) {
+      const int32_t prev = prev_route_pos(net, route, s.route_pos[id]);
+      const int32_t link = prev >= 0 ? net.route_link(route, prev) : -1;
+      if (link >= 0 && net.links[link].conflicts.count > 0) {
+        apply_link(c, id, link, -s.pos_m[id], stop);
+      }
+    }
+    // Links ahead within the look-ahead.
+    double d = net.lanes[lane].length_m - s.pos_m[id];
+    int32_t pos = s.route_pos[id];
+    while (d <= params.junction_lookahead_m) {
+      const int32_t link = net.route_link(route, pos);
+      if (link < 0) break;
+      if (net.links[link].conflicts.count > 0) apply_link(c, id, link, d, stop);
+      const NextLane next = next_on_route(net, route, pos);
+      if (next.lane < 0) break;
+      d += net.lanes[next.lane].length_m;
+      pos = next.route_pos;
+    }
+    s.stop_dist_m[id] = stop;
+  }
+}
+
+}  // namespace mtc::sim::detail

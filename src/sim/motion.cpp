@@ -1,0 +1,106 @@
+#include "sim/phases.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/driver.h"
+#include "sim/rng.h"
+
+namespace mtc::sim::detail {
+
+// Phase: every vehicle's next speed. Reads only the old state (compute-then-commit
+// needs no second buffer because nothing below reads speed_mps of another vehicle after
+// it was written: the new speed goes to accel_mps2 first and is committed in `move`).
+void choose_speeds(const Network& net, const Params& params, State& s) {
+  const double dt = params.dt_s;
+  const double sqrt_dt = std::sqrt(dt);
+  const CounterRng rng(s.seed);
+  // Noise of vehicle id at this step is word id % 4 of block (step, id / 4): a pure
+  // function of (seed, step, id), drawn once per block of four vehicles.
+  double noise[4] = {0, 0, 0, 0};
+  int32_t noise_block = -1;
+  for (int32_t id = 0; id < s.capacity(); ++id) {
+    if (!s.active[id]) continue;
+    const VehicleType& vt = params.types[s.type[id]];
+    const Lane& lane = net.lanes[s.lane[id]];
+    const double v = s.speed_mps[id];
+    const int32_t leader = s.leader[id];
+    const double v_lead = leader >= 0 ? s.speed_mps[leader] : 0.0;
+    const double max_speed = std::min(vt.max_speed_mps, s.speed_factor[id] * lane.speed_limit_mps);
+
+    double a = 0.0;
+    if (s.control[id] == static_cast<uint8_t>(Control::kAccel)) {
+      a = s.command[id];
+    } else {
+      const double v0 = vt.v0_from_lane ? max_speed : vt.idm.v0_mps;
+      a = idm_accel(vt.idm, v0, v, v_lead, s.gap_m[id], leader >= 0);
+      if (vt.noise_sigma > 0.0) {
+        if (id / 4 != noise_block) {
+          noise_block = id / 4;
+          rng.normal4(Stream::kDriverNoise, static_cast<uint64_t>(s.step),
+                      static_cast<uint32_t>(noise_block), noise);
+        }
+        a += sqrt_dt * vt.noise_sigma * noise[id % 4];
+      }
+    }
+    // A stop point ahead (stop line, occupied crossing) acts as a standing obstacle: the
+    // driver model brakes for it like for a stopped leader, and the safe speed caps everyone.
+    const double stop = s.stop_dist_m[id];
+    const bool has_stop = stop < kNoGap;
+    if (has_stop && s.control[id] != static_cast<uint8_t>(Control::kAccel)) {
+      const double v0 = vt.v0_from_lane ? max_speed : vt.idm.v0_mps;
+      a = std::min(a, idm_accel(vt.idm, v0, v, 0.0, stop, true));
+    }
+    double v_next = std::max(0.0, v + a * dt);  // Euler, as SUMO's default integration
+    v_next = std::min(v_next, max_speed);
+    if (leader >= 0) {
+      const double lead_decel = params.types[s.type[leader]].safe_decel_mps2;
+      v_next = std::min(v_next, safe_speed(s.gap_m[id], v_lead, vt.safe_decel_mps2, lead_decel, dt));
+    }
+    if (has_stop) v_next = std::min(v_next, safe_speed(stop, 0.0, vt.safe_decel_mps2,
+                                                        vt.safe_decel_mps2, dt));
+    // Stash the committed speed in accel_mps2 until `move` (no extra buffer needed).
+    s.accel_mps2[id] = v_next;
+  }
+}
+
+// Phase: commit speeds, advance positions along routes, retire vehicles at route ends.
+void move(const Network& net, const Params& params, State& s) {
+  const double dt = params.dt_s;
+  for (int32_t id = 0; id < s.capacity(); ++id) {
+    if (!s.active[id]) continue;
+    const double v_next = s.accel_mps2[id];
+    s.accel_mps2[id] = (v_next - s.speed_mps[id]) / dt;
+    s.speed_mps[id] = v_next;
+    const double dx = v_next * dt;
+    s.odometer_m[id] += dx;
+    double pos = s.pos_m[id] + dx;
+    int32_t lane = s.lane[id];
+    int32_t route_pos = s.route_pos[id];
+    while (pos > net.lanes[lane].length_m) {
+      s.index_dirty = true;
+      const NextLane next = next_on_route(net, s.route[id], route_pos);
+      if (next.lane < 0) {  // front bumper passed the end of the route: the vehicle leaves
+        s.active[id] = 0;
+        lane = -1;
+        --s.num_active;
+        ++s.arrivals;
+        break;
+      }
+      pos -= net.lanes[lane].length_m;
+      lane = next.lane;
+      route_pos = next.route_pos;
+    }
+    s.lane[id] = lane;
+    s.route_pos[id] = route_pos;
+    s.pos_m[id] = lane >= 0 ? pos : 0.0;
+    if (lane < 0) {
+      s.speed_mps[id] = 0.0;
+      s.leader[id] = -1;
+      s.gap_m[id] = kNoGap;
+      s.stop_dist_m[id] = kNoGap;
+    }
+  }
+}
+
+}  // namespace mtc::sim::detail
