@@ -8,7 +8,8 @@ add_executable(mtc_tests
   ring_test.cpp
   determinism_test.cpp
   speed_stats_test.cpp
-  registry_test.cpp)
+  registry_test.cpp
+  scenarios_test.cpp)
 target_link_libraries(mtc_tests PRIVATE mtc_env mtc_io GTest::gtest GTest::gtest_main)
 gtest_discover_tests(mtc_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,5 +1,5 @@
-// `mtc simulate <env>`: an all-HV episode, written as an emission CSV, a time-space
-// diagram and (with --json) the paper's ring statistics.
+// `mtc simulate <env>`: an episode with every vehicle driven by its driver model, written
+// as an emission CSV, a time-space diagram and a summary with the paper's metric.
 #include <unistd.h>
 
 #include <chrono>
@@ -13,12 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "env/speed_stats.h"
+#include "env/episode_metrics.h"
 #include "io/emission.h"
 #include "io/output_dir.h"
 #include "io/time_space.h"
-#include "scenarios/registry.h"
-#include "scenarios/ring.h"
+#include "scenario_flags.h"
 #include "sim/step.h"
 
 namespace mtc::app {
@@ -26,24 +25,25 @@ namespace {
 
 struct SimulateOptions {
   std::string env;
-  double length_m = 260.0;
+  ScenarioFlags flags;
   int64_t steps = -1;  // -1: warm-up + horizon
   uint64_t seed = 0;
-  double hv_noise = 0.2;
   std::string out;
   bool json = false;
   bool no_emission = false;
-  std::string rv_warmup = "paper";
 };
 
+// Distance along route 0 of every lane on it (-1 elsewhere): the time-space axis.
+std::vector<double> route0_offsets(const sim::Network& net) {
+  std::vector<double> off(net.lanes.size(), -1.0);
+  const sim::Route& r = net.routes[0];
+  for (int32_t k = 0; k < r.lanes.count; ++k) off[net.route_lane(0, k)] = net.route_offset(0, k);
+  return off;
+}
+
 void run_simulate(const SimulateOptions& o) {
-  scenarios::require_environment(o.env);
-  scenarios::RingDef def;
-  def.length_m = o.length_m;
-  def.hv_noise = o.hv_noise;
-  def.rv_warmup = o.rv_warmup == "reference" ? scenarios::RvWarmup::kReferenceSumoIdm
-                                             : scenarios::RvWarmup::kHuman;
-  scenarios::Scenario sc = scenarios::build_ring(def, o.seed);
+  const scenarios::Scenario sc =
+      scenarios::build_scenario(o.env, o.flags.overrides(), o.seed);
   const int64_t steps = o.steps > 0 ? o.steps : sc.warmup_steps + sc.horizon_steps;
   const std::string out = o.out.empty() ? "out/simulate-" + o.env : o.out;
   io::ensure_writable_dir(out);
@@ -53,14 +53,14 @@ void run_simulate(const SimulateOptions& o) {
   if (!o.no_emission) emission = std::make_unique<io::EmissionWriter>(emission_path);
 
   const double dt = sc.params.dt_s;
-  const int64_t window = std::llround(100.0 / dt);  // the paper's "last 100 s"
   const int64_t sample_every = std::max<int64_t>(1, std::llround(0.2 / dt));
   sim::State s = sc.initial;
-  env::SpeedAccumulator last_window;
-  env::WaveOnset waves;
+  env::EpisodeRecorder recorder(sc, steps);
+  const std::vector<double> offsets = route0_offsets(sc.network);
+  const double road_length = sc.loop_length_m > 0 ? sc.loop_length_m
+                                                  : sc.network.route_offset(0, sc.network.routes[0].lanes.count - 1) +
+                                                        sc.network.lanes[sc.network.route_lane(0, sc.network.routes[0].lanes.count - 1)].length_m;
   std::vector<io::TimeSpaceSample> ts;
-  ts.reserve(static_cast<size_t>(steps / sample_every + 1) * s.capacity());
-  const sim::Route& loop = sc.network.routes[0];
   const bool is_tty = isatty(fileno(stderr));
 
   double sim_seconds = 0.0;
@@ -71,13 +71,12 @@ void run_simulate(const SimulateOptions& o) {
     sim_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double t = static_cast<double>(k) * dt;
     if (emission) emission->write(sc.network, sc.params, s, t);
-    if (k > steps - window) last_window.add(s);
-    waves.add(s, t);
+    recorder.add(s, k);
     if (k % sample_every == 0) {
       for (int32_t id = 0; id < s.capacity(); ++id) {
-        if (!s.active[id]) continue;
-        double x = sc.network.route_offset(s.route[id], s.route_pos[id]) + s.pos_m[id];
-        if (loop.loop_to >= 0) x = std::fmod(x, loop.loop_length_m);
+        if (!s.active[id] || offsets[s.lane[id]] < 0) continue;
+        double x = offsets[s.lane[id]] + s.pos_m[id];
+        if (sc.loop_length_m > 0) x = std::fmod(x, sc.loop_length_m);
         ts.push_back({static_cast<float>(t), static_cast<float>(x),
                       static_cast<float>(s.speed_mps[id]), id, s.is_rv[id] != 0});
       }
@@ -89,44 +88,56 @@ void run_simulate(const SimulateOptions& o) {
   if (is_tty && !o.json) fmt::print(stderr, "\r\033[K");
 
   io::TimeSpaceSpec spec;
-  spec.title = fmt::format("ring L = {:.0f} m, {} vehicles, HV noise {:.2f}, seed {}", o.length_m,
-                           s.num_active, o.hv_noise, o.seed);
-  spec.road_length_m = loop.loop_length_m;
-  spec.warmup_end_s = steps > sc.warmup_steps ? sc.warmup_steps * dt : -1.0;
+  spec.title = fmt::format("{} ({}), seed {}: all vehicles driven by their driver model", o.env,
+                           sc.network.routes[0].name, o.seed);
+  spec.road_length_m = road_length;
+  spec.warmup_end_s = sc.warmup_steps > 0 && steps > sc.warmup_steps ? sc.warmup_steps * dt : -1.0;
   std::string warning;
   const std::string png = io::write_time_space(out, "time_space", ts, spec, &warning);
   if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
 
-  const env::SpeedStats st = last_window.result();
+  const env::EpisodeMetrics m = recorder.result(s);
   const double steps_per_second = sim_seconds > 0.0 ? static_cast<double>(steps) / sim_seconds : 0.0;
+  const auto w = static_cast<int>(std::lround(m.speed_window_s));
   nlohmann::json j = {
       {"env", o.env},
-      {"length_m", o.length_m},
-      {"vehicles", s.num_active},
-      {"density_veh_per_km", 1000.0 * s.num_active / o.length_m},
       {"steps", steps},
       {"dt_s", dt},
       {"seed", o.seed},
-      {"hv_noise", o.hv_noise},
-      {"rv_warmup", o.rv_warmup},
-      {"mean_speed_last_100s", st.mean_mps},
-      {"speed_std_last_100s", st.std_mps},
-      {"min_speed_last_100s", st.min_mps},
-      {"max_speed_last_100s", st.max_mps},
-      {"wave_onset_s", waves.onset_s()},
-      {"collisions", s.collisions},
+      {"paper_metric", sc.paper_metric},
+      {"paper_metric_value", m.paper_value(sc.paper_metric)},
+      {"mean_speed_mps", m.mean_speed_mps},
+      {"speed_window_s", m.speed_window_s},
+      {fmt::format("mean_speed_last_{}s", w), m.mean_speed_mps},
+      {fmt::format("speed_std_last_{}s", w), m.speed_std_mps},
+      {fmt::format("min_speed_last_{}s", w), m.min_speed_mps},
+      {fmt::format("max_speed_last_{}s", w), m.max_speed_mps},
+      {"outflow_vph", m.outflow_vph},
+      {"outflow_window_s", m.outflow_window_s},
+      {"wave_onset_s", m.wave_onset_s},
+      {"collisions", m.collisions},
+      {"inserted", m.inserted},
+      {"arrivals", m.arrivals},
+      {"backlog", m.backlog},
+      {"vehicles_in_network", m.in_network},
       {"steps_per_second", steps_per_second},
+      {"vehicle_steps_per_second", 0.0},
       {"state_hash", fmt::format("{:016x}", sim::hash(s))},
       {"outputs",
        {{"dir", out}, {"emission", emission ? emission_path : ""}, {"time_space_png", png}}},
   };
+  for (const auto& [group, n] : m.stopped) j["stopped_" + group] = n;
+  if (sc.name == "ring") {
+    j["length_m"] = sc.network.total_length_m();
+    j["density_veh_per_km"] = 1000.0 * s.num_active / sc.network.total_length_m();
+  }
   io::write_file_atomic((std::filesystem::path(out) / "summary.json").string(), j.dump(2) + "\n");
   if (o.json) {
     fmt::print("{}\n", j.dump(2));
   } else {
-    fmt::print("ring L={:.0f} m, {} steps: mean speed (last 100 s) {:.3f} m/s, std {:.3f}, min {:.3f}; "
+    fmt::print("{} {} steps: mean speed {:.3f} m/s over the last {:.0f} s, outflow {:.0f} veh/h; "
                "collisions {}; {:.0f} steps/s\n",
-               o.length_m, steps, st.mean_mps, st.std_mps, st.min_mps, s.collisions,
+               o.env, steps, m.mean_speed_mps, m.speed_window_s, m.outflow_vph, m.collisions,
                steps_per_second);
     fmt::print("wrote {}/ (summary.json{}{})\n", out, emission ? ", emission.csv" : "",
                png.empty() ? ", time_space.csv/.gp" : ", time_space.png");
@@ -139,20 +150,13 @@ void add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand("simulate", "Simulate an environment with human drivers only");
   cmd->add_option("env", o->env, "Environment name (see 'mtc envs')")->required();
-  cmd->add_option("--length", o->length_m, "Ring circumference (m)")
-      ->check(CLI::Range(20.0, 100000.0));
+  o->flags.add_to(cmd);
   cmd->add_option("--steps", o->steps, "Steps to simulate (default: warm-up + horizon)")
       ->check(CLI::Range(int64_t{1}, int64_t{1} << 40));
   cmd->add_option("--seed", o->seed, "Seed of every random stream");
-  cmd->add_option("--hv-noise", o->hv_noise, "Std of the HV acceleration noise")
-      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--out", o->out, "Output folder (default out/simulate-<env>)");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->add_flag("--no-emission", o->no_emission, "Skip the emission CSV");
-  cmd->add_option("--rv-warmup", o->rv_warmup,
-                  "How the RV drives before a policy does: paper (as an HV) or reference "
-                  "(SUMO's IDM, as the authors' code)")
-      ->check(CLI::IsMember({"paper", "reference"}));
   cmd->callback([o] { run_simulate(*o); });
 }
 

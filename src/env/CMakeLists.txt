@@ -1,3 +1,3 @@
 # env: episode logic and metrics (observations, rewards, VecEnv come with the RL issue).
-add_library(mtc_env speed_stats.cpp)
+add_library(mtc_env episode_metrics.cpp speed_stats.cpp)
 target_link_libraries(mtc_env PUBLIC mtc_scenarios)

@@ -36,7 +36,7 @@ std::string write_time_space(const std::string& dir, const std::string& stem,
       "set terminal pngcairo size 1000,500 font 'Sans,11'\n"
       "set output '{png}'\n"
       "set datafile separator ','\n"
-      "set title '{title}'\n"
+      "set title '{title}' noenhanced\n"
       "set xlabel 'time (s)'\n"
       "set ylabel 'position (m)'\n"
       "set cblabel 'speed (m/s)'\n"

@@ -9,10 +9,10 @@ namespace {
 
 constexpr std::array<EnvironmentInfo, 5> kEnvironments = {{
     {"ring", true, "one-lane ring road, 21 HVs + 1 RV, stop-and-go waves"},
-    {"figure_eight", false, "two loops joined by a crossing, 13 HVs + 1 RV"},
-    {"intersection", false, "one-lane 4-way priority junction with inflows"},
-    {"merge", false, "highway with two on-ramps"},
-    {"bottleneck", false, "heterogeneous 4-2-1 lane bottleneck"},
+    {"figure_eight", true, "two loops joined by a crossing, 13 HVs + 1 RV"},
+    {"intersection", true, "one-lane 4-way priority junction with inflows"},
+    {"merge", true, "highway with two on-ramps"},
+    {"bottleneck", true, "heterogeneous 4-2-1 lane bottleneck"},
 }};
 
 // Levenshtein distance, for "did you mean" hints on typos.
@@ -43,7 +43,7 @@ const EnvironmentInfo& require_environment(std::string_view name) {
     if (e.name == name) {
       if (!e.implemented) {
         throw std::invalid_argument("environment '" + std::string(name) +
-                                    "' is not implemented yet (implemented: ring)");
+                                    "' is not implemented yet");
       }
       return e;
     }

@@ -82,6 +82,10 @@ Scenario build_ring(const RingDef& def, uint64_t seed) {
   sc.params.types = {ring_human_type(def.hv_noise), ring_robot_type(def.hv_noise, def.rv_warmup)};
   sc.warmup_steps = def.warmup_steps;
   sc.horizon_steps = def.horizon_steps;
+  sc.paper_metric = "mean_speed";
+  sc.speed_window_s = 100.0;
+  sc.outflow_window_s = 100.0;
+  sc.loop_length_m = sc.network.routes[0].loop_length_m;
   sc.initial = sim::make_state(sc.network, 2, n, seed);
 
   // Uniform spacing L/n over the normal edges (FLOW's "uniform" initial config).

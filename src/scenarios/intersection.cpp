@@ -1,0 +1,108 @@
+#include "scenarios/intersection.h"
+
+#include <stdexcept>
+
+#include "scenarios/common.h"
+
+namespace mtc::scenarios {
+
+Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
+  const double len = def.approach_length_m, h = def.junction_half_m, v = def.speed_limit_mps;
+  if (!(len > h)) throw std::invalid_argument("intersection approaches must be longer than the junction");
+  if (def.rv_share < 0.0 || def.rv_share > 1.0) throw std::invalid_argument("rv_share must be in [0, 1]");
+  const double o = 1.6;  // lane centres 1.6 m right of the axes (right-hand traffic)
+  const double cross = 2.0 * h;
+
+  sim::NetworkBuilder b;
+  struct Approach {
+    const char* in;
+    const char* internal;
+    const char* out;
+    sim::Vec2 start, entry, exit, end;
+  };
+  // Edge names as FLOW's 1x1 grid calls them.
+  const Approach ap[4] = {
+      {"right0_0", ":center0_0", "right1_0", {o, -len}, {o, -h}, {o, h}, {o, len}},      // north
+      {"left1_0", ":center0_1", "left0_0", {-o, len}, {-o, h}, {-o, -h}, {-o, -len}},   // south
+      {"bot0_0", ":center0_2", "bot0_1", {-len, -o}, {-h, -o}, {h, -o}, {len, -o}},     // east
+      {"top0_1", ":center0_3", "top0_0", {len, o}, {h, o}, {-h, o}, {-len, o}},         // west
+  };
+  int32_t link[4], route[4], in_lane[4];
+  for (int k = 0; k < 4; ++k) {
+    in_lane[k] = b.add_lane(ap[k].in, 0, len, v, {ap[k].start, ap[k].entry});
+    const int32_t mid = b.add_lane(ap[k].internal, 0, cross, v, {ap[k].entry, ap[k].exit}, true);
+    const int32_t out = b.add_lane(ap[k].out, 0, len, v, {ap[k].exit, ap[k].end});
+    link[k] = b.connect(in_lane[k], mid, k < 2 ? sim::LinkRule::kMajor : sim::LinkRule::kMinor);
+    b.connect(mid, out);
+    route[k] = b.add_route(std::string(ap[k].in) + "->" + ap[k].out, {in_lane[k], mid, out});
+  }
+  // Each N/S internal lane crosses each E/W one: the nearer foe lane at h - 1.6 = 7.8 m,
+  // the farther at h + 1.6 = 11.0 m from the internal lane's start.
+  const double near = h - o, far = h + o, half_area = 1.6 + 0.9;
+  b.add_crossing(link[0], link[2], near, far, half_area, half_area);  // north x east
+  b.add_crossing(link[0], link[3], far, near, half_area, half_area);  // north x west
+  b.add_crossing(link[1], link[3], near, far, half_area, half_area);  // south x west
+  b.add_crossing(link[1], link[2], far, near, half_area, half_area);  // south x east
+
+  Scenario sc;
+  sc.name = "intersection";
+  sc.network = b.build();
+  sc.params.dt_s = def.dt_s;
+  sim::VehicleType hv = sumo_idm_type("human", 5.0, def.hv_noise);
+  hv.max_speed_mps = def.max_speed_mps;
+  hv.idm.decel_mps2 = def.decel_mps2;
+  hv.safe_decel_mps2 = def.decel_mps2;
+  sim::VehicleType rv = hv;
+  rv.name = "rl";
+  sc.params.types = {hv, rv};
+
+  sim::Demand& d = sc.params.demand;
+  for (int k = 0; k < 4; ++k) {
+    const bool ns = k < 2;
+    const double total = ns ? def.ns_inflow_vph : def.ew_inflow_vph;
+    // all_hv keeps the RV flow (and so the departure times) but drives it with HVs.
+    const double rv_rate = ns ? def.rv_share * total : 0.0;
+    sim::Flow f;
+    f.queue = k;
+    f.depart_speed_mps = def.depart_speed_mps;
+    f.depart_lane = sim::DepartLane::kFree;
+    f.name = std::string(ap[k].in) + "_human";
+    f.type = 0;
+    f.vehs_per_hour = total - rv_rate;
+    d.add_flow(f, {route[k]});
+    if (rv_rate > 0.0) {
+      f.name = std::string(ap[k].in) + "_rl";
+      f.type = def.all_hv ? 0 : 1;
+      f.is_rv = !def.all_hv;
+      f.vehs_per_hour = rv_rate;
+      d.add_flow(f, {route[k]});
+    }
+  }
+  sc.warmup_steps = def.warmup_steps;
+  sc.horizon_steps = def.horizon_steps;
+  sc.paper_metric = "mean_speed";
+  sc.speed_window_s = def.horizon_steps * def.dt_s;
+  sc.outflow_window_s = def.horizon_steps * def.dt_s;
+  sc.lane_groups = {{"north_south_approaches", {in_lane[0], in_lane[1]}},
+                    {"east_west_approaches", {in_lane[2], in_lane[3]}}};
+  // Room for every lane packed with 5 m cars at 2.5 m gaps.
+  double total_len = 0.0;
+  for (const sim::Lane& l : sc.network.lanes) total_len += l.length_m;
+  const auto capacity = static_cast<int32_t>(total_len / 7.5) + 16;
+  sc.initial = sim::make_state(sc.network, 2, capacity, seed,
+                               static_cast<int32_t>(d.flows.size()));
+  // One HV on each incoming edge, 6 m from its start, at rest (FLOW's "custom" spacing).
+  for (int k = 0; k < 4; ++k) {
+    sim::VehicleSpec spec;
+    spec.type = 0;
+    spec.route = route[k];
+    spec.pos_m = 6.0;
+    spec.speed_factor = initial_speed_factor(hv, seed, k);
+    sim::add_vehicle(sc.network, sc.initial, spec);
+  }
+  sim::validate(sc.network, sc.params, sc.initial);
+  sim::refresh(sc.network, sc.params, sc.initial);
+  return sc;
+}
+
+}  // namespace mtc::scenarios
