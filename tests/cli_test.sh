@@ -22,7 +22,8 @@ expect_error() {  # expect_error <pattern> <args...>
 }
 
 expect_error "unknown environment 'rnig' \(did you mean 'ring'\?\)" simulate rnig --out "$TMP/x"
-expect_error "not implemented yet" simulate merge --out "$TMP/x"
+expect_error "--radius does not apply to ring" simulate ring --radius 20 --out "$TMP/x"
+expect_error "--length does not apply to merge" simulate merge --length 230 --out "$TMP/x"
 expect_error "length" simulate ring --length abc --out "$TMP/x"
 expect_error "length" simulate ring --length -5 --out "$TMP/x"
 expect_error "hv-noise" simulate ring --hv-noise -1 --out "$TMP/x"
@@ -53,6 +54,16 @@ else
   fi
   echo "ok: simulate ring wrote its files"
 fi
+
+# Every environment runs and reports its paper metric.
+for env in figure_eight intersection merge bottleneck; do
+  if ! "$MTC" simulate $env --no-emission --out "$TMP/$env" --json >"$TMP/$env.json"; then
+    echo "FAIL: simulate $env"; fails=$((fails+1)); continue
+  fi
+  grep -q '"paper_metric_value"' "$TMP/$env.json" || { echo "FAIL: $env lacks paper_metric_value"; fails=$((fails+1)); }
+  grep -q '"collisions": 0' "$TMP/$env.json" || { echo "FAIL: $env had collisions"; fails=$((fails+1)); }
+done
+grep -q '"stopped_east_west_approaches"' "$TMP/intersection.json" || { echo "FAIL: intersection lacks its queue"; fails=$((fails+1)); }
 
 # Same seed, same result; another seed, another result.
 h1=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/a" --json | grep state_hash)

@@ -22,7 +22,8 @@ TEST(Registry, KnownUnknownAndTypos) {
   EXPECT_NE(error_of("rign").find("did you mean 'ring'"), std::string::npos);
   EXPECT_NE(error_of("highway").find("unknown environment 'highway'"), std::string::npos);
   EXPECT_EQ(error_of("highway").find("did you mean"), std::string::npos);
-  EXPECT_NE(error_of("merge").find("not implemented yet"), std::string::npos);
+  for (const auto& e : scenarios::environments()) EXPECT_TRUE(e.implemented) << e.name;
+  EXPECT_NE(error_of("figure-eight").find("did you mean 'figure_eight'"), std::string::npos);
   EXPECT_EQ(scenarios::environments().size(), 5u);
 }
 
