@@ -342,7 +342,7 @@ TEST(Junctions, IntersectionMinorNeverSharesTheCrossing) {
     stopped_ew += edge == "bot0_0" || edge == "top0_1";
   }
   EXPECT_GE(stopped_ew, 4);
-  EXPECT_LE(stopped_ew, 12);
+  EXPECT_LE(stopped_ew, 14);
 }
 
 TEST(Junctions, ZipperMergesAlternate) {

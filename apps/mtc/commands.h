@@ -7,5 +7,7 @@ namespace mtc::app {
 void add_simulate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_envs_command(CLI::App& app);
+void add_baseline_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 
 }  // namespace mtc::app

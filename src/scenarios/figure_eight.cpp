@@ -65,6 +65,9 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
   sc.name = "figure_eight";
   sc.network = b.build();
   sc.params.dt_s = def.dt_s;
+  // FLOW drives these vehicles with speed mode 1, under which SUMO's minor-road crawl does
+  // not apply; the westbound stream still yields at the crossing.
+  sc.params.minor_visibility_m = 0.0;
   sim::VehicleType hv = ring_human_type(def.hv_noise);
   hv.safe_decel_mps2 = 1.5;  // the reference's SUMO decel for these HVs
   sim::VehicleType rv = ring_robot_type(def.hv_noise, RvWarmup::kHuman);

@@ -84,7 +84,9 @@ Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
   sc.speed_window_s = def.horizon_steps * def.dt_s;
   sc.outflow_window_s = def.horizon_steps * def.dt_s;
   sc.lane_groups = {{"north_south_approaches", {in_lane[0], in_lane[1]}},
-                    {"east_west_approaches", {in_lane[2], in_lane[3]}}};
+                    {"east_west_approaches", {in_lane[2], in_lane[3]}},
+                    {"eastbound_approach", {in_lane[2]}},
+                    {"westbound_approach", {in_lane[3]}}};
   // Room for every lane packed with 5 m cars at 2.5 m gaps.
   double total_len = 0.0;
   for (const sim::Lane& l : sc.network.lanes) total_len += l.length_m;

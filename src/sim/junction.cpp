@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/driver.h"
 #include "sim/phases.h"
 
 namespace mtc::sim::detail {
@@ -135,29 +136,69 @@ bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m,
   return ok;
 }
 
-// At a merge, the foe closest ahead by distance to the merge point becomes the leader if
-// it is closer than the leader found along the route.
+// Zipper anticipation (the idea of SUMO's zipper model, re-derived): a foe still on its
+// approach does not have to be followed at full distance yet, only once it reaches the
+// merge. The ego plans the acceleration that opens the desired gap by then and blends it
+// with plain following by its own time to the merge (w = t/10 s), never braking harder for
+// the foe than comfortable far away or than an emergency stop close by.
+double zipper_cap(const Ctx& c, int32_t id, double to_point_m, int32_t foe, double foe_to_point_m) {
+  const double dt = c.params.dt_s;
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const VehicleType& ft = c.params.types[c.s.type[foe]];
+  const double v = c.s.speed_mps[id], u = c.s.speed_mps[foe];
+  const double vmax = c.max_speed(id), umax = c.max_speed(foe);
+  const double gap = to_point_m - foe_to_point_m - ft.length_m;
+  // Foe: average speed and time to the merge point, accelerating towards its top speed.
+  const double u_end = std::min(umax, std::sqrt(u * u + 2.0 * ft.idm.accel_mps2 * foe_to_point_m));
+  const double u_avg = 0.5 * (u + u_end);
+  const double t_f = std::max(1.0, foe_to_point_m / std::max(1e-6, u_avg));
+  const double v_end = std::min({vmax, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_point_m), u_end});
+  const double v_avg = 0.5 * (v + v_end);
+  const double t_e = std::max(1.0, to_point_m / std::max(1e-6, v_avg));
+  const double safe_gap = t.idm.min_gap_m + v_end * t.idm.time_headway_s;
+  // gap + u_avg t_f - (v_avg t_f + a t_f^2 / 2) = safe_gap at the foe's arrival.
+  const double delta = gap + t_f * u_avg - safe_gap - v_avg * t_f;
+  const double v_plan = v + 2.0 * delta / (t_f * t_f) * dt;
+  const double v0 = t.v0_from_lane ? vmax : t.idm.v0_mps;
+  double v_follow = std::max(0.0, v + idm_accel(t.idm, v0, v, u, gap, true) * dt);
+  v_follow = std::min(v_follow, safe_speed(gap, u, t.safe_decel_mps2, ft.safe_decel_mps2, dt));
+  const double w = std::min(1.0, t_e / 10.0);
+  constexpr double kEmergencyDecel = 9.0;
+  const double max_decel = w * t.idm.decel_mps2 + (1.0 - w) * kEmergencyDecel;
+  return std::max({v_follow, v - max_decel * dt, w * v_plan + (1.0 - w) * v_follow});
+}
+
+// At a merge, a foe closer to the merge point is a leader by distance to that point:
+// inside the junction (on its internal lane) it replaces the route leader if closer; at a
+// zipper, the closest foe still on its approach caps the speed by anticipation.
 void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
                   const Conflict& cf) {
   const Link& foe_link = c.net.links[cf.other_link];
   const bool zipper = link.rule == LinkRule::kZipper && foe_link.rule == LinkRule::kZipper;
   const double range = zipper ? c.params.zipper_range_m : c.params.junction_lookahead_m;
   if (to_point_m > range) return;
-  int32_t best = -1;
-  double best_d = -1.0;
+  const double inside_m = cf.other_distance_m;  // foes closer than this are in the junction
+  int32_t hard = -1, soft = -1;
+  double hard_d = -1.0, soft_d = -1.0;
   for_each_approaching_foe(c, cf.other_link, cf.other_distance_m, range, zipper,
                            [&](int32_t foe, double d) {
     const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
-    if (ahead && d > best_d) {
-      best_d = d;
-      best = foe;
+    if (!ahead) return;
+    if (d <= inside_m) {
+      if (d > hard_d) hard_d = d, hard = foe;
+    } else if (d > soft_d) {
+      soft_d = d, soft = foe;
     }
   });
-  if (best < 0) return;
-  const double gap = to_point_m - best_d - c.length(best);
-  if (gap < c.s.gap_m[id]) {
-    c.s.leader[id] = best;
-    c.s.gap_m[id] = gap;
+  if (hard >= 0) {
+    const double gap = to_point_m - hard_d - c.length(hard);
+    if (gap < c.s.gap_m[id]) {
+      c.s.leader[id] = hard;
+      c.s.gap_m[id] = gap;
+    }
+  }
+  if (soft >= 0) {
+    c.s.speed_cap_mps[id] = std::min(c.s.speed_cap_mps[id], zipper_cap(c, id, to_point_m, soft, soft_d));
   }
 }
 
@@ -172,9 +213,18 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
     const double to_point = d0 + cf.distance_m;
     const bool must_yield = link.rule == LinkRule::kMinor &&
                             c.net.links[cf.other_link].rule == LinkRule::kMajor && t.yields;
+    // Too far from the stop line to see the major road: keep a speed from which it could
+    // still stop there (SUMO caps the speed; it does not brake for the line as for a car).
+    const bool blind = must_yield && !committed && d0 > c.params.minor_visibility_m &&
+                       c.params.minor_visibility_m > 0.0;
+    if (blind) {
+      const double b = t.safe_decel_mps2;
+      c.s.speed_cap_mps[id] =
+          std::min(c.s.speed_cap_mps[id], safe_speed(d0, 0.0, b, b, c.params.dt_s));
+    }
     if (cf.merge) {
       merge_leader(c, id, link, to_point, cf);
-      if (must_yield && !committed && !gap_accepted(c, id, to_point, 0.0, cf)) {
+      if (must_yield && !committed && !blind && !gap_accepted(c, id, to_point, 0.0, cf)) {
         stop = std::min(stop, d0);
       }
       continue;
@@ -183,9 +233,11 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
     if (to_point - half <= 0.0) continue;  // inside the area or past it: drive on
     if (crossing_occupied(c, cf.other_link, cf.other_distance_m, cf.other_half_length_m)) {
       stop = std::min(stop, to_point - half);
+      // A yielding vehicle waits at its stop line, not inside the junction.
+      if (must_yield && !committed && !blind) stop = std::min(stop, d0);
       continue;
     }
-    if (!must_yield) continue;
+    if (!must_yield || blind) continue;
     bool go = gap_accepted(c, id, to_point, half, cf);
     if (go && !committed) {
       // Do not enter if a standing queue beyond the junction would leave us in the area.
@@ -207,6 +259,7 @@ void resolve_junctions(const Network& net, const Params& params, State& s) {
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (!s.active[id]) continue;
     double stop = kNoGap;
+    s.speed_cap_mps[id] = kNoGap;
     const int32_t route = s.route[id];
     const int32_t lane = s.lane[id];
     // Inside a junction: the link that led onto this internal lane.

@@ -59,6 +59,7 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
     }
     if (has_stop) v_next = std::min(v_next, safe_speed(stop, 0.0, vt.safe_decel_mps2,
                                                         vt.safe_decel_mps2, dt));
+    v_next = std::min(v_next, s.speed_cap_mps[id]);
     // Stash the committed speed in accel_mps2 until `move` (no extra buffer needed).
     s.accel_mps2[id] = v_next;
   }
@@ -99,6 +100,7 @@ void move(const Network& net, const Params& params, State& s) {
       s.leader[id] = -1;
       s.gap_m[id] = kNoGap;
       s.stop_dist_m[id] = kNoGap;
+      s.speed_cap_mps[id] = kNoGap;
     }
   }
 }

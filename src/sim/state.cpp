@@ -25,6 +25,7 @@ State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64
   s.leader.assign(n, -1);
   s.gap_m.assign(n, kNoGap);
   s.stop_dist_m.assign(n, kNoGap);
+  s.speed_cap_mps.assign(n, kNoGap);
   s.flow_inserted.assign(static_cast<size_t>(num_flows), 0);
   s.lane_insert_step.assign(static_cast<size_t>(net.num_lanes()), -1);
   s.lane_order.assign(n, 0);
@@ -62,6 +63,7 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
   s.leader[id] = -1;
   s.gap_m[id] = kNoGap;
   s.stop_dist_m[id] = kNoGap;
+  s.speed_cap_mps[id] = kNoGap;
   // Serial numbers count vehicles of the same type ever added, for stable names.
   s.serial[id] = s.next_serial[spec.type]++;
   s.pending[s.num_pending++] = id;
@@ -112,6 +114,7 @@ uint64_t hash(const State& s) {
   f.vec(s.leader);
   f.vec(s.gap_m);
   f.vec(s.stop_dist_m);
+  f.vec(s.speed_cap_mps);
   f.vec(s.flow_inserted);
   f.scalar(s.seed);
   f.scalar(s.step);

@@ -44,6 +44,9 @@ struct State {
   // Derived by the junction phase: distance from the front bumper to the point the vehicle
   // must stop before (a stop line when yielding, an occupied crossing); kNoGap if none.
   std::vector<double> stop_dist_m;
+  // Derived by the junction phase: a speed cap (m/s) from zipper foes still on their
+  // approach (SUMO-style anticipation, see junction.cpp); kNoGap if none.
+  std::vector<double> speed_cap_mps;
 
   // --- scalars ---
   uint64_t seed = 0;          // keys every random stream of this environment

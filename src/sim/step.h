@@ -21,6 +21,10 @@ struct Params {
   // junctions and this far upstream for foes.
   double junction_gap_s = 1.0;
   double junction_lookahead_m = 100.0;
+  // SUMO's foe visibility at minor links: a yielding vehicle farther than this from the
+  // stop line cannot see the major road yet, so it approaches as if it had to stop there;
+  // only within this distance does it check the gaps and go. 0 disables the crawl.
+  double minor_visibility_m = 4.5;
   // Zipper merges: within this distance of the merge point vehicles on both lanes order
   // themselves by distance to it (SUMO's zipper look-ahead is 100 m as well).
   double zipper_range_m = 100.0;

@@ -1,0 +1,48 @@
+#pragma once
+// All-HV baselines on the paper's evaluation grids: every RV replaced by an HV, the
+// paper's metric per setting as mean and std across seeds.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "env/episode_metrics.h"
+#include "scenarios/build.h"
+
+namespace mtc::env {
+
+struct BaselineSetting {
+  std::string label;              // "L=230", "r=25", "F=1500/M=200", ...
+  double x = 0.0;                 // the grid's axis value (density veh/km, radius m, inflow veh/h)
+  scenarios::Overrides overrides;
+};
+
+struct Moments {
+  double mean = 0.0, std = 0.0;  // std: population (ddof 0, numpy's default)
+};
+
+struct BaselineRow {
+  std::string env, grid, label;
+  double x = 0.0;
+  int32_t seeds = 0;
+  std::string paper_metric;
+  Moments metric, mean_speed, outflow;
+  std::vector<std::pair<std::string, Moments>> stopped;  // per lane group
+  int64_t collisions = 0;
+  double max_backlog = 0.0;
+};
+
+// The grids of the paper for `env`: "eval" (ring L 210..290, figure eight r 18..32,
+// intersection, the five merge pairs, bottleneck F 2300/2500) and, for the bottleneck,
+// "inflow_curve" (F 1000..3500). hv_noise, when set, applies to every setting.
+std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
+    std::string_view env, const scenarios::Overrides& common);
+
+// Runs seeds base_seed .. base_seed + seeds - 1 of one setting (pure: any thread may call).
+BaselineRow run_baseline(std::string_view env, const std::string& grid, const BaselineSetting& setting,
+                         int32_t seeds, uint64_t base_seed);
+
+Moments moments(const std::vector<double>& v);
+
+}  // namespace mtc::env
