@@ -2,6 +2,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "scenarios/build.h"
 #include "scenarios/ring.h"
 #include "sim/driver.h"
 #include "sim/step.h"
@@ -40,9 +41,38 @@ void idm_and_safe_speed(benchmark::State& bs) {
       benchmark::Counter(static_cast<double>(bs.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Whole all-HV episodes (warm-up + horizon) of each environment: the unit SUMO is timed
+// in too (tools/sumo_reference/time_bottleneck.sh), so the ratio compares like with like.
+void episode(benchmark::State& bs, const char* env, double inflow) {
+  scenarios::Overrides o;
+  o.all_hv = true;
+  if (inflow > 0) o.inflow_vph = inflow;
+  const scenarios::Scenario sc = scenarios::build_scenario(env, o, 1);
+  const int64_t steps = sc.warmup_steps + sc.horizon_steps;
+  int64_t vehicle_steps = 0;
+  for (auto _ : bs) {
+    sim::State s = sc.initial;
+    for (int64_t k = 0; k < steps; ++k) {
+      sim::step(sc.network, sc.params, s);
+      vehicle_steps += s.num_active;
+    }
+    benchmark::DoNotOptimize(s.pos_m.data());
+  }
+  bs.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(bs.iterations() * steps),
+                                                  benchmark::Counter::kIsRate);
+  bs.counters["vehicle_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
 void register_sim_cases() {
+  benchmark::RegisterBenchmark("episode/ring", episode, "ring", 0.0);
+  benchmark::RegisterBenchmark("episode/figure_eight", episode, "figure_eight", 0.0);
+  benchmark::RegisterBenchmark("episode/intersection", episode, "intersection", 0.0);
+  benchmark::RegisterBenchmark("episode/merge_1500_200", episode, "merge", 0.0);
+  benchmark::RegisterBenchmark("episode/bottleneck_2300", episode, "bottleneck", 2300.0);
+  benchmark::RegisterBenchmark("episode/bottleneck_2500", episode, "bottleneck", 2500.0);
   benchmark::RegisterBenchmark("ring_step", ring_step, 0.2);
   benchmark::RegisterBenchmark("ring_step_noise0", ring_step, 0.0);
   benchmark::RegisterBenchmark("idm_and_safe_speed", idm_and_safe_speed);

@@ -83,12 +83,26 @@ void run_bench(const BenchOptions& o) {
                           {"steps_per_s", r.steps_per_s},
                           {"vehicle_steps_per_s", r.vehicle_steps_per_s}});
   }
-  // Reference speeds of the engines mtc replaces, as measured on this machine type and
-  // quoted in ../shared/spec/DEPENDENCIES.md (the SUMO backend will measure them in-process).
-  j["reference_quoted"] = {{"sumo_1_15_libsumo_ring_steps_per_s", 27000},
-                           {"flow_traci_ring_steps_per_s", 740}};
+  // SUMO 1.15 on the same scenarios, this machine type. Not in this process yet (the SUMO
+  // backend will time it in-process): ring from ../shared/spec/DEPENDENCIES.md, bottleneck
+  // from tools/sumo_reference/time_bottleneck.sh (libsumo, simulationStep only).
+  const std::vector<std::pair<std::string, double>> sumo = {
+      {"ring_step", 27000.0}, {"episode/bottleneck_2300", 2900.0}, {"episode/bottleneck_2500", 2330.0}};
+  std::string ratio_csv = "case,mtc_steps_per_s,sumo_1_15_steps_per_s,ratio,sumo_source,machine,git_rev,date\n";
+  for (const auto& [name, sumo_sps] : sumo) {
+    for (const Row& r : collector.rows) {
+      if (r.name != name) continue;
+      const char* source = name == "ring_step" ? "DEPENDENCIES.md (libsumo)"
+                                               : "tools/sumo_reference/time_bottleneck.sh (libsumo)";
+      ratio_csv += fmt::format("{},{:.0f},{:.0f},{:.1f},{},{},{},{}\n", name, r.steps_per_s, sumo_sps,
+                               r.steps_per_s / sumo_sps, source, machine, rev, when);
+      j["vs_sumo"].push_back({{"case", name}, {"mtc_steps_per_s", r.steps_per_s},
+                              {"sumo_steps_per_s", sumo_sps}, {"ratio", r.steps_per_s / sumo_sps}});
+    }
+  }
   const std::string path = (std::filesystem::path(dir) / "ring.csv").string();
   io::write_file_atomic(path, csv);
+  io::write_file_atomic((std::filesystem::path(dir) / "vs_sumo.csv").string(), ratio_csv);
   if (o.json) {
     fmt::print("{}\n", j.dump(2));
   } else {
@@ -96,7 +110,7 @@ void run_bench(const BenchOptions& o) {
       fmt::print("{:<22} {:>12.1f} ns/iter  {:>14.0f} steps/s  {:>14.0f} vehicle-steps/s\n",
                  r.name, r.ns_per_iter, r.steps_per_s, r.vehicle_steps_per_s);
     }
-    fmt::print("wrote {}\n", path);
+    fmt::print("wrote {} and vs_sumo.csv\n", path);
   }
 }
 

@@ -53,6 +53,8 @@ struct Ctx {
 // Calls fn(foe_id, distance from the foe's front to the conflict point) for every vehicle
 // heading for the conflict point on link `foe_link` at `point_m` along its to_lane: on the
 // internal lane before the point, on its approach lane and upstream up to `range_m`.
+// Lanes are visited rear to front (distances decreasing); fn returns true to skip the rest
+// of the current lane, which makes "closest foe ahead of me" searches stop early.
 template <class Fn>
 void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, double range_m,
                               bool include_upstream, Fn&& fn) {
@@ -60,7 +62,8 @@ void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, do
   for (int32_t k = c.lane_begin(fl.to_lane); k < c.lane_end(fl.to_lane); ++k) {
     const int32_t id = c.s.lane_order[k];
     const double d = point_m - c.s.pos_m[id];
-    if (d > 0.0) fn(id, d);
+    if (d <= 0.0) break;  // this one and those ahead of it have passed the point
+    if (fn(id, d)) break;
   }
   if (!include_upstream) return;
   // Upstream walk: (lane, distance from that lane's end to the conflict point).
@@ -77,7 +80,7 @@ void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, do
     for (int32_t k = c.lane_begin(it.lane); k < c.lane_end(it.lane); ++k) {
       const int32_t id = c.s.lane_order[k];
       const double d = it.to_point_m + len - c.s.pos_m[id];
-      if (d <= range_m) fn(id, d);
+      if (d <= range_m && fn(id, d)) break;
     }
     const double further = it.to_point_m + len;
     if (further >= range_m) continue;
@@ -121,17 +124,18 @@ bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m,
   bool ok = true;
   for_each_approaching_foe(c, cf.other_link, cf.other_distance_m, c.params.junction_lookahead_m,
                            /*include_upstream=*/true, [&](int32_t foe, double d) {
-    if (!ok) return;
+    if (!ok) return true;
     const VehicleType& ft = c.params.types[c.s.type[foe]];
     const double fv = c.s.speed_mps[foe];
     const double half_f = cf.other_half_length_m;
     if (d - half_f <= 0.0) {  // already in the area
       ok = false;
-      return;
+      return true;
     }
     const double f_arr = travel_time(d - half_f, fv, ft.idm.accel_mps2, c.max_speed(foe));
     const double f_clear = (d + half_f + ft.length_m) / std::max(fv, kCrawlMps);
     if (f_arr < t_clear + g && t_arr - g < f_clear) ok = false;
+    return !ok;
   });
   return ok;
 }
@@ -183,12 +187,13 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
   for_each_approaching_foe(c, cf.other_link, cf.other_distance_m, range, zipper,
                            [&](int32_t foe, double d) {
     const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
-    if (!ahead) return;
+    if (!ahead) return false;
     if (d <= inside_m) {
       if (d > hard_d) hard_d = d, hard = foe;
     } else if (d > soft_d) {
       soft_d = d, soft = foe;
     }
+    return true;  // the rest of this lane is further ahead: not the closest
   });
   if (hard >= 0) {
     const double gap = to_point_m - hard_d - c.length(hard);
