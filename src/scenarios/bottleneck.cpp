@@ -93,10 +93,8 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
   sc.paper_metric = "outflow";
   sc.speed_window_s = 500.0;
   sc.outflow_window_s = 500.0;
-  double total_len = 0.0;
-  for (const sim::Lane& l : sc.network.lanes) total_len += l.length_m;
   // Motorcycles (1.5 m) at 2.5 m gaps are the densest packing.
-  const auto capacity = static_cast<int32_t>(total_len / 4.0) + 16;
+  const int32_t capacity = capacity_for(sc.network, 4.0);
   sc.initial = sim::make_state(sc.network, static_cast<int32_t>(sc.params.types.size()), capacity,
                                seed, static_cast<int32_t>(d.flows.size()));
   // One initial vehicle of each type (FLOW's uniform placement on edges 2-5, approximately):
@@ -113,8 +111,7 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
     spec.speed_factor = initial_speed_factor(sc.params.types[types[k]], seed, k);
     sim::add_vehicle(sc.network, sc.initial, spec);
   }
-  sim::validate(sc.network, sc.params, sc.initial);
-  sim::refresh(sc.network, sc.params, sc.initial);
+  finish(sc);
   return sc;
 }
 

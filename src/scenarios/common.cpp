@@ -1,5 +1,7 @@
 #include "scenarios/common.h"
 
+#include "sim/step.h"
+
 #include <cmath>
 
 namespace mtc::scenarios {
@@ -46,6 +48,21 @@ double initial_speed_factor(const sim::VehicleType& t, uint64_t seed, int k) {
     if (f >= 0.2 && f <= 2.0) return f;
   }
   return std::clamp(t.speed_factor_mean, 0.2, 2.0);
+}
+
+}  // namespace mtc::scenarios
+
+namespace mtc::scenarios {
+
+int32_t capacity_for(const sim::Network& net, double spacing_m) {
+  double total = 0.0;
+  for (const sim::Lane& l : net.lanes) total += l.length_m;
+  return static_cast<int32_t>(total / spacing_m) + 16;
+}
+
+void finish(Scenario& sc) {
+  sim::validate(sc.network, sc.params, sc.initial);
+  sim::refresh(sc.network, sc.params, sc.initial);
 }
 
 }  // namespace mtc::scenarios

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/scenario.h"
 #include "sim/network.h"
 #include "sim/vehicle_type.h"
 
@@ -23,6 +24,12 @@ inline constexpr double kShortJunctionM = 0.1;
 }  // namespace mtc::scenarios
 
 namespace mtc::scenarios {
+
+// Vehicle slots for a network packed with vehicles at `spacing_m` (length + gap), plus a margin.
+int32_t capacity_for(const sim::Network& net, double spacing_m);
+
+// Validates the scenario and derives the initial leaders/junction state (every builder ends so).
+void finish(Scenario& sc);
 
 // Speed factor of the k-th initial vehicle: N(mean, dev) truncated to [0.2, 2] like the
 // inflow vehicles', from the scenario stream of the seed.

@@ -105,8 +105,7 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
     spec.pos_m = x;
     sim::add_vehicle(sc.network, sc.initial, spec);
   }
-  sim::validate(sc.network, sc.params, sc.initial);
-  sim::refresh(sc.network, sc.params, sc.initial);
+  finish(sc);
   return sc;
 }
 

@@ -88,9 +88,7 @@ Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
                     {"eastbound_approach", {in_lane[2]}},
                     {"westbound_approach", {in_lane[3]}}};
   // Room for every lane packed with 5 m cars at 2.5 m gaps.
-  double total_len = 0.0;
-  for (const sim::Lane& l : sc.network.lanes) total_len += l.length_m;
-  const auto capacity = static_cast<int32_t>(total_len / 7.5) + 16;
+  const int32_t capacity = capacity_for(sc.network, 7.5);
   sc.initial = sim::make_state(sc.network, 2, capacity, seed,
                                static_cast<int32_t>(d.flows.size()));
   // One HV on each incoming edge, 6 m from its start, at rest (FLOW's "custom" spacing).
@@ -102,8 +100,7 @@ Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
     spec.speed_factor = initial_speed_factor(hv, seed, k);
     sim::add_vehicle(sc.network, sc.initial, spec);
   }
-  sim::validate(sc.network, sc.params, sc.initial);
-  sim::refresh(sc.network, sc.params, sc.initial);
+  finish(sc);
   return sc;
 }
 

@@ -104,9 +104,7 @@ Scenario build_merge(const MergeDef& def, uint64_t seed) {
   sc.paper_metric = "mean_speed";
   sc.speed_window_s = def.horizon_steps * def.dt_s;
   sc.outflow_window_s = def.horizon_steps * def.dt_s;
-  double total_len = 0.0;
-  for (const sim::Lane& l : sc.network.lanes) total_len += l.length_m;
-  const auto capacity = static_cast<int32_t>(total_len / 7.5) + 16;
+  const int32_t capacity = capacity_for(sc.network, 7.5);
   sc.initial = sim::make_state(sc.network, 2, capacity, seed, static_cast<int32_t>(d.flows.size()));
   // Five initial HVs at rest where FLOW's uniform placement puts them (approximately).
   const struct {
@@ -121,8 +119,7 @@ Scenario build_merge(const MergeDef& def, uint64_t seed) {
     spec.speed_factor = initial_speed_factor(hv, seed, k);
     sim::add_vehicle(sc.network, sc.initial, spec);
   }
-  sim::validate(sc.network, sc.params, sc.initial);
-  sim::refresh(sc.network, sc.params, sc.initial);
+  finish(sc);
   return sc;
 }
 
