@@ -60,6 +60,8 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
   const double half_area = 1.6 + 0.9;
   b.add_crossing(major, minor, j, j, half_area, half_area);
   b.add_route("figure_eight", loop, /*loop_to=*/0);
+  // The centre node's junction area (netconvert radius 3.1 m): a square around the crossing.
+  b.add_junction_shape({{-j, -1.6}, {-1.6, -j}, {1.6, -j}, {j, -1.6}, {j, 1.6}, {1.6, j}, {-1.6, j}, {-j, 1.6}});
 
   Scenario sc;
   sc.name = "figure_eight";

@@ -36,6 +36,7 @@ Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
     b.connect(mid, out);
     route[k] = b.add_route(std::string(ap[k].in) + "->" + ap[k].out, {in_lane[k], mid, out});
   }
+  b.add_junction_shape({{-h, -h}, {h, -h}, {h, h}, {-h, h}});
   // Each N/S internal lane crosses each E/W one: the nearer foe lane at h - 1.6 = 7.8 m,
   // the farther at h + 1.6 = 11.0 m from the internal lane's start.
   const double near = h - o, far = h + o, half_area = 1.6 + 0.9;

@@ -128,6 +128,13 @@ void NetworkBuilder::add_merge(int32_t link_a, int32_t link_b) {
   pending_conflicts_.push_back({link_b, link_a, db, da, 0.0, 0.0, true});
 }
 
+void NetworkBuilder::add_junction_shape(const std::vector<Vec2>& polygon) {
+  if (polygon.size() < 3) throw std::invalid_argument("junction shape needs at least 3 points");
+  net_.junction_shapes.push_back({static_cast<int32_t>(net_.junction_points.size()),
+                                  static_cast<int32_t>(polygon.size())});
+  net_.junction_points.insert(net_.junction_points.end(), polygon.begin(), polygon.end());
+}
+
 Network NetworkBuilder::build() {
   Network net = std::move(net_);
   // Links grouped by source lane (stable: insertion order within a lane is kept); the

@@ -83,6 +83,10 @@ class Network {
   std::vector<int32_t> route_lanes;
   std::vector<double> route_offsets_m;  // distance from the route's start to each lane's start
   std::vector<int32_t> route_links;     // link from each route lane to the next (-1 at the end)
+  // Junction areas drawn as road in images (e.g. the intersection's square), each a closed
+  // polygon: a range into junction_points.
+  std::vector<Range> junction_shapes;
+  std::vector<Vec2> junction_points;
 
   int32_t num_lanes() const { return static_cast<int32_t>(lanes.size()); }
   int32_t route_lane(int32_t route, int32_t pos) const {
@@ -122,6 +126,8 @@ class NetworkBuilder {
                     double half_a_m, double half_b_m);
   // Records that the to_lanes of links a and b end in the same lane (merge at their ends).
   void add_merge(int32_t link_a, int32_t link_b);
+  // A junction area (closed polygon, >= 3 points) drawn as road surface.
+  void add_junction_shape(const std::vector<Vec2>& polygon);
   Network build();
 
  private:
