@@ -24,11 +24,15 @@ target_include_directories(mtc_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(CGIF REQUIRED IMPORTED_TARGET cgif)
 
 add_subdirectory(src/sim)
 add_subdirectory(src/scenarios)
+add_subdirectory(src/render)
 add_subdirectory(src/env)
 add_subdirectory(src/io)
 add_subdirectory(bench)  # `mtc bench` runs the same google-benchmark cases

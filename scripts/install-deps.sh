@@ -7,7 +7,7 @@ PACKAGES=(
   # toolchain
   g++ cmake ninja-build pkg-config git
   # libraries (see ../shared/spec/DEPENDENCIES.md for why each)
-  libcli11-dev libfmt-dev nlohmann-json3-dev libstb-dev libyaml-cpp-dev
+  libcli11-dev libfmt-dev nlohmann-json3-dev libstb-dev libyaml-cpp-dev libcgif-dev
   # tests and micro-benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # figures: gnuplot renders the CSV + script pairs mtc writes

@@ -9,8 +9,14 @@ add_executable(mtc_tests
   determinism_test.cpp
   speed_stats_test.cpp
   registry_test.cpp
-  scenarios_test.cpp)
-target_link_libraries(mtc_tests PRIVATE mtc_env mtc_io GTest::gtest GTest::gtest_main)
+  scenarios_test.cpp
+  render_test.cpp
+  config_test.cpp
+  env_test.cpp)
+target_link_libraries(mtc_tests PRIVATE mtc_env mtc_io mtc_render GTest::gtest GTest::gtest_main)
+# The renderer's golden images (tests/data/<env>.pgm; MTC_UPDATE_GOLDEN=1 rewrites them).
+target_compile_definitions(mtc_tests PRIVATE MTC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                           MTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mtc_tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: error lines, exit codes, files written.

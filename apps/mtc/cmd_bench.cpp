@@ -12,6 +12,8 @@
 #include "commands.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
+#include "env_cases.h"
+#include "render_cases.h"
 #include "sim_cases.h"
 
 namespace mtc::app {
@@ -58,6 +60,8 @@ void run_bench(const BenchOptions& o) {
   io::ensure_writable_dir(dir);
 
   bench::register_sim_cases();
+  bench::register_render_cases();
+  bench::register_env_cases();
   std::vector<std::string> args_store = {"mtc-bench",
                                          fmt::format("--benchmark_min_time={}", o.min_time_s),
                                          "--benchmark_filter=" + o.filter};

@@ -47,6 +47,7 @@ EpisodeMetrics EpisodeRecorder::result(const sim::State& s) const {
                       ? 3600.0 * static_cast<double>(s.arrivals - base) / m.outflow_window_s
                       : 0.0;
   for (const scenarios::LaneGroup& g : sc_.lane_groups) {
+    if (g.name.rfind("obs_", 0) == 0) continue;  // observation layout, not a metric
     int32_t stopped = 0;
     for (int32_t id = 0; id < s.capacity(); ++id) {
       if (!s.active[id] || s.speed_mps[id] >= kStoppedMps) continue;

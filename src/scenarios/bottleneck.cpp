@@ -88,6 +88,14 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
     f.depart_lane = sim::DepartLane::kRandom;
     d.add_flow(f, routes);
   }
+  // The precise observation's lane segments: edges 1..5 split into 1, 3, 3, 3, 1 segments.
+  scenarios::LaneGroup seg{"obs_segments", {}, {}};
+  for (int k = 0; k < 4; ++k) seg.lanes.push_back(e1[k]), seg.segments.push_back(1);
+  for (int k = 0; k < 4; ++k) seg.lanes.push_back(e2[k]), seg.segments.push_back(3);
+  for (int k = 0; k < 4; ++k) seg.lanes.push_back(e3[k]), seg.segments.push_back(3);
+  for (int k = 0; k < 2; ++k) seg.lanes.push_back(e4[k]), seg.segments.push_back(3);
+  seg.lanes.push_back(e5), seg.segments.push_back(1);
+  sc.lane_groups.push_back(seg);
   sc.warmup_steps = def.warmup_steps;
   sc.horizon_steps = def.horizon_steps;
   sc.paper_metric = "outflow";

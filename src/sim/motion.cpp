@@ -26,14 +26,17 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
     const double v = s.speed_mps[id];
     const int32_t leader = s.leader[id];
     const double v_lead = leader >= 0 ? s.speed_mps[leader] : 0.0;
-    const double max_speed = std::min(vt.max_speed_mps, s.speed_factor[id] * lane.speed_limit_mps);
+    double max_speed = std::min(vt.max_speed_mps, s.speed_factor[id] * lane.speed_limit_mps);
+    if (s.control[id] == static_cast<uint8_t>(Control::kSpeedCap)) {
+      max_speed = std::min(max_speed, std::max(0.0, s.command[id]));
+    }
 
     double a = 0.0;
     if (s.control[id] == static_cast<uint8_t>(Control::kAccel)) {
       a = s.command[id];
     } else {
-      const double v0 = vt.v0_from_lane ? max_speed : vt.idm.v0_mps;
-      a = idm_accel(vt.idm, v0, v, v_lead, s.gap_m[id], leader >= 0);
+      const double v0 = vt.v0_from_lane ? max_speed : std::min(vt.idm.v0_mps, max_speed);
+      a = idm_accel(vt.idm, std::max(v0, 1e-3), v, v_lead, s.gap_m[id], leader >= 0);
       if (vt.noise_sigma > 0.0) {
         if (id / 4 != noise_block) {
           noise_block = id / 4;
@@ -48,8 +51,8 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
     const double stop = s.stop_dist_m[id];
     const bool has_stop = stop < kNoGap;
     if (has_stop && s.control[id] != static_cast<uint8_t>(Control::kAccel)) {
-      const double v0 = vt.v0_from_lane ? max_speed : vt.idm.v0_mps;
-      a = std::min(a, idm_accel(vt.idm, v0, v, 0.0, stop, true));
+      const double v0 = vt.v0_from_lane ? max_speed : std::min(vt.idm.v0_mps, max_speed);
+      a = std::min(a, idm_accel(vt.idm, std::max(v0, 1e-3), v, 0.0, stop, true));
     }
     double v_next = std::max(0.0, v + a * dt);  // Euler, as SUMO's default integration
     v_next = std::min(v_next, max_speed);

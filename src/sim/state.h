@@ -17,6 +17,8 @@ namespace mtc::sim {
 enum class Control : uint8_t {
   kDriver = 0,  // the human-driver model of its type (IDM + noise)
   kAccel = 1,   // command[i] is an acceleration in m/s^2 (already clipped by the caller)
+  kSpeedCap = 2,  // the driver model drives, with its top speed capped at command[i] m/s
+                  // (the bottleneck's action: SUMO setMaxSpeed in the reference)
 };
 
 inline constexpr double kNoGap = std::numeric_limits<double>::infinity();

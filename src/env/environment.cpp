@@ -1,0 +1,178 @@
+#include "env/environment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "scenarios/build.h"
+#include "sim/rng.h"
+#include "sim/step.h"
+
+namespace mtc::env {
+namespace {
+
+// SplitMix64: decorrelates (seed, episode) into a scenario seed.
+uint64_t mix(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+Env::Env(EnvConfig config, uint64_t seed)
+    : cfg_(std::move(config)), seed_(seed), precise_kind_(precise_kind(cfg_)),
+      reward_kind_(reward_kind(cfg_)) {
+  check(cfg_);
+  const double longest_s = std::max({cfg_.outflow_window_s, cfg_.precise_outflow_window_s, 1.0});
+  arrivals_.assign(static_cast<size_t>(std::ceil(longest_s / cfg_.dt_s)) + 2, 0);
+  clipped_.assign(static_cast<size_t>(cfg_.slots), 0.0f);
+  reset(nullptr, nullptr);  // builds the first episode so sizes are known
+  episode_ = 0;             // ...and does not count it: the caller's reset starts episode 0
+}
+
+Env::~Env() = default;
+Env::Env(Env&&) noexcept = default;
+Env& Env::operator=(Env&&) noexcept = default;
+
+int32_t Env::image_channels() const { return cfg_.camera_fixed ? 1 : cfg_.slots; }
+
+void Env::reset(uint8_t* image, float* vec) {
+  const uint64_t episode_seed = mix(seed_ ^ mix(static_cast<uint64_t>(episode_)));
+  const sim::CounterRng rng(seed_);
+  // Per-reset network size (ring L ~ U{low..high} m, figure eight r ~ U on a 0.1 m grid).
+  double length = cfg_.ring_length_m, radius = cfg_.radius_m;
+  if (cfg_.randomize_network) {
+    const double u = rng.uniform(sim::Stream::kScenario, static_cast<uint64_t>(episode_), 7);
+    const int lo = cfg_.ring_length_range_m[0], hi = cfg_.ring_length_range_m[1];
+    length = lo + std::min(hi - lo, static_cast<int>(u * (hi - lo + 1)));
+    const int rlo = static_cast<int>(std::lround(cfg_.radius_range_m[0] * 10));
+    const int rhi = static_cast<int>(std::lround(cfg_.radius_range_m[1] * 10));
+    radius = (rlo + std::min(rhi - rlo, static_cast<int>(u * (rhi - rlo + 1)))) / 10.0;
+  }
+  ++episode_;
+  sc_ = std::make_unique<scenarios::Scenario>(
+      scenarios::build_scenario(cfg_.env, scenario_overrides(cfg_, length, radius), episode_seed));
+  scenarios::Scenario& sc = *sc_;
+  // The config's timing wins over the builder's; windows that span the RL period follow it.
+  sc.params.dt_s = cfg_.dt_s;
+  sc.warmup_steps = cfg_.warmup_steps;
+  sc.horizon_steps = cfg_.horizon_steps;
+  if (cfg_.env != "ring" && cfg_.env != "bottleneck") {
+    sc.speed_window_s = sc.outflow_window_s = cfg_.horizon_steps * cfg_.dt_s;
+  }
+  s_ = sc.initial;
+  slots_ = std::make_unique<RvSlots>(cfg_.slots, s_.capacity());
+  vector_dim_ = precise_dim(precise_kind_, cfg_, sc);
+  if (image_observation()) {
+    // The static road layer depends on the network: rebuild when its size changed.
+    const double key = sc.network.total_length_m();
+    if (!renderer_ || key != renderer_network_key_) {
+      render::Camera cam;
+      cam.size = kImageSize;
+      cam.radius_m = cfg_.camera_radius_m;
+      cam.circle_mask = cfg_.camera_mask;
+      renderer_ = std::make_unique<render::BevRenderer>(sc.network, cam);
+      renderer_network_key_ = key;
+    }
+  }
+  recorder_ = std::make_unique<EpisodeRecorder>(sc, sc.warmup_steps + sc.horizon_steps);
+  std::fill(arrivals_.begin(), arrivals_.end(), s_.arrivals);
+  // Warm-up: every vehicle (RVs too) driven by its driver model; nothing is returned.
+  for (int32_t k = 1; k <= sc.warmup_steps; ++k) {
+    sim::step(sc.network, sc.params, s_);
+    recorder_->add(s_, k);
+    arrivals_[static_cast<size_t>(s_.step) % arrivals_.size()] = s_.arrivals;
+  }
+  t_ = 0;
+  slots_->update(s_);
+  observe(image, vec);
+}
+
+double Env::outflow_vph(double window_s) const {
+  const auto w = std::min<int64_t>(static_cast<int64_t>(arrivals_.size()) - 1,
+                                   std::max<int64_t>(1, std::llround(window_s / cfg_.dt_s)));
+  const int64_t now = s_.step;
+  const int64_t then = std::max<int64_t>(0, now - w);
+  const int64_t base = then >= sc_->initial.step ? arrivals_[static_cast<size_t>(then) % arrivals_.size()] : 0;
+  return 3600.0 * static_cast<double>(s_.arrivals - base) / (static_cast<double>(w) * cfg_.dt_s);
+}
+
+StepResult Env::step(const float* actions, uint8_t* image, float* vec) {
+  StepResult r;
+  const scenarios::Scenario& sc = *sc_;
+  // A non-finite action never reaches the simulator: the episode ends here.
+  for (int32_t k = 0; k < cfg_.slots; ++k) r.nonfinite_actions += !std::isfinite(actions[k]);
+  if (r.nonfinite_actions > 0) {
+    r.terminated = true;
+    observe(image, vec);
+    return r;
+  }
+  const bool speed_cap = cfg_.action_kind == "speed_cap";
+  for (int32_t id = 0; id < s_.capacity(); ++id) {
+    // RVs outside the slots drive like HVs (the bottleneck's get the lane limit as cap).
+    s_.control[id] = static_cast<uint8_t>(sim::Control::kDriver);
+  }
+  for (int32_t k = 0; k < cfg_.slots; ++k) {
+    clipped_[k] = std::clamp(actions[k], static_cast<float>(cfg_.action_range[0]),
+                             static_cast<float>(cfg_.action_range[1]));
+    const int32_t id = slots_->vehicle(k);
+    if (id < 0) continue;
+    s_.control[id] = static_cast<uint8_t>(speed_cap ? sim::Control::kSpeedCap : sim::Control::kAccel);
+    s_.command[id] = clipped_[k];
+  }
+  sim::step(sc.network, sc.params, s_);
+  ++t_;
+  recorder_->add(s_, sc.warmup_steps + t_);
+  arrivals_[static_cast<size_t>(s_.step) % arrivals_.size()] = s_.arrivals;
+
+  // A crash of a controlled RV (as follower or as leader) terminates the episode.
+  if (s_.last_step_collisions > 0) {
+    const uint8_t* ctl = slots_->controlled();
+    for (int32_t id = 0; id < s_.capacity() && !r.crashed; ++id) {
+      if (!s_.active[id] || s_.gap_m[id] >= 0.0) continue;
+      r.crashed = ctl[id] || (s_.leader[id] >= 0 && ctl[s_.leader[id]]);
+    }
+  }
+  r.reward = static_cast<float>(compute_reward(reward_kind_, cfg_, sc, s_, *slots_, clipped_.data(),
+                                               outflow_vph(cfg_.outflow_window_s)));
+  if (r.crashed) r.reward = 0.0f;  // the reference gives 0 on a crash
+  r.terminated = r.crashed;
+  r.truncated = !r.terminated && t_ >= sc.horizon_steps;
+  slots_->update(s_);
+  observe(image, vec);
+  return r;
+}
+
+void Env::observe(uint8_t* image, float* vec) {
+  if (image_observation()) {
+    if (!image) return;
+    const int32_t frame = kImageSize * kImageSize;
+    if (cfg_.camera_fixed) {
+      renderer_->render(sc_->params, s_, slots_->controlled(), sim::Vec2{0.0, 0.0}, image);
+      return;
+    }
+    for (int32_t k = 0; k < cfg_.slots; ++k) {
+      uint8_t* out = image + k * frame;
+      const int32_t id = slots_->vehicle(k);
+      if (id < 0) {
+        std::fill(out, out + frame, uint8_t{0});  // empty slot: all black
+        continue;
+      }
+      const sim::Vec2 c = cfg_.camera_anchor == "front"
+                              ? sc_->network.position(s_.lane[id], s_.pos_m[id])
+                              : render::vehicle_center(sc_->network, sc_->params, s_, id);
+      renderer_->render(sc_->params, s_, slots_->controlled(), c, out);
+    }
+    return;
+  }
+  if (vec) {
+    precise_observation(precise_kind_, cfg_, *sc_, s_, *slots_,
+                        outflow_vph(cfg_.precise_outflow_window_s), scratch_, vec);
+  }
+}
+
+EpisodeMetrics Env::metrics() const { return recorder_->result(s_); }
+
+}  // namespace mtc::env

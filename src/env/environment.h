@@ -1,0 +1,85 @@
+#pragma once
+// One RL environment: episodes of warm-up + horizon steps over a scenario, the RV slots,
+// observations (image frames / precise vectors), rewards, termination and the paper's
+// per-episode metric. Allocation happens at construction and at reset (a new network for
+// the ring and figure eight), never in step.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "env/config.h"
+#include "env/episode_metrics.h"
+#include "env/precise_obs.h"
+#include "env/reward.h"
+#include "env/slots.h"
+#include "render/bev.h"
+#include "scenarios/scenario.h"
+
+namespace mtc::env {
+
+inline constexpr int32_t kImageSize = 84;
+
+struct StepResult {
+  float reward = 0.0f;
+  bool terminated = false;  // an RV crashed, or a non-finite action arrived
+  bool truncated = false;   // the horizon was reached
+  int32_t nonfinite_actions = 0;
+  bool crashed = false;
+};
+
+class Env {
+ public:
+  Env(EnvConfig config, uint64_t seed);
+  ~Env();
+  Env(Env&&) noexcept;
+  Env& operator=(Env&&) noexcept;
+
+  const EnvConfig& config() const { return cfg_; }
+  bool image_observation() const { return cfg_.observation == "image"; }
+  int32_t num_slots() const { return cfg_.slots; }
+  // Image: channels of 84x84 bytes (one per slot; one for the fixed junction view).
+  int32_t image_channels() const;
+  int32_t image_bytes() const { return image_channels() * kImageSize * kImageSize; }
+  int32_t vector_dim() const { return vector_dim_; }
+
+  // Starts the next episode (its network size and seed are drawn from the env's seed and
+  // the episode counter), runs the warm-up and writes the first observation into whichever
+  // of image / vec the observation kind uses (the other may be null).
+  void reset(uint8_t* image, float* vec);
+  // actions: num_slots values in the action's units; slots without an RV ignore theirs.
+  StepResult step(const float* actions, uint8_t* image, float* vec);
+
+  // Metrics of the episode so far (the final ones once step returned done).
+  EpisodeMetrics metrics() const;
+  int64_t episodes_started() const { return episode_; }
+  int32_t rl_step() const { return t_; }
+
+  const scenarios::Scenario& scenario() const { return *sc_; }
+  const sim::State& state() const { return s_; }
+  const RvSlots& slots() const { return *slots_; }
+
+  // Writes the current observation (used by reset/step; public for the renderer CLI).
+  void observe(uint8_t* image, float* vec);
+
+ private:
+  double outflow_vph(double window_s) const;
+
+  EnvConfig cfg_;
+  uint64_t seed_;
+  int64_t episode_ = 0;
+  int32_t t_ = 0;  // RL steps taken in this episode
+  std::unique_ptr<scenarios::Scenario> sc_;
+  sim::State s_;
+  std::unique_ptr<RvSlots> slots_;
+  std::unique_ptr<render::BevRenderer> renderer_;
+  double renderer_network_key_ = -1.0;
+  std::unique_ptr<EpisodeRecorder> recorder_;
+  PreciseKind precise_kind_;
+  RewardKind reward_kind_;
+  int32_t vector_dim_ = 0;
+  PreciseScratch scratch_;
+  std::vector<int64_t> arrivals_;  // cumulative arrivals of the last steps (ring buffer)
+  std::vector<float> clipped_;
+};
+
+}  // namespace mtc::env

@@ -1,0 +1,182 @@
+#include "env/precise_obs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mtc::env {
+namespace {
+
+double route_position(const sim::Network& net, const sim::State& s, int32_t id, double lap) {
+  const double x = net.route_offset(s.route[id], s.route_pos[id]) + s.pos_m[id];
+  return lap > 0 ? std::fmod(x, lap) : x;
+}
+
+double total_lane_length(const sim::Network& net) {
+  double t = 0.0;
+  for (const sim::Lane& l : net.lanes) t += l.length_m;
+  return t;
+}
+
+const scenarios::LaneGroup& group(const scenarios::Scenario& sc, const char* name) {
+  const scenarios::LaneGroup* g = sc.group(name);
+  if (!g) throw std::invalid_argument(std::string("scenario lacks lane group ") + name);
+  return *g;
+}
+
+}  // namespace
+
+PreciseKind precise_kind(const EnvConfig& c) {
+  if (c.env == "ring") return c.observation == "position" ? PreciseKind::kRingPosition : PreciseKind::kRingHeadway;
+  if (c.env == "figure_eight") return PreciseKind::kAllVehicles;
+  if (c.env == "intersection") return PreciseKind::kApproaches;
+  if (c.env == "merge") return PreciseKind::kSlotNeighbours;
+  return PreciseKind::kLaneSegments;
+}
+
+int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc) {
+  switch (kind) {
+    case PreciseKind::kRingHeadway: return 3;
+    case PreciseKind::kRingPosition: return 1;
+    case PreciseKind::kAllVehicles: return 2 * sc.initial.capacity();
+    case PreciseKind::kApproaches: {
+      const auto& in = group(sc, "obs_incoming");
+      const auto& all = group(sc, "obs_edges");
+      return static_cast<int32_t>(in.lanes.size() * 2 * 3 + all.lanes.size() * 2);
+    }
+    case PreciseKind::kSlotNeighbours: return 5 * c.slots;
+    case PreciseKind::kLaneSegments: {
+      int32_t n = 0;
+      for (int32_t k : group(sc, "obs_segments").segments) n += k;
+      return 4 * n + 1;
+    }
+  }
+  return 0;
+}
+
+void precise_observation(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc,
+                         const sim::State& s, const RvSlots& slots, double outflow_vph,
+                         PreciseScratch& scratch, float* out) {
+  const sim::Network& net = sc.network;
+  const int32_t dim = precise_dim(kind, c, sc);
+  std::fill(out, out + dim, 0.0f);
+  switch (kind) {
+    case PreciseKind::kRingHeadway:
+    case PreciseKind::kRingPosition: {
+      // Reference: [v/15, (v_lead - v)/15, headway/270], headway = front-to-front distance
+      // normalised by the largest training length.
+      const int32_t rv = slots.vehicle(0);
+      if (rv < 0) return;
+      const int32_t lead = s.leader[rv];
+      const double headway = lead >= 0 ? s.gap_m[rv] + sc.params.types[s.type[lead]].length_m : 0.0;
+      const double norm = c.ring_length_range_m[1];
+      if (kind == PreciseKind::kRingPosition) {
+        out[0] = static_cast<float>(headway / norm);
+        return;
+      }
+      const double v = s.speed_mps[rv];
+      out[0] = static_cast<float>(v / 15.0);
+      out[1] = static_cast<float>(((lead >= 0 ? s.speed_mps[lead] : v) - v) / 15.0);
+      out[2] = static_cast<float>(headway / norm);
+      return;
+    }
+    case PreciseKind::kAllVehicles: {
+      // [v_i / 30 for every vehicle] + [x_i / L for every vehicle], vehicle id order.
+      const int32_t n = s.capacity();
+      const double lap = sc.loop_length_m;
+      for (int32_t id = 0; id < n; ++id) {
+        if (!s.active[id]) continue;
+        out[id] = static_cast<float>(s.speed_mps[id] / 30.0);
+        out[n + id] = static_cast<float>(route_position(net, s, id, lap) / lap);
+      }
+      return;
+    }
+    case PreciseKind::kApproaches: {
+      const auto& in = group(sc, "obs_incoming");
+      const auto& all = group(sc, "obs_edges");
+      const double vnorm = 25.0, dnorm = 100.0;
+      const double edge_norm = std::max<double>(1, all.lanes.size() - 1);
+      int32_t k = 0;
+      for (int32_t lane : in.lanes) {
+        // The two vehicles closest to the junction: the front of the lane's ascending order.
+        const int32_t b = s.lane_start[lane], e = s.lane_start[lane + 1];
+        const auto edge_index = std::find(all.lanes.begin(), all.lanes.end(), lane) - all.lanes.begin();
+        for (int32_t j = 0; j < 2; ++j, k += 3) {
+          if (e - 1 - j < b) continue;
+          const int32_t id = s.lane_order[e - 1 - j];
+          out[k] = static_cast<float>(s.speed_mps[id] / vnorm);
+          out[k + 1] = static_cast<float>((net.lanes[lane].length_m - s.pos_m[id]) / dnorm);
+          out[k + 2] = static_cast<float>(edge_index / edge_norm);
+        }
+      }
+      for (int32_t lane : all.lanes) {
+        const int32_t b = s.lane_start[lane], e = s.lane_start[lane + 1];
+        double speed = 0.0;
+        for (int32_t j = b; j < e; ++j) speed += s.speed_mps[s.lane_order[j]];
+        out[k++] = static_cast<float>(5.0 * (e - b) / net.lanes[lane].length_m);
+        out[k++] = static_cast<float>(e > b ? speed / (e - b) / vnorm : 0.0);
+      }
+      return;
+    }
+    case PreciseKind::kSlotNeighbours: {
+      // Per slot: [v, v_lead - v, lead gap, v - v_follow, follow gap] / (30, 30, L, 30, L).
+      scratch.follower.assign(s.capacity(), -1);
+      scratch.follower_gap.assign(s.capacity(), 0.0);
+      for (int32_t id = 0; id < s.capacity(); ++id) {
+        const int32_t l = s.active[id] ? s.leader[id] : -1;
+        if (l < 0) continue;
+        if (scratch.follower[l] < 0 || s.gap_m[id] < scratch.follower_gap[l]) {
+          scratch.follower[l] = id;
+          scratch.follower_gap[l] = s.gap_m[id];
+        }
+      }
+      const double vmax = 30.0, lnet = total_lane_length(net);
+      for (int32_t k = 0; k < c.slots; ++k) {
+        const int32_t id = slots.vehicle(k);
+        if (id < 0) continue;
+        const double v = s.speed_mps[id];
+        const int32_t lead = s.leader[id], fol = scratch.follower[id];
+        float* o = out + 5 * k;
+        o[0] = static_cast<float>(v / vmax);
+        o[1] = static_cast<float>(((lead >= 0 ? s.speed_mps[lead] : vmax) - v) / vmax);
+        o[2] = static_cast<float>((lead >= 0 ? s.gap_m[id] : lnet) / lnet);
+        o[3] = static_cast<float>((v - (fol >= 0 ? s.speed_mps[fol] : 0.0)) / vmax);
+        o[4] = static_cast<float>((fol >= 0 ? scratch.follower_gap[id] : lnet) / lnet);
+      }
+      return;
+    }
+    case PreciseKind::kLaneSegments: {
+      // 4 blocks over the lane segments: #HV/20, #RV/20, mean HV speed/50, mean RV speed/50;
+      // then the outflow / 2000.
+      const auto& g = group(sc, "obs_segments");
+      int32_t nseg = 0;
+      for (int32_t k : g.segments) nseg += k;
+      int32_t base = 0;
+      for (size_t li = 0; li < g.lanes.size(); ++li) {
+        const int32_t lane = g.lanes[li], segs = g.segments[li];
+        const double len = net.lanes[lane].length_m;
+        for (int32_t j = s.lane_start[lane]; j < s.lane_start[lane + 1]; ++j) {
+          const int32_t id = s.lane_order[j];
+          const int32_t seg = std::min(segs - 1, static_cast<int32_t>(s.pos_m[id] / len * segs));
+          const int32_t cell = base + seg;
+          const int32_t block = s.is_rv[id] ? 1 : 0;
+          out[block * nseg + cell] += 1.0f;
+          out[(2 + block) * nseg + cell] += static_cast<float>(s.speed_mps[id]);
+        }
+        base += segs;
+      }
+      for (int32_t cell = 0; cell < nseg; ++cell) {
+        for (int32_t block = 0; block < 2; ++block) {
+          const float n = out[block * nseg + cell];
+          float& speed = out[(2 + block) * nseg + cell];
+          speed = n > 0 ? speed / n / 50.0f : 0.0f;
+          out[block * nseg + cell] = n / 20.0f;
+        }
+      }
+      out[4 * nseg] = static_cast<float>(outflow_vph / c.outflow_scale_vph);
+      return;
+    }
+  }
+}
+
+}  // namespace mtc::env

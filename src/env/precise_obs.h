@@ -1,0 +1,30 @@
+#pragma once
+// The precise observations of ENVIRONMENTS.md, one layout per environment (the paper's
+// point is that these must be hand-designed per environment; pixels need not be).
+#include <cstdint>
+#include <vector>
+
+#include "env/config.h"
+#include "env/slots.h"
+#include "scenarios/scenario.h"
+
+namespace mtc::env {
+
+enum class PreciseKind { kRingHeadway, kRingPosition, kAllVehicles, kApproaches, kSlotNeighbours, kLaneSegments };
+
+PreciseKind precise_kind(const EnvConfig& c);
+
+// Number of floats of the precise observation (figure eight: 2 per initial vehicle).
+int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc);
+
+struct PreciseScratch {
+  std::vector<int32_t> follower;  // (capacity) nearest follower of each vehicle, -1 none
+  std::vector<double> follower_gap;
+};
+
+// Writes precise_dim floats. outflow_vph: the outflow over the observation's window.
+void precise_observation(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc,
+                         const sim::State& s, const RvSlots& slots, double outflow_vph,
+                         PreciseScratch& scratch, float* out);
+
+}  // namespace mtc::env

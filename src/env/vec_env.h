@@ -1,0 +1,76 @@
+#pragma once
+// N environments stepped on a thread pool, EnvPool style: the caller owns preallocated
+// batch buffers and the environments write straight into their slots. Each environment has
+// its own seed stream (derived from the VecEnv seed and its index), so results are
+// bit-identical whatever the thread count. Auto-reset: when an episode ends, the env's
+// observation slot already holds the next episode's first observation and its finished
+// episode's metrics are queued for take_finished().
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "env/environment.h"
+
+namespace mtc::env {
+
+struct Batch {
+  uint8_t* images = nullptr;  // [N, C, 84, 84] for image observations
+  float* vectors = nullptr;   // [N, D] for precise / position observations
+  float* rewards = nullptr;   // [N]
+  uint8_t* terminated = nullptr;  // [N]
+  uint8_t* truncated = nullptr;   // [N]
+};
+
+struct FinishedEpisode {
+  int32_t env = 0;
+  int64_t episode = 0;  // that env's episode counter
+  double episode_return = 0.0;
+  int32_t length = 0;   // RL steps
+  bool terminated = false;
+  int32_t nonfinite_actions = 0;
+  EpisodeMetrics metrics;
+};
+
+class VecEnv {
+ public:
+  VecEnv(const EnvConfig& config, int32_t num_envs, uint64_t seed, int32_t threads);
+  ~VecEnv();
+  VecEnv(const VecEnv&) = delete;
+  VecEnv& operator=(const VecEnv&) = delete;
+
+  int32_t size() const { return static_cast<int32_t>(envs_.size()); }
+  const Env& env(int32_t i) const { return envs_[i]; }
+  int32_t num_slots() const { return envs_[0].num_slots(); }
+  bool image_observation() const { return envs_[0].image_observation(); }
+  int32_t image_bytes() const { return envs_[0].image_bytes(); }
+  int32_t vector_dim() const { return envs_[0].vector_dim(); }
+
+  void reset(const Batch& out);
+  // actions: [N, num_slots]
+  void step(const float* actions, const Batch& out);
+  // Episodes finished since the last call, in env order (deterministic).
+  std::vector<FinishedEpisode> take_finished();
+
+ private:
+  void run_parallel(int job);  // job 0: reset, 1: step
+  void worker(int32_t index, int32_t n_threads);
+  void do_env(int32_t i, int job);
+
+  std::vector<Env> envs_;
+  std::vector<double> returns_;
+  std::vector<std::vector<FinishedEpisode>> finished_;  // per env
+  const float* actions_ = nullptr;
+  Batch batch_;
+  int job_ = 0;
+
+  std::vector<std::thread> threads_;
+  std::mutex mutex_;
+  std::condition_variable start_cv_, done_cv_;
+  uint64_t generation_ = 0;
+  int32_t pending_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace mtc::env

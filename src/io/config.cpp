@@ -1,0 +1,229 @@
+#include "io/config.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+namespace mtc::io {
+namespace {
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    }
+    prev.swap(cur);
+  }
+  return prev[b.size()];
+}
+
+std::string where(const std::string& name, const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return fmt::format("{}:{}:{}", name, m.line + 1, m.column + 1);
+}
+
+const char* type_name(ConfigField::Type t) {
+  switch (t) {
+    case ConfigField::Type::kDouble: return "a number";
+    case ConfigField::Type::kInt: return "an integer";
+    case ConfigField::Type::kBool: return "true or false";
+    case ConfigField::Type::kChoice: return "one of the listed words";
+    case ConfigField::Type::kDoubleRange: return "a pair [low, high] of numbers";
+    case ConfigField::Type::kIntRange: return "a pair [low, high] of integers";
+  }
+  return "?";
+}
+
+double as_number(const YAML::Node& n, const std::string& name, const ConfigField& f, bool integer) {
+  if (!n.IsScalar()) {
+    throw ConfigError(fmt::format("{}: '{}' must be {}", where(name, n), f.key, type_name(f.type)));
+  }
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(fmt::format("{}: '{}' must be {}, not '{}'", where(name, n), f.key,
+                                  type_name(f.type), n.Scalar()));
+  }
+  if (integer && v != std::floor(v)) {
+    throw ConfigError(fmt::format("{}: '{}' must be an integer, not {}", where(name, n), f.key, n.Scalar()));
+  }
+  if (!(v >= f.min && v <= f.max)) {
+    throw ConfigError(fmt::format("{}: '{}' = {} is out of range [{}, {}]{}", where(name, n), f.key,
+                                  n.Scalar(), f.min, f.max, f.help.empty() ? "" : " (" + f.help + ")"));
+  }
+  return v;
+}
+
+void assign(const YAML::Node& n, const std::string& name, const ConfigField& f) {
+  using T = ConfigField::Type;
+  switch (f.type) {
+    case T::kDouble:
+      *static_cast<double*>(f.target) = as_number(n, name, f, false);
+      return;
+    case T::kInt:
+      *static_cast<int*>(f.target) = static_cast<int>(as_number(n, name, f, true));
+      return;
+    case T::kBool: {
+      bool b = false;
+      if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) {
+        throw ConfigError(fmt::format("{}: '{}' must be true or false", where(name, n), f.key));
+      }
+      *static_cast<bool*>(f.target) = b;
+      return;
+    }
+    case T::kChoice: {
+      const std::string v = n.IsScalar() ? n.Scalar() : "";
+      if (std::find(f.choices.begin(), f.choices.end(), v) == f.choices.end()) {
+        std::string all;
+        for (const auto& c : f.choices) all += (all.empty() ? "" : ", ") + c;
+        throw ConfigError(fmt::format("{}: '{}' must be one of {}, not '{}'", where(name, n), f.key, all, v));
+      }
+      *static_cast<std::string*>(f.target) = v;
+      return;
+    }
+    case T::kDoubleRange:
+    case T::kIntRange: {
+      if (!n.IsSequence() || n.size() != 2) {
+        throw ConfigError(fmt::format("{}: '{}' must be {}", where(name, n), f.key, type_name(f.type)));
+      }
+      const bool integer = f.type == T::kIntRange;
+      const double lo = as_number(n[0], name, f, integer), hi = as_number(n[1], name, f, integer);
+      if (lo > hi) throw ConfigError(fmt::format("{}: '{}' has low > high", where(name, n), f.key));
+      if (integer) {
+        static_cast<int*>(f.target)[0] = static_cast<int>(lo);
+        static_cast<int*>(f.target)[1] = static_cast<int>(hi);
+      } else {
+        static_cast<double*>(f.target)[0] = lo;
+        static_cast<double*>(f.target)[1] = hi;
+      }
+      return;
+    }
+  }
+}
+
+void walk(const YAML::Node& node, const std::string& prefix, const std::string& name,
+          const std::vector<ConfigField>& schema, std::vector<std::string>& set) {
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = prefix.empty() ? it->first.Scalar() : prefix + "." + it->first.Scalar();
+    const auto f = std::find_if(schema.begin(), schema.end(), [&](const ConfigField& c) { return c.key == key; });
+    if (f != schema.end()) {
+      assign(it->second, name, *f);
+      if (std::find(set.begin(), set.end(), key) != set.end()) {
+        throw ConfigError(fmt::format("{}: '{}' is given twice", where(name, it->first), key));
+      }
+      set.push_back(key);
+      continue;
+    }
+    const bool is_section = std::any_of(schema.begin(), schema.end(), [&](const ConfigField& c) {
+      return c.key.rfind(key + ".", 0) == 0;
+    });
+    if (is_section && it->second.IsMap()) {
+      walk(it->second, key, name, schema, set);
+      continue;
+    }
+    const std::string hint = closest_key(key, schema);
+    throw ConfigError(fmt::format("{}: unknown key '{}'{}", where(name, it->first), key,
+                                  hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+  }
+}
+
+std::string format_value(const ConfigField& f) {
+  using T = ConfigField::Type;
+  switch (f.type) {
+    case T::kDouble: return fmt::format("{}", *static_cast<const double*>(f.target));
+    case T::kInt: return fmt::format("{}", *static_cast<const int*>(f.target));
+    case T::kBool: return *static_cast<const bool*>(f.target) ? "true" : "false";
+    case T::kChoice: return *static_cast<const std::string*>(f.target);
+    case T::kDoubleRange: {
+      const auto* p = static_cast<const double*>(f.target);
+      return fmt::format("[{}, {}]", p[0], p[1]);
+    }
+    case T::kIntRange: {
+      const auto* p = static_cast<const int*>(f.target);
+      return fmt::format("[{}, {}]", p[0], p[1]);
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string closest_key(const std::string& key, const std::vector<ConfigField>& schema) {
+  std::string best;
+  size_t best_d = 3;
+  for (const ConfigField& f : schema) {
+    const size_t d = edit_distance(key, f.key);
+    // Also match the last component alone (a key put under the wrong section).
+    const auto dot = f.key.rfind('.');
+    const auto kdot = key.rfind('.');
+    const size_t d2 = dot != std::string::npos
+                          ? edit_distance(kdot == std::string::npos ? key : key.substr(kdot + 1), f.key.substr(dot + 1))
+                          : 99;
+    const size_t dm = std::min(d, d2);
+    if (dm < best_d) {
+      best_d = dm;
+      best = f.key;
+    }
+  }
+  return best;
+}
+
+std::vector<std::string> load_yaml_string(const std::string& text, const std::string& name,
+                                          const std::vector<ConfigField>& schema) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(fmt::format("{}:{}:{}: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  std::vector<std::string> set;
+  if (root.IsNull()) return set;
+  if (!root.IsMap()) throw ConfigError(name + ": the config must be a mapping of keys to values");
+  walk(root, "", name, schema, set);
+  return set;
+}
+
+std::vector<std::string> load_yaml(const std::string& path, const std::vector<ConfigField>& schema) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("cannot read config file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_yaml_string(ss.str(), path, schema);
+}
+
+std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string& header) {
+  // Nested mappings from the dotted keys; fields sharing a prefix must be contiguous.
+  std::string out = header;
+  std::vector<std::string> open;  // the sections currently open
+  for (const ConfigField& f : schema) {
+    std::vector<std::string> parts;
+    size_t start = 0;
+    for (;;) {
+      const auto dot = f.key.find('.', start);
+      parts.push_back(f.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    size_t common = 0;
+    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common]) ++common;
+    open.resize(common);
+    for (size_t d = common; d + 1 < parts.size(); ++d) {
+      out += std::string(2 * d, ' ') + parts[d] + ":\n";
+      open.push_back(parts[d]);
+    }
+    out += fmt::format("{}{}: {}{}\n", std::string(2 * (parts.size() - 1), ' '), parts.back(),
+                       format_value(f), f.help.empty() ? "" : "  # " + f.help);
+  }
+  return out;
+}
+
+}  // namespace mtc::io

@@ -1,0 +1,41 @@
+#pragma once
+// Schema-driven YAML config loading: every key a config may hold is declared once (dotted
+// path, type, range or choices, the fields it fills), so unknown keys, wrong types and
+// out-of-range values are rejected with "file:line:col: message (hint)".
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mtc::io {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ConfigField {
+  enum class Type { kDouble, kInt, kBool, kChoice, kDoubleRange, kIntRange };
+  std::string key;   // dotted path, e.g. "network.length_m"
+  Type type = Type::kDouble;
+  void* target = nullptr;   // double*, int*, bool*, std::string*; ranges: two-element arrays
+  double min = -1e300, max = 1e300;
+  std::vector<std::string> choices;  // kChoice
+  std::string help;
+};
+
+// Reads `path` and assigns every key found. Keys not in the schema, values of the wrong
+// type and values out of range throw ConfigError naming file, line, column and a hint.
+// Returns the keys that were set.
+std::vector<std::string> load_yaml(const std::string& path, const std::vector<ConfigField>& schema);
+
+// The same from a YAML string (for tests and --set overrides); `name` stands for the file.
+std::vector<std::string> load_yaml_string(const std::string& text, const std::string& name,
+                                          const std::vector<ConfigField>& schema);
+
+// Every field's current value as a YAML document (the resolved config saved with runs).
+std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string& header);
+
+// The schema key closest to `key` within two edits, or "".
+std::string closest_key(const std::string& key, const std::vector<ConfigField>& schema);
+
+}  // namespace mtc::io

@@ -1,0 +1,137 @@
+#include "render/bev.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+
+#include "render/raster.h"
+
+namespace mtc::render {
+namespace {
+
+// sumo-gui's vehicleQuality 0 shapes (reference notes Sec. 2.1): SUMO switches from the
+// triangle to the pointed box at 8 m; the nose is the front 15 % of the length.
+inline constexpr double kBoxMinLengthM = 8.0;
+inline constexpr double kNoseFraction = 0.15;
+
+bool overlaps(const WorldBox& a, const WorldBox& b) {
+  return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
+}
+
+}  // namespace
+
+BevRenderer::BevRenderer(const sim::Network& net, const Camera& cam)
+    : cam_(cam),
+      mpp_(cam.metres_per_pixel()),
+      layer_(build_road_layer(net, mpp_, cam.radius_m, kRoad, kBackground)),
+      lanes_(net),
+      mask_(static_cast<size_t>(cam.size) * cam.size),
+      scratch_(static_cast<size_t>(cam.size + 1) * cam.size, 0.0f),
+      lane_visible_(net.lanes.size(), 0) {
+  // The inscribed circle as OpenCV's filled circle of radius size/2 about the centre
+  // (reference notes 2.2 step 6), tested at pixel centres.
+  const double half = 0.5 * cam.size;
+  for (int r = 0; r < cam.size; ++r) {
+    for (int c = 0; c < cam.size; ++c) {
+      const double dx = c + 0.5 - half, dy = r + 0.5 - half;
+      mask_[static_cast<size_t>(r) * cam.size + c] = dx * dx + dy * dy <= half * half ? 0xFF : 0;
+    }
+  }
+}
+
+void BevRenderer::render(const sim::Params& params, const sim::State& s, const uint8_t* draw_as_rv,
+                         sim::Vec2 center, uint8_t* out) {
+  const int n = cam_.size;
+  // The static layer is reused every frame. To crop it exactly (a copy, no resampling
+  // blur) the view's top-left corner snaps to the layer's pixel grid (nearest pixel);
+  // vehicles are then drawn at their exact sub-pixel positions relative to that snapped
+  // origin, so `center` lies within half a pixel of the image centre.
+  double uf = std::floor((center.x - layer_.origin_x) / mpp_ - 0.5 * n + 0.5);
+  double vf = std::floor((layer_.origin_y - center.y) / mpp_ - 0.5 * n + 0.5);
+  // A centre far off the network (or NaN) shows background only; keep the integers sane.
+  if (!(std::fabs(uf) < 1e8)) uf = -1e8;
+  if (!(std::fabs(vf) < 1e8)) vf = -1e8;
+  const int64_t u0 = static_cast<int64_t>(uf), v0 = static_cast<int64_t>(vf);
+  const int64_t lw = layer_.width, lh = layer_.height;
+  const int64_t c_lo = std::clamp<int64_t>(-u0, 0, n), c_hi = std::clamp<int64_t>(lw - u0, 0, n);
+  for (int r = 0; r < n; ++r) {
+    uint8_t* row = out + static_cast<std::ptrdiff_t>(r) * n;
+    const int64_t lr = v0 + r;
+    if (lr < 0 || lr >= lh || c_lo >= c_hi) {
+      std::memset(row, kBackground, n);
+      continue;
+    }
+    if (c_lo > 0) std::memset(row, kBackground, c_lo);
+    std::memcpy(row + c_lo, layer_.pixels.data() + lr * lw + u0 + c_lo, c_hi - c_lo);
+    if (c_hi < n) std::memset(row + c_hi, kBackground, n - c_hi);
+  }
+
+  // World -> image pixels: x_px = (x - ox) / mpp, y_px = (oy - y) / mpp (north up).
+  const double ox = layer_.origin_x + uf * mpp_, oy = layer_.origin_y - vf * mpp_;
+  const double inv = 1.0 / mpp_;
+  // Lanes whose centreline box, grown by the longest vehicle, misses the view cannot hold
+  // a visible vehicle: skip their vehicles before locating them on the lane.
+  double reach = 0.0;
+  for (const sim::VehicleType& t : params.types) reach = std::max(reach, t.length_m + t.width_m);
+  const WorldBox view{ox - reach, oy - n * mpp_ - reach, ox + n * mpp_ + reach, oy + reach};
+  for (int32_t l = 0; l < lanes_.num_lanes(); ++l) lane_visible_[l] = overlaps(lanes_.bounds(l), view);
+
+  for (int32_t id = 0; id < s.capacity(); ++id) {
+    const int32_t lane = s.lane[id];
+    if (!s.active[id] || lane < 0 || !lane_visible_[lane]) continue;
+    const sim::VehicleType& t = params.types[s.type[id]];
+    const Pose ps = lanes_.pose(lane, s.pos_m[id]);
+    const double fx = (ps.p.x - ox) * inv, fy = (oy - ps.p.y) * inv;
+    // Backwards along the vehicle and to its left, in image pixels (the y axis flips).
+    const double bx = -ps.ux, by = ps.uy, lx = -ps.uy, ly = -ps.ux;
+    const double len = t.length_m * inv, hw = 0.5 * t.width_m * inv;
+    auto at = [&](double back, double left) {
+      return PixelPoint{static_cast<float>(fx + bx * back + lx * left),
+                        static_cast<float>(fy + by * back + ly * left)};
+    };
+    PixelPoint pts[5];
+    int np = 0;
+    pts[np++] = at(0.0, 0.0);
+    if (t.length_m < kBoxMinLengthM) {
+      pts[np++] = at(len, hw);
+      pts[np++] = at(len, -hw);
+    } else {
+      pts[np++] = at(kNoseFraction * len, hw);
+      pts[np++] = at(len, hw);
+      pts[np++] = at(len, -hw);
+      pts[np++] = at(kNoseFraction * len, -hw);
+    }
+    const bool rv = draw_as_rv != nullptr && draw_as_rv[id] != 0;
+    fill_polygon(pts, np, rv ? kRv : kHv, out, n, n, scratch_.data());
+  }
+
+  if (cam_.circle_mask) {
+    const uint8_t* m = mask_.data();
+    for (size_t i = 0, end = mask_.size(); i < end; ++i) out[i] &= m[i];
+  }
+}
+
+sim::Vec2 vehicle_center(const sim::Network& net, const sim::Params& params, const sim::State& s,
+                         int32_t id) {
+  if (id < 0 || id >= s.capacity() || !s.active[id] || s.lane[id] < 0) return {};
+  const sim::Route& route = net.routes[s.route[id]];
+  int32_t lane = s.lane[id], rp = s.route_pos[id];
+  double pos = s.pos_m[id] - 0.5 * params.types[s.type[id]].length_m;
+  // The rear half may reach back over several short lanes (0.1 m junction lanes), so walk
+  // as far as needed. A looping route's first lane is entered from its last one (every
+  // looping route in mtc loops to lane 0); an open route's first lane has nothing behind.
+  for (int32_t guard = 0; pos < 0.0 && guard < route.lanes.count; ++guard) {
+    int32_t prev = rp - 1;
+    if (rp == 0) {
+      if (route.loop_to < 0) break;
+      prev = route.lanes.count - 1;
+    }
+    rp = prev;
+    lane = net.route_lane(s.route[id], rp);
+    pos += net.lanes[lane].length_m;
+  }
+  return net.position(lane, std::max(0.0, pos));
+}
+
+}  // namespace mtc::render

@@ -1,0 +1,291 @@
+// RL environment layer: slots, rewards and precise observations against hand computations,
+// episode logic, and VecEnv determinism across thread counts.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "env/environment.h"
+#include "env/precise_obs.h"
+#include "env/reward.h"
+#include "env/slots.h"
+#include "env/vec_env.h"
+#include "scenarios/build.h"
+#include "sim/state.h"
+
+namespace mtc {
+namespace {
+
+// A straight one-lane road for hand-made states.
+sim::Network straight_road() {
+  sim::NetworkBuilder b;
+  const int32_t l = b.add_lane("road", 0, 1000, 30, {{0, 0}, {1000, 0}});
+  b.add_route("road", {l});
+  return b.build();
+}
+
+TEST(Slots, FifoFillsShiftsAndIgnoresExtraRvs) {
+  const sim::Network net = straight_road();
+  sim::State s = sim::make_state(net, 1, 10, 0);
+  env::RvSlots slots(2, 10);
+  const int32_t hv = sim::add_vehicle(net, s, {.type = 0, .is_rv = false, .pos_m = 900});
+  const int32_t a = sim::add_vehicle(net, s, {.type = 0, .is_rv = true, .pos_m = 800});
+  const int32_t b = sim::add_vehicle(net, s, {.type = 0, .is_rv = true, .pos_m = 700});
+  const int32_t c = sim::add_vehicle(net, s, {.type = 0, .is_rv = true, .pos_m = 600});
+  slots.update(s);
+  EXPECT_EQ(slots.vehicle(0), a);
+  EXPECT_EQ(slots.vehicle(1), b);
+  EXPECT_EQ(slots.queued(), 3);           // c waits: more RVs than slots
+  EXPECT_FALSE(slots.controlled()[c]);    // and drives / looks like an HV
+  EXPECT_FALSE(slots.controlled()[hv]);
+  s.active[a] = 0;                        // a leaves: b moves up, c gets a slot
+  slots.update(s);
+  EXPECT_EQ(slots.vehicle(0), b);
+  EXPECT_EQ(slots.vehicle(1), c);
+  EXPECT_FALSE(slots.controlled()[a]);
+  // A new RV taking a's old id joins at the back, not at its old place.
+  const int32_t d = sim::add_vehicle(net, s, {.type = 0, .is_rv = true, .pos_m = 10});
+  EXPECT_EQ(d, a);
+  slots.update(s);
+  EXPECT_EQ(slots.vehicle(0), b);
+  EXPECT_EQ(slots.vehicle(1), c);
+  EXPECT_EQ(slots.queued(), 3);
+  s.active[b] = s.active[c] = s.active[d] = 0;
+  slots.update(s);
+  EXPECT_EQ(slots.vehicle(0), -1);
+  EXPECT_EQ(slots.vehicle(1), -1);
+}
+
+TEST(Rewards, MatchHandComputations) {
+  const sim::Network net = straight_road();
+  scenarios::Scenario sc;
+  sc.network = net;
+  sc.params.types = {sim::VehicleType{}};
+  sim::State s = sim::make_state(net, 1, 4, 0);
+  const double speeds[3] = {4.0, 6.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    const int32_t id = sim::add_vehicle(net, s, {.type = 0, .is_rv = k == 1, .pos_m = 500.0 - 20 * k});
+    s.speed_mps[id] = speeds[k];
+  }
+  sim::refresh(net, sc.params, s);
+  env::RvSlots slots(1, 4);
+  slots.update(s);
+  const float action[1] = {-0.5f};
+  // Ring: mean(v) - 4 mean|a| = 10/3 - 2.
+  env::EnvConfig ring = env::default_config("ring");
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kWave, ring, sc, s, slots, action, 0), 10.0 / 3 - 2.0, 1e-9);
+  ring.reward_speed_weight = 0.2;  // reference
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kWave, ring, sc, s, slots, action, 0), 0.2 * 10 / 3 - 2.0, 1e-9);
+  // Desired velocity 10: (sqrt(300) - sqrt(36 + 16 + 100)) / sqrt(300).
+  const double dv = (std::sqrt(300.0) - std::sqrt(152.0)) / std::sqrt(300.0);
+  EXPECT_NEAR(env::desired_velocity(s, 10.0), dv, 1e-6);
+  // Intersection: -dt sum (25 - v)/25 / n - 0.2 x stopped = -0.1 (21 + 19 + 25)/25/3 - 0.2.
+  env::EnvConfig ix = env::default_config("intersection");
+  sc.network.lanes[0].speed_limit_mps = 25;
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kDelay, ix, sc, s, slots, action, 0),
+              -0.1 * (65.0 / 25.0) / (3 + 1e-5) - 0.2, 1e-9);
+  // Merge: desired velocity (20) + 0.1 min(gap/v - 1, 0) for the RV (gap 15 m at 6 m/s:
+  // headway 2.5 s, no penalty), clipped at 0.
+  env::EnvConfig merge = env::default_config("merge");
+  const double dv20 = std::max(0.0, (std::sqrt(1200.0) - std::sqrt(256.0 + 196.0 + 400.0)) / std::sqrt(1200.0));
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kMergeHeadway, merge, sc, s, slots, action, 0), dv20, 1e-6);
+  s.speed_mps[1] = 30.0;  // headway 0.5 s: penalty 0.1 x (0.5 - 1)
+  const double dv20b = std::max(0.0, (std::sqrt(1200.0) - std::sqrt(256.0 + 100.0 + 400.0)) / std::sqrt(1200.0));
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kMergeHeadway, merge, sc, s, slots, action, 0),
+              std::max(0.0, dv20b - 0.05), 1e-6);
+  // Bottleneck: outflow / 2000.
+  env::EnvConfig bn = env::default_config("bottleneck");
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kOutflow, bn, sc, s, slots, action, 1440), 0.72, 1e-12);
+}
+
+TEST(PreciseObservation, RingAndPositionOnly) {
+  const scenarios::Scenario sc = scenarios::build_scenario("ring", {}, 0);
+  sim::State s = sc.initial;
+  s.speed_mps[21] = 3.0;  // the RV
+  s.speed_mps[0] = 4.5;   // its leader
+  env::RvSlots slots(1, s.capacity());
+  slots.update(s);
+  env::PreciseScratch scratch;
+  float obs[3];
+  const env::EnvConfig c = env::default_config("ring");
+  env::precise_observation(env::PreciseKind::kRingHeadway, c, sc, s, slots, 0, scratch, obs);
+  const double headway = s.gap_m[21] + 5.0;  // front to front: L_net / 22 for uniform spacing
+  EXPECT_NEAR(obs[0], 3.0 / 15, 1e-6);
+  EXPECT_NEAR(obs[1], 1.5 / 15, 1e-6);
+  EXPECT_NEAR(obs[2], headway / 270, 1e-6);
+  float pos[1];
+  env::precise_observation(env::PreciseKind::kRingPosition, c, sc, s, slots, 0, scratch, pos);
+  EXPECT_FLOAT_EQ(pos[0], obs[2]);
+}
+
+TEST(PreciseObservation, DimensionsPerEnvironment) {
+  const int expected[5] = {3, 28, 40, 25, 141};
+  const char* envs[5] = {"ring", "figure_eight", "intersection", "merge", "bottleneck"};
+  for (int k = 0; k < 5; ++k) {
+    env::EnvConfig c = env::default_config(envs[k]);
+    c.observation = "precise";
+    env::Env e(c, 1);
+    EXPECT_EQ(e.vector_dim(), expected[k]) << envs[k];
+  }
+}
+
+TEST(PreciseObservation, MergeSlotNeighboursAndBottleneckSegments) {
+  env::EnvConfig c = env::default_config("merge");
+  c.observation = "precise";
+  env::Env e(c, 3);
+  std::vector<float> obs(e.vector_dim());
+  e.reset(nullptr, obs.data());
+  std::vector<float> act(e.num_slots(), 0.0f);
+  for (int k = 0; k < 200; ++k) e.step(act.data(), nullptr, obs.data());
+  const sim::State& s = e.state();
+  const int32_t rv = e.slots().vehicle(0);
+  ASSERT_GE(rv, 0);
+  EXPECT_NEAR(obs[0], s.speed_mps[rv] / 30.0, 1e-6);
+  const int32_t lead = s.leader[rv];
+  if (lead >= 0) EXPECT_NEAR(obs[1], (s.speed_mps[lead] - s.speed_mps[rv]) / 30.0, 1e-6);
+
+  env::EnvConfig b = env::default_config("bottleneck");
+  b.observation = "precise";
+  env::Env eb(b, 3);
+  std::vector<float> ob(eb.vector_dim());
+  eb.reset(nullptr, ob.data());
+  std::vector<float> cap(eb.num_slots(), 23.0f);
+  for (int k = 0; k < 300; ++k) eb.step(cap.data(), nullptr, ob.data());
+  // The HV and RV counts over all segments add up to the vehicles on the segmented lanes.
+  double counted = 0;
+  for (int k = 0; k < 2 * 35; ++k) counted += ob[k] * 20.0;
+  int32_t on_segments = 0;
+  for (int32_t lane : eb.scenario().group("obs_segments")->lanes) {
+    on_segments += eb.state().lane_start[lane + 1] - eb.state().lane_start[lane];
+  }
+  EXPECT_NEAR(counted, on_segments, 1e-3);
+  EXPECT_GT(on_segments, 20);
+}
+
+TEST(Env, EpisodeLogicWarmupHorizonAndNonFiniteActions) {
+  env::EnvConfig c = env::default_config("ring");
+  c.observation = "precise";
+  c.warmup_steps = 100;
+  c.horizon_steps = 50;
+  env::Env e(c, 7);
+  float obs[3];
+  e.reset(nullptr, obs);
+  EXPECT_EQ(e.state().step, 100);  // warm-up simulated, not returned
+  EXPECT_EQ(e.rl_step(), 0);
+  const float a[1] = {0.5f};
+  env::StepResult r;
+  for (int k = 0; k < 50; ++k) {
+    r = e.step(a, nullptr, obs);
+    ASSERT_FALSE(r.terminated);
+    ASSERT_EQ(r.truncated, k == 49);
+  }
+  EXPECT_GT(e.metrics().mean_speed_mps, 0.0);
+  // The RV's realised acceleration follows the clipped command (unless capped for safety).
+  e.reset(nullptr, obs);
+  const float big[1] = {5.0f};  // clipped to 1
+  const double v0 = e.state().speed_mps[e.slots().vehicle(0)];
+  e.step(big, nullptr, obs);
+  EXPECT_LE(e.state().speed_mps[e.slots().vehicle(0)], v0 + 0.1 + 1e-9);
+  // NaN and inf never reach the simulator: the episode is terminated and counted.
+  const int64_t step_before = e.state().step;
+  const float nan[1] = {std::numeric_limits<float>::quiet_NaN()};
+  r = e.step(nan, nullptr, obs);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(r.nonfinite_actions, 1);
+  EXPECT_EQ(e.state().step, step_before);
+}
+
+TEST(Env, RingLengthIsDrawnPerResetFromTheTrainingRange) {
+  env::EnvConfig c = env::default_config("ring");
+  c.observation = "precise";
+  c.warmup_steps = 1;
+  env::Env e(c, 11);
+  float obs[3];
+  std::vector<double> lengths;
+  for (int k = 0; k < 30; ++k) {
+    e.reset(nullptr, obs);
+    const double l = e.scenario().network.total_length_m();
+    EXPECT_GE(l, 220);
+    EXPECT_LE(l, 270);
+    EXPECT_EQ(l, std::floor(l));
+    lengths.push_back(l);
+  }
+  std::sort(lengths.begin(), lengths.end());
+  EXPECT_GT(lengths.back() - lengths.front(), 20);  // it does vary
+}
+
+uint64_t fnv(const void* p, size_t n, uint64_t h) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  for (size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  return h;
+}
+
+uint64_t run_vec(const char* env_name, const char* obs, int threads, uint64_t seed, int steps) {
+  env::EnvConfig c = env::default_config(env_name);
+  c.observation = obs;
+  c.warmup_steps = std::min(c.warmup_steps, 50);
+  c.horizon_steps = 60;  // several auto-resets within the run
+  env::VecEnv v(c, 4, seed, threads);
+  std::vector<uint8_t> images(v.image_observation() ? 4 * v.image_bytes() : 0);
+  std::vector<float> vecs(v.image_observation() ? 0 : 4 * v.vector_dim());
+  std::vector<float> rewards(4);
+  std::vector<uint8_t> term(4), trunc(4);
+  env::Batch batch{images.empty() ? nullptr : images.data(), vecs.empty() ? nullptr : vecs.data(),
+                   rewards.data(), term.data(), trunc.data()};
+  v.reset(batch);
+  std::vector<float> actions(4 * v.num_slots());
+  uint64_t h = 1469598103934665603ull;
+  for (int t = 0; t < steps; ++t) {
+    for (size_t k = 0; k < actions.size(); ++k) actions[k] = static_cast<float>(std::sin(0.1 * t + k));
+    v.step(actions.data(), batch);
+    h = fnv(rewards.data(), rewards.size() * 4, h);
+    h = fnv(term.data(), 4, h);
+    h = fnv(trunc.data(), 4, h);
+    if (!images.empty()) h = fnv(images.data(), images.size(), h);
+    if (!vecs.empty()) h = fnv(vecs.data(), vecs.size() * 4, h);
+  }
+  for (const auto& f : v.take_finished()) h = fnv(&f.episode_return, sizeof f.episode_return, h);
+  return h;
+}
+
+TEST(VecEnv, BitIdenticalForAnyThreadCountAndSeedMatters) {
+  for (const char* env_name : {"ring", "merge"}) {
+    for (const char* obs : {"precise", "image"}) {
+      const uint64_t one = run_vec(env_name, obs, 1, 5, 150);
+      EXPECT_EQ(one, run_vec(env_name, obs, 2, 5, 150)) << env_name << " " << obs;
+      EXPECT_EQ(one, run_vec(env_name, obs, 3, 5, 150)) << env_name << " " << obs;
+      EXPECT_NE(one, run_vec(env_name, obs, 1, 6, 150)) << env_name << " " << obs;
+    }
+  }
+}
+
+TEST(VecEnv, AutoResetReportsFinishedEpisodes) {
+  env::EnvConfig c = env::default_config("ring");
+  c.observation = "precise";
+  c.warmup_steps = 10;
+  c.horizon_steps = 20;
+  env::VecEnv v(c, 2, 1, 2);
+  std::vector<float> vecs(2 * 3), rewards(2);
+  std::vector<uint8_t> term(2), trunc(2);
+  env::Batch batch{nullptr, vecs.data(), rewards.data(), term.data(), trunc.data()};
+  v.reset(batch);
+  std::vector<float> actions(2, 0.0f);
+  int truncations = 0;
+  for (int t = 0; t < 45; ++t) {
+    v.step(actions.data(), batch);
+    truncations += trunc[0] + trunc[1];
+  }
+  EXPECT_EQ(truncations, 4);  // steps 20 and 40 in both envs
+  const auto finished = v.take_finished();
+  ASSERT_EQ(finished.size(), 4u);
+  EXPECT_EQ(finished[0].env, 0);
+  EXPECT_EQ(finished[0].length, 20);
+  EXPECT_EQ(finished[1].episode, 1);
+  EXPECT_TRUE(v.take_finished().empty());
+  EXPECT_EQ(v.env(0).rl_step(), 5);  // the new episodes are running
+}
+
+}  // namespace
+}  // namespace mtc

@@ -1,0 +1,605 @@
+// The bird's-eye-view renderer: exact coverage of the rasterizer, the paper's picture
+// invariants in all five environments, byte-exact goldens and determinism.
+//
+// Goldens live in tests/data/<env>.pgm; after an intended change of the renderer (or of
+// the simulated trajectories) regenerate them with MTC_UPDATE_GOLDEN=1 and look at them.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "io/image.h"
+#include "render/bev.h"
+#include "render/lane_table.h"
+#include "render/raster.h"
+#include "scenarios/build.h"
+#include "sim/step.h"
+
+namespace mtc {
+namespace {
+
+using render::PixelBox;
+using render::PixelPoint;
+
+// ---------------------------------------------------------------- rasterizer
+
+// Coverage of a polygon over a window (window coordinates = image coordinates).
+std::vector<float> coverage(const std::vector<PixelPoint>& poly, const PixelBox& win) {
+  std::vector<float> acc(static_cast<size_t>(win.stride()) * win.height(), 0.0f);
+  render::accumulate_polygon(poly.data(), static_cast<int>(poly.size()), win, acc.data());
+  render::resolve_coverage(win, acc.data());
+  return acc;
+}
+
+float at(const std::vector<float>& cov, const PixelBox& win, int x, int y) {
+  return cov[static_cast<size_t>(y - win.y0) * win.stride() + (x - win.x0)];
+}
+
+double total(const std::vector<float>& cov, const PixelBox& win) {
+  double sum = 0.0;
+  for (int y = win.y0; y < win.y1; ++y) {
+    for (int x = win.x0; x < win.x1; ++x) sum += at(cov, win, x, y);
+  }
+  return sum;
+}
+
+double area(const std::vector<PixelPoint>& poly) {
+  double a2 = 0.0;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const PixelPoint a = poly[k], b = poly[(k + 1) % poly.size()];
+    a2 += static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y;
+  }
+  return std::fabs(a2) / 2.0;
+}
+
+TEST(RasterCoverage, FullyCoveredPixelIsOneAndCornersAreQuarters) {
+  const PixelBox win{0, 0, 5, 5};
+  const auto cov = coverage({{0.5f, 0.5f}, {3.5f, 0.5f}, {3.5f, 3.5f}, {0.5f, 3.5f}}, win);
+  EXPECT_NEAR(at(cov, win, 1, 1), 1.0f, 1e-6);
+  EXPECT_NEAR(at(cov, win, 2, 2), 1.0f, 1e-6);
+  EXPECT_NEAR(at(cov, win, 0, 0), 0.25f, 1e-6);
+  EXPECT_NEAR(at(cov, win, 3, 1), 0.5f, 1e-6);
+  EXPECT_NEAR(at(cov, win, 4, 4), 0.0f, 1e-6);
+}
+
+TEST(RasterCoverage, AxisAlignedEdgeThroughPixelMiddleIsHalf) {
+  const PixelBox win{0, 0, 6, 4};
+  // Both orientations: the sign of the accumulated area must not matter.
+  for (bool reversed : {false, true}) {
+    std::vector<PixelPoint> poly = {{2.5f, -1.0f}, {10.0f, -1.0f}, {10.0f, 1.5f}, {2.5f, 1.5f}};
+    if (reversed) std::reverse(poly.begin(), poly.end());
+    const auto cov = coverage(poly, win);
+    EXPECT_NEAR(at(cov, win, 2, 0), 0.5f, 1e-6);  // vertical edge x = 2.5
+    EXPECT_NEAR(at(cov, win, 3, 1), 0.5f, 1e-6);  // horizontal edge y = 1.5
+    EXPECT_NEAR(at(cov, win, 2, 1), 0.25f, 1e-6);
+    EXPECT_NEAR(at(cov, win, 4, 0), 1.0f, 1e-6);
+    EXPECT_NEAR(at(cov, win, 1, 0), 0.0f, 1e-6);
+    EXPECT_NEAR(at(cov, win, 4, 2), 0.0f, 1e-6);
+  }
+}
+
+TEST(RasterCoverage, TriangleTotalCoverageIsItsArea) {
+  const PixelBox win{0, 0, 12, 12};
+  const std::vector<std::vector<PixelPoint>> tris = {
+      {{0.3f, 0.7f}, {7.9f, 2.2f}, {3.1f, 6.6f}},
+      {{5.5f, 0.2f}, {5.9f, 11.3f}, {5.2f, 11.0f}},     // thin, steep
+      {{0.1f, 5.05f}, {11.8f, 5.6f}, {11.9f, 5.3f}},    // thin, flat
+      {{1.0f, 1.0f}, {2.0f, 1.0f}, {1.5f, 1.3f}},       // inside one row
+      {{2.25f, 3.75f}, {2.75f, 3.25f}, {2.5f, 3.9f}}};  // inside one pixel
+  for (const auto& t : tris) {
+    const auto cov = coverage(t, win);
+    EXPECT_NEAR(total(cov, win), area(t), 1e-3 * area(t));
+  }
+}
+
+TEST(RasterCoverage, ClippedPolygonMatchesTheSameCutFromALargerWindow) {
+  // A triangle crossing all four sides of the 10 x 10 image: each pixel's coverage must
+  // equal the one computed in a window that holds the whole triangle.
+  const std::vector<PixelPoint> tri = {{-6.3f, 2.1f}, {15.7f, -4.4f}, {7.2f, 17.9f}};
+  const PixelBox small{0, 0, 10, 10}, big{-8, -6, 18, 20};
+  const auto a = coverage(tri, small), b = coverage(tri, big);
+  for (int y = 0; y < 10; ++y) {
+    for (int x = 0; x < 10; ++x) EXPECT_NEAR(at(a, small, x, y), at(b, big, x, y), 1e-5);
+  }
+  EXPECT_NEAR(total(b, big), area(tri), 1e-3 * area(tri));
+}
+
+TEST(RasterCoverage, NeverExceedsOneAndOverlapsClamp) {
+  const PixelBox win{0, 0, 16, 16};
+  std::vector<float> acc(static_cast<size_t>(win.stride()) * win.height(), 0.0f);
+  const std::vector<PixelPoint> a = {{1.2f, 1.7f}, {14.1f, 3.3f}, {6.6f, 13.9f}};
+  const std::vector<PixelPoint> b = {{3.3f, 0.4f}, {15.5f, 12.2f}, {0.6f, 9.9f}, {2.0f, 4.0f}};
+  for (int k = 0; k < 3; ++k) render::accumulate_polygon(a.data(), 3, win, acc.data());
+  render::accumulate_polygon(b.data(), 4, win, acc.data());
+  render::resolve_coverage(win, acc.data());
+  float max_c = 0.0f;
+  int full = 0;
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      const float c = at(acc, win, x, y);
+      EXPECT_GE(c, 0.0f);
+      EXPECT_LE(c, 1.0f);
+      max_c = std::max(max_c, c);
+      full += c == 1.0f;
+    }
+  }
+  EXPECT_EQ(max_c, 1.0f);
+  EXPECT_GT(full, 20);
+}
+
+TEST(RasterFill, BlendsByCoverageTouchesOnlyItsBoxAndLeavesScratchZeroed) {
+  const int w = 8, h = 6;
+  std::vector<uint8_t> img(w * h, 200);
+  std::vector<float> scratch((w + 1) * h, 0.0f);
+  // Square [2, 4.5] x [1, 3]: columns 2, 3 full, column 4 half.
+  const PixelPoint sq[4] = {{2.0f, 1.0f}, {4.5f, 1.0f}, {4.5f, 3.0f}, {2.0f, 3.0f}};
+  render::fill_polygon(sq, 4, 100, img.data(), w, h, scratch.data());
+  EXPECT_EQ(img[1 * w + 2], 100);
+  EXPECT_EQ(img[2 * w + 3], 100);
+  EXPECT_EQ(img[1 * w + 4], 150);
+  EXPECT_EQ(img[1 * w + 1], 200);
+  EXPECT_EQ(img[0 * w + 3], 200);
+  EXPECT_EQ(img[3 * w + 3], 200);
+  for (float v : scratch) ASSERT_EQ(v, 0.0f);
+  // Entirely outside, or degenerate: nothing changes.
+  const PixelPoint off[3] = {{-9.0f, 1.0f}, {-1.0f, 1.0f}, {-4.0f, 5.0f}};
+  const PixelPoint nan[3] = {{NAN, 1.0f}, {3.0f, 1.0f}, {4.0f, 5.0f}};
+  const std::vector<uint8_t> before = img;
+  render::fill_polygon(off, 3, 0, img.data(), w, h, scratch.data());
+  render::fill_polygon(nan, 3, 0, img.data(), w, h, scratch.data());
+  EXPECT_EQ(img, before);
+}
+
+// ---------------------------------------------------------------- geometry helpers
+
+TEST(RenderLaneTable, MatchesNetworkPositionAndHeading) {
+  for (const char* env : {"ring", "figure_eight", "merge"}) {
+    const scenarios::Scenario sc = scenarios::build_scenario(env, {}, 1);
+    const render::LaneTable table(sc.network);
+    for (int32_t l = 0; l < sc.network.num_lanes(); ++l) {
+      const double len = sc.network.lanes[l].length_m;
+      for (double f : {-0.1, 0.0, 0.13, 0.5, 0.77, 1.0, 1.2}) {
+        const render::Pose p = table.pose(l, f * len);
+        const sim::Vec2 q = sc.network.position(l, f * len);
+        const double hd = sc.network.heading(l, f * len);
+        EXPECT_NEAR(p.p.x, q.x, 1e-9) << env << " lane " << l;
+        EXPECT_NEAR(p.p.y, q.y, 1e-9) << env << " lane " << l;
+        EXPECT_NEAR(p.ux, std::cos(hd), 1e-9) << env << " lane " << l;
+        EXPECT_NEAR(p.uy, std::sin(hd), 1e-9) << env << " lane " << l;
+      }
+    }
+  }
+}
+
+TEST(RenderVehicleCenter, HalfALengthBehindTheBumperAlongTheRoute) {
+  scenarios::Scenario sc = scenarios::build_scenario("ring", {}, 1);
+  sim::State& s = sc.initial;
+  const double half = 0.5 * sc.params.types[s.type[0]].length_m;
+  // Well inside its lane: straight back along the lane.
+  s.pos_m[0] = 10.0;
+  const sim::Vec2 a = render::vehicle_center(sc.network, sc.params, s, 0);
+  const sim::Vec2 ea = sc.network.position(s.lane[0], 10.0 - half);
+  EXPECT_NEAR(a.x, ea.x, 1e-12);
+  EXPECT_NEAR(a.y, ea.y, 1e-12);
+  // 1 m into the first lane of the looping route: the centre lies on the lane before it,
+  // which is the route's last lane (the ring's 0.1 m junction lane is skipped over too).
+  const sim::Route& route = sc.network.routes[s.route[0]];
+  s.route_pos[0] = 0;
+  s.lane[0] = sc.network.route_lane(s.route[0], 0);
+  s.pos_m[0] = 1.0;
+  const sim::Vec2 b = render::vehicle_center(sc.network, sc.params, s, 0);
+  double back = half - 1.0;
+  int32_t rp = route.lanes.count - 1;
+  while (back > sc.network.lanes[sc.network.route_lane(s.route[0], rp)].length_m) {
+    back -= sc.network.lanes[sc.network.route_lane(s.route[0], rp)].length_m;
+    --rp;
+  }
+  const int32_t prev_lane = sc.network.route_lane(s.route[0], rp);
+  const sim::Vec2 eb =
+      sc.network.position(prev_lane, sc.network.lanes[prev_lane].length_m - back);
+  EXPECT_NEAR(b.x, eb.x, 1e-9);
+  EXPECT_NEAR(b.y, eb.y, 1e-9);
+  // The bumper-to-centre distance is about half a length: the ring bends little over
+  // 2.5 m, but the 0.1 m junction lane passed on the way is drawn as a point.
+  const sim::Vec2 f = sc.network.position(s.lane[0], 1.0);
+  EXPECT_NEAR(std::hypot(f.x - b.x, f.y - b.y), half - 0.1, 0.01);
+}
+
+// ---------------------------------------------------------------- vehicle shapes
+
+// One straight lane of zero width (so nothing but the vehicle has ink) through the origin
+// with the given heading, and one vehicle with its bumper at the origin.
+struct ShapeScene {
+  sim::Network net;
+  sim::Params params;
+  sim::State s;
+};
+
+ShapeScene shape_scene(double length_m, double heading) {
+  ShapeScene sc;
+  sim::NetworkBuilder b;
+  const double dx = std::cos(heading), dy = std::sin(heading);
+  const int32_t lane =
+      b.add_lane("e", 0, 100.0, 30.0, {{-50 * dx, -50 * dy}, {50 * dx, 50 * dy}}, false, 0.0);
+  b.add_route("r", {lane});
+  sc.net = b.build();
+  sim::VehicleType t;
+  t.length_m = length_m;
+  sc.params.types = {t};
+  sc.s = sim::make_state(sc.net, 1, 1, 1);
+  sim::VehicleSpec spec;
+  spec.pos_m = 50.0;
+  sim::add_vehicle(sc.net, sc.s, spec);
+  return sc;
+}
+
+struct Ink {
+  double area_px2 = 0.0, cx = 0.0, cy = 0.0;  // coverage-weighted area and centroid
+};
+
+Ink ink_of(const std::vector<uint8_t>& img, int n, uint8_t gray) {
+  Ink ink;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const double w = (255.0 - img[r * n + c]) / (255.0 - gray);
+      ink.area_px2 += w, ink.cx += w * (c + 0.5), ink.cy += w * (r + 0.5);
+    }
+  }
+  ink.cx /= ink.area_px2, ink.cy /= ink.area_px2;
+  return ink;
+}
+
+TEST(RenderShape, TriangleUnder8mPointedBoxFrom8mWithTheirAreasAndOrientation) {
+  render::Camera cam;
+  cam.radius_m = 15.0;  // 0.357 m per pixel: shapes are tens of pixels
+  cam.circle_mask = false;
+  const double mpp = cam.metres_per_pixel(), w = 1.8;
+  for (double heading : {0.0, 1.5707963267948966, 2.4}) {
+    for (double len : {5.0, 7.99, 8.0, 12.2}) {
+      ShapeScene sc = shape_scene(len, heading);
+      render::BevRenderer r(sc.net, cam);
+      std::vector<uint8_t> img(84 * 84);
+      r.render(sc.params, sc.s, nullptr, {0.0, 0.0}, img.data());
+      const Ink ink = ink_of(img, 84, render::kHv);
+      const bool box = len >= 8.0;
+      // Triangle L w / 2; box 0.85 L w + nose 0.15 L w / 2.
+      const double expect_m2 = box ? 0.925 * len * w : 0.5 * len * w;
+      EXPECT_NEAR(ink.area_px2 * mpp * mpp, expect_m2, 0.01 * expect_m2) << len;
+      // Centroid behind the bumper (at the origin = image centre): 2L/3 for the triangle.
+      const double back_m =
+          box ? (0.85 * len * (0.15 * len + 0.425 * len) + 0.075 * len * (0.1 * len)) /
+                    (0.925 * len)
+              : 2.0 * len / 3.0;
+      // The view snaps to the road layer's pixel grid, so the origin sits within half a
+      // pixel of the centre: where exactly follows from the layer.
+      const render::RoadLayer& layer = r.road_layer();
+      const double u0 = std::floor((0.0 - layer.origin_x) / mpp - 42.0 + 0.5);
+      const double v0 = std::floor((layer.origin_y - 0.0) / mpp - 42.0 + 0.5);
+      const double bumper_x = (0.0 - (layer.origin_x + u0 * mpp)) / mpp;
+      const double bumper_y = ((layer.origin_y - v0 * mpp) - 0.0) / mpp;
+      EXPECT_LE(std::fabs(bumper_x - 42.0), 0.5);
+      EXPECT_LE(std::fabs(bumper_y - 42.0), 0.5);
+      const double ex = bumper_x - std::cos(heading) * back_m / mpp;
+      const double ey = bumper_y + std::sin(heading) * back_m / mpp;  // north up: +y world = up
+      EXPECT_NEAR(ink.cx, ex, 0.05) << len << " heading " << heading;
+      EXPECT_NEAR(ink.cy, ey, 0.05) << len << " heading " << heading;
+    }
+  }
+}
+
+// ---------------------------------------------------------------- the five environments
+
+render::Camera camera_for(const std::string& env) {
+  render::Camera cam;
+  if (env == "ring") cam.radius_m = 28.75;
+  if (env == "figure_eight") cam.radius_m = 21.25;
+  if (env == "intersection") cam.radius_m = 25.0, cam.circle_mask = false;
+  if (env == "merge") cam.radius_m = 41.25;
+  if (env == "bottleneck") cam.radius_m = 25.0;
+  return cam;
+}
+
+struct Scene {
+  scenarios::Scenario sc;
+  sim::State s;
+  int32_t rv = -1;               // the vehicle drawn as the RV
+  std::vector<uint8_t> draw_as_rv;
+};
+
+Scene make_scene(const std::string& env, int steps, uint64_t seed = 1) {
+  Scene sn{scenarios::build_scenario(env, {}, seed), {}, -1, {}};
+  sn.s = sn.sc.initial;
+  for (int k = 0; k < steps; ++k) sim::step(sn.sc.network, sn.sc.params, sn.s);
+  for (int32_t id = 0; id < sn.s.capacity() && sn.rv < 0; ++id) {
+    if (sn.s.active[id] && sn.s.is_rv[id]) sn.rv = id;
+  }
+  for (int32_t id = 0; id < sn.s.capacity() && sn.rv < 0; ++id) {
+    if (sn.s.active[id]) sn.rv = id;
+  }
+  sn.draw_as_rv.assign(sn.s.capacity(), 0);
+  if (sn.rv >= 0) sn.draw_as_rv[sn.rv] = 1;
+  return sn;
+}
+
+// The view the environment uses: on the RV, except the intersection's fixed junction view.
+sim::Vec2 view_center(const std::string& env, const Scene& sn) {
+  if (env == "intersection") return {0.0, 0.0};
+  return render::vehicle_center(sn.sc.network, sn.sc.params, sn.s, sn.rv);
+}
+
+std::vector<uint8_t> frame(render::BevRenderer& r, const Scene& sn, sim::Vec2 center) {
+  std::vector<uint8_t> img(static_cast<size_t>(r.camera().size) * r.camera().size);
+  r.render(sn.sc.params, sn.s, sn.draw_as_rv.data(), center, img.data());
+  return img;
+}
+
+bool outside_circle(int r, int c, int n) {
+  const double dx = c + 0.5 - 0.5 * n, dy = r + 0.5 - 0.5 * n;
+  return dx * dx + dy * dy > 0.25 * n * n;
+}
+
+class RenderEnv : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RenderEnv, RvIsAtTheImageCentre) {
+  const std::string env = GetParam();
+  const Scene sn = make_scene(env, 300);
+  ASSERT_GE(sn.rv, 0);
+  render::BevRenderer r(sn.sc.network, camera_for(env));
+  const auto img = frame(r, sn, render::vehicle_center(sn.sc.network, sn.sc.params, sn.s, sn.rv));
+  // The RV is drawn on black road, so its pixels are 76 c (c = coverage): the darkest
+  // vehicle gray caps them, and at the centre of the body most of a pixel is covered even
+  // at the merge's 0.98 m per pixel (a car is 1.8 m wide at its base, 0.9 m at mid length).
+  int max_c = 0;
+  for (int rr = 41; rr <= 42; ++rr) {
+    for (int cc = 41; cc <= 42; ++cc) max_c = std::max<int>(max_c, img[rr * 84 + cc]);
+  }
+  EXPECT_LE(max_c, render::kRv) << env;
+  EXPECT_GE(max_c, render::kRv * 6 / 10) << env;
+}
+
+TEST_P(RenderEnv, MaskRoadAndBackground) {
+  const std::string env = GetParam();
+  const Scene sn = make_scene(env, 300);
+  const render::Camera cam = camera_for(env);
+  render::BevRenderer r(sn.sc.network, cam);
+  const auto img = frame(r, sn, view_center(env, sn));
+  int white = 0, black_inside = 0, outside_nonzero = 0;
+  for (int rr = 0; rr < 84; ++rr) {
+    for (int cc = 0; cc < 84; ++cc) {
+      const uint8_t v = img[rr * 84 + cc];
+      if (cam.circle_mask && outside_circle(rr, cc, 84)) {
+        outside_nonzero += v != 0;
+      } else {
+        white += v == render::kBackground;
+        black_inside += v == render::kRoad;
+      }
+    }
+  }
+  EXPECT_EQ(outside_nonzero, 0) << env;
+  EXPECT_GT(white, 200) << env;
+  EXPECT_GT(black_inside, 100) << env;
+}
+
+// The road as geometry, independent of the rasterizer: each centreline segment's
+// rectangle (its lane's width) and the junction polygons.
+struct RoadModel {
+  struct Seg {
+    sim::Vec2 a;
+    double ux, uy, len, half;
+  };
+  std::vector<Seg> segs;
+  std::vector<std::vector<sim::Vec2>> junctions;
+
+  explicit RoadModel(const sim::Network& net) {
+    for (const sim::Lane& l : net.lanes) {
+      for (int32_t k = l.shape.begin; k + 1 < l.shape.end(); ++k) {
+        const sim::Vec2 a = net.shape_points[k], b = net.shape_points[k + 1];
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        if (len > 1e-9) segs.push_back({a, (b.x - a.x) / len, (b.y - a.y) / len, len, 0.5 * l.width_m});
+      }
+    }
+    for (const sim::Range& r : net.junction_shapes) {
+      junctions.emplace_back(net.junction_points.begin() + r.begin,
+                             net.junction_points.begin() + r.end());
+    }
+  }
+  static bool in_polygon(const std::vector<sim::Vec2>& poly, sim::Vec2 q) {
+    bool in = false;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+      const sim::Vec2 a = poly[i], b = poly[j];
+      if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+    }
+    return in;
+  }
+  bool in_road(sim::Vec2 q) const {
+    for (const Seg& g : segs) {
+      const double dx = q.x - g.a.x, dy = q.y - g.a.y, t = dx * g.ux + dy * g.uy;
+      if (t >= 0.0 && t <= g.len && std::fabs(dx * g.uy - dy * g.ux) <= g.half) return true;
+    }
+    for (const auto& j : junctions) {
+      if (in_polygon(j, q)) return true;
+    }
+    return false;
+  }
+  // Distance from q to the nearest road surface (m); < 0 when on it (approximately).
+  double clearance(sim::Vec2 q) const {
+    double d = 1e300;
+    for (const Seg& g : segs) {
+      const double dx = q.x - g.a.x, dy = q.y - g.a.y;
+      const double t = std::clamp(dx * g.ux + dy * g.uy, 0.0, g.len);
+      d = std::min(d, std::hypot(dx - t * g.ux, dy - t * g.uy) - g.half);
+    }
+    for (const auto& j : junctions) {
+      if (in_polygon(j, q)) return -1.0;
+      for (size_t i = 0, k = j.size() - 1; i < j.size(); k = i++) {
+        const double ex = j[i].x - j[k].x, ey = j[i].y - j[k].y, el = std::hypot(ex, ey);
+        const double t = std::clamp(((q.x - j[k].x) * ex + (q.y - j[k].y) * ey) / el, 0.0, el);
+        d = std::min(d, std::hypot(q.x - j[k].x - t * ex / el, q.y - j[k].y - t * ey / el));
+      }
+    }
+    return d;
+  }
+};
+
+// World coordinates of the view's top-left corner: the renderer snaps it to the road
+// layer's pixel grid (nearest pixel), which this recomputes from the layer.
+sim::Vec2 view_origin(const render::BevRenderer& r, sim::Vec2 c) {
+  const render::RoadLayer& l = r.road_layer();
+  const double mpp = l.metres_per_pixel, half = 0.5 * r.camera().size;
+  return {l.origin_x + std::floor((c.x - l.origin_x) / mpp - half + 0.5) * mpp,
+          l.origin_y - std::floor((l.origin_y - c.y) / mpp - half + 0.5) * mpp};
+}
+
+TEST_P(RenderEnv, RoadLayerIsPureBlackAndWhiteAwayFromEdges) {
+  const std::string env = GetParam();
+  Scene sn = make_scene(env, 0);
+  std::fill(sn.s.active.begin(), sn.s.active.end(), 0);  // no vehicles at all
+  const render::Camera cam = camera_for(env);
+  render::BevRenderer r(sn.sc.network, cam);
+  const RoadModel road(sn.sc.network);
+  const double mpp = cam.metres_per_pixel();
+  // Views on every lane's start: where strips meet (lane joints, lane drops, ramps, the
+  // junction areas), which is where seams or double darkening would show.
+  int inside = 0, outside = 0, uncertain = 0;
+  for (const sim::Lane& lane : sn.sc.network.lanes) {
+    const sim::Vec2 c = sn.sc.network.shape_points[lane.shape.begin];
+    std::vector<uint8_t> img(84 * 84);
+    r.render(sn.sc.params, sn.s, nullptr, c, img.data());
+    const sim::Vec2 o = view_origin(r, c);
+    for (int rr = 0; rr < 84; ++rr) {
+      for (int cc = 0; cc < 84; ++cc) {
+        if (cam.circle_mask && outside_circle(rr, cc, 84)) continue;
+        const uint8_t v = img[rr * 84 + cc];
+        const sim::Vec2 q{o.x + (cc + 0.5) * mpp, o.y - (rr + 0.5) * mpp};
+        // Well clear of every road piece (more than half a pixel diagonal): background.
+        if (road.clearance(q) > 0.75 * mpp) {
+          ++outside;
+          ASSERT_EQ(v, render::kBackground) << env << " at " << cc << "," << rr;
+          continue;
+        }
+        // The whole pixel on road (corners, edge midpoints and centre all inside the union
+        // of the pieces, which may straddle several strips): fully black, no seams.
+        bool all_in = true;
+        for (int i = 0; i <= 2 && all_in; ++i) {
+          for (int j = 0; j <= 2 && all_in; ++j) {
+            all_in = road.in_road({o.x + (cc + 0.5 * i) * mpp, o.y - (rr + 0.5 * j) * mpp});
+          }
+        }
+        if (all_in) {
+          ++inside;
+          ASSERT_EQ(v, render::kRoad) << env << " at " << cc << "," << rr << " view on lane "
+                                      << lane.edge_id;
+        } else {
+          ++uncertain;
+        }
+      }
+    }
+  }
+  // The classes are not vacuous: most pixels are decided, both colours occur.
+  EXPECT_GT(inside, 1000) << env;
+  EXPECT_GT(outside, 1000) << env;
+  EXPECT_LT(uncertain, (inside + outside) / 4) << env;
+}
+
+TEST_P(RenderEnv, HvGrayAppearsWhenAnHvIsInView) {
+  const std::string env = GetParam();
+  const Scene sn = make_scene(env, 300);
+  render::BevRenderer r(sn.sc.network, camera_for(env));
+  const auto img = frame(r, sn, view_center(env, sn));
+  // Some pixel is (nearly) fully covered by an HV: 179 over black road.
+  int near_hv = 0;
+  for (uint8_t v : img) near_hv += v >= render::kHv - 8 && v <= render::kHv;
+  EXPECT_GT(near_hv, 0) << env;
+}
+
+TEST_P(RenderEnv, SameStateSameBytesAndNoDependenceOnPreviousFrames) {
+  const std::string env = GetParam();
+  const Scene sn = make_scene(env, 200);
+  const Scene later = make_scene(env, 260);
+  render::BevRenderer r(sn.sc.network, camera_for(env));
+  const sim::Vec2 c = view_center(env, sn);
+  const auto a = frame(r, sn, c);
+  const auto other = frame(r, later, view_center(env, later));  // dirties the scratch
+  const auto b = frame(r, sn, c);
+  render::BevRenderer fresh(sn.sc.network, camera_for(env));
+  EXPECT_EQ(a, b) << env;
+  EXPECT_EQ(a, frame(fresh, sn, c)) << env;
+  EXPECT_NE(a, other) << env;
+}
+
+TEST_P(RenderEnv, MatchesGoldenImage) {
+  const std::string env = GetParam();
+  const Scene sn = make_scene(env, 300, 7);
+  render::BevRenderer r(sn.sc.network, camera_for(env));
+  const auto img = frame(r, sn, view_center(env, sn));
+  const std::string path = std::string(MTC_TEST_DATA_DIR) + "/" + env + ".pgm";
+  const char* update = std::getenv("MTC_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") {
+    io::write_pgm(path, img.data(), 84, 84);
+    GTEST_SKIP() << "wrote " << path;
+  }
+  int w = 0, h = 0;
+  const std::vector<uint8_t> golden = io::read_pgm(path, &w, &h);
+  ASSERT_EQ(w, 84);
+  ASSERT_EQ(h, 84);
+  if (golden != img) {
+    const std::string actual =
+        (std::filesystem::temp_directory_path() / ("mtc_render_" + env + ".pgm")).string();
+    io::write_pgm(actual, img.data(), 84, 84);
+    int differ = 0;
+    for (size_t k = 0; k < img.size(); ++k) differ += img[k] != golden[k];
+    FAIL() << env << ": " << differ << " pixels differ from " << path << " (frame written to "
+           << actual << "; MTC_UPDATE_GOLDEN=1 regenerates the goldens after an intended change)";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RenderEnvs, RenderEnv,
+                         ::testing::Values("ring", "figure_eight", "intersection", "merge",
+                                           "bottleneck"),
+                         [](const ::testing::TestParamInfo<const char*>& i) {
+                           return std::string(i.param);
+                         });
+
+TEST(RenderView, OffTheNetworkIsBackgroundThenMask) {
+  const Scene sn = make_scene("ring", 0);
+  render::BevRenderer r(sn.sc.network, camera_for("ring"));
+  for (sim::Vec2 c : {sim::Vec2{5000.0, 0.0}, sim::Vec2{0.0, -1e12}, sim::Vec2{NAN, 0.0}}) {
+    const auto img = frame(r, sn, c);
+    for (int rr = 0; rr < 84; ++rr) {
+      for (int cc = 0; cc < 84; ++cc) {
+        ASSERT_EQ(img[rr * 84 + cc], outside_circle(rr, cc, 84) ? 0 : render::kBackground);
+      }
+    }
+  }
+}
+
+TEST(RenderImageIo, PgmRoundTripAndErrorsNameThePath) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string path = (dir / "mtc_image_io_test.pgm").string();
+  std::vector<uint8_t> img(7 * 3);
+  for (size_t k = 0; k < img.size(); ++k) img[k] = static_cast<uint8_t>(k * 37);
+  io::write_pgm(path, img.data(), 7, 3);
+  int w = 0, h = 0;
+  EXPECT_EQ(io::read_pgm(path, &w, &h), img);
+  EXPECT_EQ(w, 7);
+  EXPECT_EQ(h, 3);
+  const std::string missing = (dir / "mtc_no_such_image.pgm").string();
+  try {
+    io::read_pgm(missing, &w, &h);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos);
+  }
+  const std::string png = (dir / "mtc_image_io_test.png").string();
+  io::write_png_gray(png, img.data(), 7, 3);
+  EXPECT_GT(std::filesystem::file_size(png), 8u);
+  std::filesystem::remove(path);
+  std::filesystem::remove(png);
+}
+
+}  // namespace
+}  // namespace mtc
