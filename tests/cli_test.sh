@@ -65,6 +65,20 @@ for env in figure_eight intersection merge bottleneck; do
 done
 grep -q '"stopped_east_west_approaches"' "$TMP/intersection.json" || { echo "FAIL: intersection lacks its queue"; fails=$((fails+1)); }
 
+# RL environment frames and config errors.
+if "$MTC" render merge --frames 3 --out "$TMP/frames" >/dev/null; then
+  for f in obs_00000.png obs_00002.png episode.gif overview.png; do
+    [[ -s "$TMP/frames/$f" ]] || { echo "FAIL: render --frames did not write $f"; fails=$((fails+1)); }
+  done
+else
+  echo "FAIL: render --frames"; fails=$((fails+1))
+fi
+printf 'env: ring\nsim:\n  dt_s: 0.1\n  horizon: 10\n' > "$TMP/bad.yaml"
+expect_error "bad.yaml:4:3: unknown key 'sim.horizon' \(did you mean 'sim.horizon_steps'\?\)" render ring --frames 1 --config "$TMP/bad.yaml" --out "$TMP/f2"
+expect_error "is for ring, not merge" render merge --frames 1 --config "$TMP/bad.yaml" --out "$TMP/f3"
+expect_error "unknown key 'reward.speed_wieght'" render ring --frames 1 --set reward.speed_wieght=1 --out "$TMP/f4"
+"$MTC" envs | grep -q "configs/bottleneck.yaml" || { echo "FAIL: envs does not list config files"; fails=$((fails+1)); }
+
 # Same seed, same result; another seed, another result.
 h1=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/a" --json | grep state_hash)
 h2=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/b" --json | grep state_hash)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -384,23 +385,47 @@ TEST_P(RenderEnv, MaskRoadAndBackground) {
   EXPECT_GT(black_inside, 100) << env;
 }
 
-// The road as geometry, independent of the rasterizer: each centreline segment's
-// rectangle (its lane's width) and the junction polygons.
+// The road as geometry, independent of the rasterizer, in two bounds:
+// - a subset of the painted road: each centreline segment's rectangle, a disc at every
+//   interior vertex of a lane (covered by the miter quads), a smaller disc where a lane
+//   continues into the next (radius h cos(turn/2), inside the bevel), junction polygons;
+// - a superset: capsules (all points within half a width of a segment) and junctions.
 struct RoadModel {
   struct Seg {
     sim::Vec2 a;
     double ux, uy, len, half;
   };
+  struct Disc {
+    sim::Vec2 c;
+    double r;
+  };
   std::vector<Seg> segs;
+  std::vector<Disc> discs;
   std::vector<std::vector<sim::Vec2>> junctions;
 
   explicit RoadModel(const sim::Network& net) {
-    for (const sim::Lane& l : net.lanes) {
-      for (int32_t k = l.shape.begin; k + 1 < l.shape.end(); ++k) {
+    std::vector<std::vector<Seg>> lane_segs(net.lanes.size());
+    for (size_t l = 0; l < net.lanes.size(); ++l) {
+      const sim::Lane& lane = net.lanes[l];
+      for (int32_t k = lane.shape.begin; k + 1 < lane.shape.end(); ++k) {
         const sim::Vec2 a = net.shape_points[k], b = net.shape_points[k + 1];
         const double len = std::hypot(b.x - a.x, b.y - a.y);
-        if (len > 1e-9) segs.push_back({a, (b.x - a.x) / len, (b.y - a.y) / len, len, 0.5 * l.width_m});
+        if (len > 1e-9) {
+          lane_segs[l].push_back({a, (b.x - a.x) / len, (b.y - a.y) / len, len, 0.5 * lane.width_m});
+        }
       }
+      for (size_t k = 1; k < lane_segs[l].size(); ++k) discs.push_back({lane_segs[l][k].a, 0.5 * lane.width_m});
+      segs.insert(segs.end(), lane_segs[l].begin(), lane_segs[l].end());
+    }
+    for (const sim::Link& link : net.links) {
+      const auto &from = lane_segs[link.from_lane], &to = lane_segs[link.to_lane];
+      if (from.empty() || to.empty()) continue;
+      const Seg& f = from.back();
+      const sim::Vec2 end{f.a.x + f.ux * f.len, f.a.y + f.uy * f.len};
+      if (std::hypot(end.x - to.front().a.x, end.y - to.front().a.y) > 1e-6) continue;
+      const double cos_turn = std::clamp(f.ux * to.front().ux + f.uy * to.front().uy, -1.0, 1.0);
+      const double cos_half = std::sqrt(0.5 * (1.0 + cos_turn));
+      discs.push_back({end, std::min(f.half, to.front().half) * cos_half});
     }
     for (const sim::Range& r : net.junction_shapes) {
       junctions.emplace_back(net.junction_points.begin() + r.begin,
@@ -415,17 +440,29 @@ struct RoadModel {
     }
     return in;
   }
-  bool in_road(sim::Vec2 q) const {
+  static double dist_to_edges(const std::vector<sim::Vec2>& poly, sim::Vec2 q) {
+    double d = 1e300;
+    for (size_t i = 0, k = poly.size() - 1; i < poly.size(); k = i++) {
+      const double ex = poly[i].x - poly[k].x, ey = poly[i].y - poly[k].y, el = std::hypot(ex, ey);
+      const double t = std::clamp(((q.x - poly[k].x) * ex + (q.y - poly[k].y) * ey) / el, 0.0, el);
+      d = std::min(d, std::hypot(q.x - poly[k].x - t * ex / el, q.y - poly[k].y - t * ey / el));
+    }
+    return d;
+  }
+  // How deep q lies inside the subset (m): a lower bound of its distance to the background.
+  double depth(sim::Vec2 q) const {
+    double best = -1e300;
     for (const Seg& g : segs) {
       const double dx = q.x - g.a.x, dy = q.y - g.a.y, t = dx * g.ux + dy * g.uy;
-      if (t >= 0.0 && t <= g.len && std::fabs(dx * g.uy - dy * g.ux) <= g.half) return true;
+      best = std::max(best, std::min({t, g.len - t, g.half - std::fabs(dx * g.uy - dy * g.ux)}));
     }
+    for (const Disc& c : discs) best = std::max(best, c.r - std::hypot(q.x - c.c.x, q.y - c.c.y));
     for (const auto& j : junctions) {
-      if (in_polygon(j, q)) return true;
+      if (in_polygon(j, q)) best = std::max(best, dist_to_edges(j, q));
     }
-    return false;
+    return best;
   }
-  // Distance from q to the nearest road surface (m); < 0 when on it (approximately).
+  // Distance from q to the superset (m); <= 0 on it.
   double clearance(sim::Vec2 q) const {
     double d = 1e300;
     for (const Seg& g : segs) {
@@ -433,14 +470,7 @@ struct RoadModel {
       const double t = std::clamp(dx * g.ux + dy * g.uy, 0.0, g.len);
       d = std::min(d, std::hypot(dx - t * g.ux, dy - t * g.uy) - g.half);
     }
-    for (const auto& j : junctions) {
-      if (in_polygon(j, q)) return -1.0;
-      for (size_t i = 0, k = j.size() - 1; i < j.size(); k = i++) {
-        const double ex = j[i].x - j[k].x, ey = j[i].y - j[k].y, el = std::hypot(ex, ey);
-        const double t = std::clamp(((q.x - j[k].x) * ex + (q.y - j[k].y) * ey) / el, 0.0, el);
-        d = std::min(d, std::hypot(q.x - j[k].x - t * ex / el, q.y - j[k].y - t * ey / el));
-      }
-    }
+    for (const auto& j : junctions) d = std::min(d, in_polygon(j, q) ? -1.0 : dist_to_edges(j, q));
     return d;
   }
 };
@@ -475,18 +505,21 @@ TEST_P(RenderEnv, RoadLayerIsPureBlackAndWhiteAwayFromEdges) {
         if (cam.circle_mask && outside_circle(rr, cc, 84)) continue;
         const uint8_t v = img[rr * 84 + cc];
         const sim::Vec2 q{o.x + (cc + 0.5) * mpp, o.y - (rr + 0.5) * mpp};
-        // Well clear of every road piece (more than half a pixel diagonal): background.
-        if (road.clearance(q) > 0.75 * mpp) {
+        // Well clear of the superset (half a pixel diagonal, plus 0.1 m for miter tips
+        // reaching past the capsules): background.
+        if (road.clearance(q) > 0.75 * mpp + 0.1) {
           ++outside;
           ASSERT_EQ(v, render::kBackground) << env << " at " << cc << "," << rr;
           continue;
         }
-        // The whole pixel on road (corners, edge midpoints and centre all inside the union
-        // of the pieces, which may straddle several strips): fully black, no seams.
+        // 5 x 5 samples 0.25 px apart, each deeper than the 0.177 px half diagonal of its
+        // cell in the subset: the whole pixel is road (also where it straddles several
+        // strips, i.e. at every seam) and must be fully black.
         bool all_in = true;
-        for (int i = 0; i <= 2 && all_in; ++i) {
-          for (int j = 0; j <= 2 && all_in; ++j) {
-            all_in = road.in_road({o.x + (cc + 0.5 * i) * mpp, o.y - (rr + 0.5 * j) * mpp});
+        for (int i = 0; i < 5 && all_in; ++i) {
+          for (int j = 0; j < 5 && all_in; ++j) {
+            all_in = road.depth({o.x + (cc + 0.125 + 0.25 * i) * mpp,
+                                 o.y - (rr + 0.125 + 0.25 * j) * mpp}) >= 0.18 * mpp;
           }
         }
         if (all_in) {
@@ -540,7 +573,8 @@ TEST_P(RenderEnv, MatchesGoldenImage) {
   const char* update = std::getenv("MTC_UPDATE_GOLDEN");
   if (update != nullptr && std::string(update) == "1") {
     io::write_pgm(path, img.data(), 84, 84);
-    GTEST_SKIP() << "wrote " << path;
+    std::cout << "wrote " << path << "\n";
+    return;
   }
   int w = 0, h = 0;
   const std::vector<uint8_t> golden = io::read_pgm(path, &w, &h);

@@ -136,7 +136,7 @@ void check(const EnvConfig& c) {
   }
 }
 
-EnvConfig load_config(const std::string& path) {
+EnvConfig load_config(const std::string& path, const std::string& expected_env) {
   // The environment decides which keys exist, so read the top-level 'env:' line first.
   std::ifstream in(path);
   if (!in) throw io::ConfigError("cannot read config file '" + path + "'");
@@ -151,6 +151,9 @@ EnvConfig load_config(const std::string& path) {
     }
   }
   if (env.empty()) throw io::ConfigError(path + ": the config must start with 'env: <name>'");
+  if (!expected_env.empty() && env != expected_env) {
+    throw io::ConfigError("config '" + path + "' is for " + env + ", not " + expected_env);
+  }
   EnvConfig c;
   try {
     c = default_config(env);

@@ -62,10 +62,11 @@ EnvConfig default_config(const std::string& env);
 // The schema of the keys an environment's config may hold, bound to c's fields.
 std::vector<io::ConfigField> config_schema(EnvConfig& c);
 
-// default_config(env of the file) overridden by the file. The file must name its env.
+// default_config(env of the file) overridden by the file. The file must name its env
+// (and be for expected_env when one is given).
 // Throws io::ConfigError with file:line:col on any problem, std::invalid_argument for
 // inconsistent values (e.g. an image observation with a zero camera radius).
-EnvConfig load_config(const std::string& path);
+EnvConfig load_config(const std::string& path, const std::string& expected_env = "");
 // Applies "key=value" overrides (the CLI's --set) on top of c.
 void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values);
 void check(const EnvConfig& c);

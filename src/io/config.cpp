@@ -168,7 +168,9 @@ std::string closest_key(const std::string& key, const std::vector<ConfigField>& 
     const size_t d2 = dot != std::string::npos
                           ? edit_distance(kdot == std::string::npos ? key : key.substr(kdot + 1), f.key.substr(dot + 1))
                           : 99;
-    const size_t dm = std::min(d, d2);
+    size_t dm = std::min(d, d2);
+    // A truncated key ("sim.horizon" for "sim.horizon_steps") is a near miss too.
+    if (f.key.size() > key.size() && f.key.compare(0, key.size(), key) == 0) dm = std::min<size_t>(dm, 1);
     if (dm < best_d) {
       best_d = dm;
       best = f.key;

@@ -30,12 +30,14 @@ BevRenderer::BevRenderer(const sim::Network& net, const Camera& cam)
       scratch_(static_cast<size_t>(cam.size + 1) * cam.size, 0.0f),
       lane_visible_(net.lanes.size(), 0) {
   // The inscribed circle as OpenCV's filled circle of radius size/2 about the centre
-  // (reference notes 2.2 step 6), tested at pixel centres.
+  // (reference notes 2.2 step 6), tested at pixel centres; all 0xFF without a mask, so
+  // the crop applies it unconditionally.
   const double half = 0.5 * cam.size;
   for (int r = 0; r < cam.size; ++r) {
     for (int c = 0; c < cam.size; ++c) {
       const double dx = c + 0.5 - half, dy = r + 0.5 - half;
-      mask_[static_cast<size_t>(r) * cam.size + c] = dx * dx + dy * dy <= half * half ? 0xFF : 0;
+      mask_[static_cast<size_t>(r) * cam.size + c] =
+          !cam.circle_mask || dx * dx + dy * dy <= half * half ? 0xFF : 0;
     }
   }
 }
@@ -55,16 +57,21 @@ void BevRenderer::render(const sim::Params& params, const sim::State& s, const u
   const int64_t u0 = static_cast<int64_t>(uf), v0 = static_cast<int64_t>(vf);
   const int64_t lw = layer_.width, lh = layer_.height;
   const int64_t c_lo = std::clamp<int64_t>(-u0, 0, n), c_hi = std::clamp<int64_t>(lw - u0, 0, n);
+  const uint8_t* mask = mask_.data();
   for (int r = 0; r < n; ++r) {
-    uint8_t* row = out + static_cast<std::ptrdiff_t>(r) * n;
+    uint8_t* __restrict row = out + static_cast<std::ptrdiff_t>(r) * n;
+    const uint8_t* __restrict m = mask + static_cast<std::ptrdiff_t>(r) * n;
     const int64_t lr = v0 + r;
     if (lr < 0 || lr >= lh || c_lo >= c_hi) {
-      std::memset(row, kBackground, n);
+      for (int c = 0; c < n; ++c) row[c] = kBackground & m[c];
       continue;
     }
-    if (c_lo > 0) std::memset(row, kBackground, c_lo);
-    std::memcpy(row + c_lo, layer_.pixels.data() + lr * lw + u0 + c_lo, c_hi - c_lo);
-    if (c_hi < n) std::memset(row + c_hi, kBackground, n - c_hi);
+    // Copy and mask in one pass (no library calls: rows are only 84 bytes); columns
+    // beyond the layer's sides are background.
+    const uint8_t* __restrict src = layer_.pixels.data() + lr * lw;
+    for (int64_t c = 0; c < c_lo; ++c) row[c] = kBackground & m[c];
+    for (int64_t c = c_lo; c < c_hi; ++c) row[c] = src[u0 + c] & m[c];
+    for (int64_t c = c_hi; c < n; ++c) row[c] = kBackground & m[c];
   }
 
   // World -> image pixels: x_px = (x - ox) / mpp, y_px = (oy - y) / mpp (north up).
@@ -103,12 +110,14 @@ void BevRenderer::render(const sim::Params& params, const sim::State& s, const u
       pts[np++] = at(kNoseFraction * len, -hw);
     }
     const bool rv = draw_as_rv != nullptr && draw_as_rv[id] != 0;
-    fill_polygon(pts, np, rv ? kRv : kHv, out, n, n, scratch_.data());
-  }
-
-  if (cam_.circle_mask) {
-    const uint8_t* m = mask_.data();
-    for (size_t i = 0, end = mask_.size(); i < end; ++i) out[i] &= m[i];
+    const PixelBox box = fill_polygon(pts, np, rv ? kRv : kHv, out, n, n, scratch_.data());
+    // Re-mask only what the vehicle touched (the crop masked everything else already).
+    if (!cam_.circle_mask) continue;
+    for (int r = box.y0; r < box.y1; ++r) {
+      uint8_t* __restrict row = out + static_cast<std::ptrdiff_t>(r) * n;
+      const uint8_t* __restrict m = mask + static_cast<std::ptrdiff_t>(r) * n;
+      for (int c = box.x0; c < box.x1; ++c) row[c] &= m[c];
+    }
   }
 }
 

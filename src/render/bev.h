@@ -49,7 +49,7 @@ class BevRenderer {
   double mpp_;
   RoadLayer layer_;
   LaneTable lanes_;
-  std::vector<uint8_t> mask_;          // (size, size): 0xFF inside the circle, 0 outside
+  std::vector<uint8_t> mask_;          // (size, size): 0xFF inside the circle (or no mask), else 0
   std::vector<float> scratch_;         // (size, size + 1) accumulation rows, kept zeroed
   std::vector<uint8_t> lane_visible_;  // (num_lanes) per-frame culling flags
 };

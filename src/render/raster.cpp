@@ -23,9 +23,12 @@ void deposit_edge(float* acc, int stride, int w, int h, float x0, float y0, floa
   }
   if (y1 <= 0.0f || y0 >= static_cast<float>(h)) return;
   const float dxdy = (x1 - x0) / (y1 - y0);
+  // 1 / (x span of a full row), so only partial rows pay for a division.
+  const float inv_span = 1.0f / std::fabs(dxdy);
   const float fw = static_cast<float>(w);
   const int row_begin = static_cast<int>(std::max(0.0f, y0));  // floor: non-negative
-  const int row_end = std::min(h, static_cast<int>(std::ceil(y1)));
+  int row_end = static_cast<int>(std::min(y1, static_cast<float>(h)));  // ceil: y1 > 0
+  row_end = std::min(h, row_end + (static_cast<float>(row_end) < y1));
   float x = std::clamp(x0 + (std::max(0.0f, y0) - y0) * dxdy, 0.0f, fw);
   for (int y = row_begin; y < row_end; ++y) {
     float* row = acc + static_cast<std::ptrdiff_t>(y) * stride;
@@ -34,12 +37,15 @@ void deposit_edge(float* acc, int stride, int w, int h, float x0, float y0, floa
     const float xnext = ybot == y1 ? x1 : std::clamp(x0 + (ybot - y0) * dxdy, 0.0f, fw);
     const float d = dy * dir;
     const float xa = std::min(x, xnext), xb = std::max(x, xnext);
-    // An edge exactly on x = w belongs to cell w - 1's right border: clamping the floor
-    // keeps every write inside the row's w + 1 cells (the weight then lands in cell w).
-    const float xa_floor = std::min(std::floor(xa), fw - 1.0f);
-    const int xai = static_cast<int>(xa_floor);
-    const float xb_ceil = std::ceil(xb);
-    const int xbi = static_cast<int>(xb_ceil);
+    // x >= 0 here, so truncation is floor (std::floor/ceil cost a dozen instructions
+    // each without SSE4.1). An edge exactly on x = w belongs to cell w - 1's right border:
+    // clamping the floor keeps every write inside the row's w + 1 cells (the weight then
+    // lands in cell w).
+    const int xai = std::min(static_cast<int>(xa), w - 1);
+    const float xa_floor = static_cast<float>(xai);
+    int xbi = static_cast<int>(xb);
+    xbi += static_cast<float>(xbi) < xb;
+    const float xb_ceil = static_cast<float>(xbi);
     if (xbi <= xai + 1) {
       // Within one cell: the area right of the edge's mean x stays in it.
       const float xmf = 0.5f * (x + xnext) - xa_floor;
@@ -48,7 +54,7 @@ void deposit_edge(float* acc, int stride, int w, int h, float x0, float y0, floa
     } else {
       // Across several cells: the covered area grows quadratically in the first and last
       // cell and linearly (s per cell) in between.
-      const float s = 1.0f / (xb - xa);
+      const float s = dy == 1.0f ? inv_span : 1.0f / (xb - xa);
       const float xaf = xa - xa_floor;
       const float a0 = 0.5f * s * (1.0f - xaf) * (1.0f - xaf);
       const float xbf = xb - xb_ceil + 1.0f;
@@ -74,6 +80,11 @@ void deposit_edge(float* acc, int stride, int w, int h, float x0, float y0, floa
 // everything to its right), a piece right of it is dropped (it only covers cells >= w).
 void add_edge(float* acc, int stride, int w, int h, PixelPoint a, PixelPoint b) {
   const float fw = static_cast<float>(w);
+  // The common case (a polygon inside its own box): nothing to split.
+  if (a.x >= 0.0f && b.x >= 0.0f && a.x <= fw && b.x <= fw) {
+    deposit_edge(acc, stride, w, h, a.x, a.y, b.x, b.y);
+    return;
+  }
   float ts[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   int nt = 1;
   if ((a.x < 0.0f) != (b.x < 0.0f)) ts[nt++] = (0.0f - a.x) / (b.x - a.x);
@@ -137,10 +148,10 @@ void resolve_coverage(const PixelBox& window, float* acc) {
   }
 }
 
-void fill_polygon(const PixelPoint* pts, int n, uint8_t gray, uint8_t* img, int w, int h,
-                  float* scratch) {
+PixelBox fill_polygon(const PixelPoint* pts, int n, uint8_t gray, uint8_t* img, int w, int h,
+                      float* scratch) {
   const PixelBox box = polygon_box(pts, n, w, h);
-  if (box.empty()) return;
+  if (box.empty()) return box;
   // The window is the polygon's own box, packed at its own stride in the scratch buffer.
   accumulate_polygon(pts, n, box, scratch);
   const int bw = box.width();
@@ -159,6 +170,7 @@ void fill_polygon(const PixelPoint* pts, int n, uint8_t gray, uint8_t* img, int 
     }
     row[bw] = 0.0f;
   }
+  return box;
 }
 
 }  // namespace mtc::render

@@ -43,7 +43,8 @@ void resolve_coverage(const PixelBox& window, float* acc);
 // area-coverage anti-aliasing, pix = pix (1 - c) + gray c rounded; touches only the rows
 // and columns of its clipped bounding box. `scratch` must hold (w + 1) * h zeroed floats
 // and is left zeroed again, so one buffer serves every polygon of a frame without clears.
-void fill_polygon(const PixelPoint* pts, int n, uint8_t gray, uint8_t* img, int w, int h,
+// Returns the box it touched (empty if the polygon misses the image).
+PixelBox fill_polygon(const PixelPoint* pts, int n, uint8_t gray, uint8_t* img, int w, int h,
                   float* scratch);
 
 }  // namespace mtc::render

@@ -37,7 +37,8 @@ void add_oriented(PixelPoint* pts, int n, const PixelBox& window, float* acc) {
 // A lane strip as one quad per centreline segment. Interior vertices are offset along the
 // miter (the bisector of the two segment normals, lengthened by 1/cos of half the turn)
 // so the strip keeps its full width through bends and neighbouring quads meet edge to
-// edge instead of overlapping on the outside of a bend and gapping on the inside.
+// edge (quads built from each segment's own normal would gap on the outside of a bend
+// and overlap on the inside).
 void add_lane_strip(const sim::Network& net, const sim::Lane& lane, const LayerFrame& frame,
                     const PixelBox& window, float* acc) {
   // Centreline without repeated points (zero-length segments have no normal).
@@ -57,10 +58,13 @@ void add_lane_strip(const sim::Network& net, const sim::Lane& lane, const LayerF
   std::vector<sim::Vec2> left(n), right(n);
   for (size_t k = 0; k < n; ++k) {
     const sim::Vec2 na = normal[k == 0 ? 0 : k - 1], nb = normal[k + 1 == n ? n - 2 : k];
-    double mx = na.x + nb.x, my = na.y + nb.y;
-    const double mlen = std::hypot(mx, my);
-    // A near reversal has no useful miter: fall back to the incoming normal.
-    if (mlen < 1e-6) mx = na.x, my = na.y; else mx /= mlen, my /= mlen;
+    // The miter direction; a near reversal has none: fall back to the incoming normal.
+    double mx = na.x, my = na.y;
+    const double mlen = std::hypot(na.x + nb.x, na.y + nb.y);
+    if (mlen >= 1e-6) {
+      mx = (na.x + nb.x) / mlen;
+      my = (na.y + nb.y) / mlen;
+    }
     // Limit the miter (at most 4 half widths) for sharp turns, as stroking libraries do.
     const double cos_half = std::max(0.25, mx * nb.x + my * nb.y);
     const double off = half / cos_half;
