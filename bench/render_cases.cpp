@@ -55,8 +55,8 @@ void render_frame(benchmark::State& bs, View v, bool with_center) {
   }
   const double frames = static_cast<double>(bs.iterations());
   bs.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
-  bs.counters["ns_per_frame"] = benchmark::Counter(
-      frames * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  bs.counters["ns_per_frame"] =
+      benchmark::Counter(frames * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   bs.counters["vehicles"] = s.num_active;
 }
 

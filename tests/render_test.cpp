@@ -1,159 +1,27 @@
-// The bird's-eye-view renderer: exact coverage of the rasterizer, the paper's picture
-// invariants in all five environments, byte-exact goldens and determinism.
+// The bird's-eye-view renderer: vehicle shapes, the paper's picture invariants in all
+// five environments, byte-exact goldens and determinism (the rasterizer: raster_test.cpp).
 //
 // Goldens live in tests/data/<env>.pgm; after an intended change of the renderer (or of
 // the simulated trajectories) regenerate them with MTC_UPDATE_GOLDEN=1 and look at them.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "io/image.h"
 #include "render/bev.h"
 #include "render/lane_table.h"
-#include "render/raster.h"
 #include "scenarios/build.h"
 #include "sim/step.h"
 
 namespace mtc {
 namespace {
-
-using render::PixelBox;
-using render::PixelPoint;
-
-// ---------------------------------------------------------------- rasterizer
-
-// Coverage of a polygon over a window (window coordinates = image coordinates).
-std::vector<float> coverage(const std::vector<PixelPoint>& poly, const PixelBox& win) {
-  std::vector<float> acc(static_cast<size_t>(win.stride()) * win.height(), 0.0f);
-  render::accumulate_polygon(poly.data(), static_cast<int>(poly.size()), win, acc.data());
-  render::resolve_coverage(win, acc.data());
-  return acc;
-}
-
-float at(const std::vector<float>& cov, const PixelBox& win, int x, int y) {
-  return cov[static_cast<size_t>(y - win.y0) * win.stride() + (x - win.x0)];
-}
-
-double total(const std::vector<float>& cov, const PixelBox& win) {
-  double sum = 0.0;
-  for (int y = win.y0; y < win.y1; ++y) {
-    for (int x = win.x0; x < win.x1; ++x) sum += at(cov, win, x, y);
-  }
-  return sum;
-}
-
-double area(const std::vector<PixelPoint>& poly) {
-  double a2 = 0.0;
-  for (size_t k = 0; k < poly.size(); ++k) {
-    const PixelPoint a = poly[k], b = poly[(k + 1) % poly.size()];
-    a2 += static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y;
-  }
-  return std::fabs(a2) / 2.0;
-}
-
-TEST(RasterCoverage, FullyCoveredPixelIsOneAndCornersAreQuarters) {
-  const PixelBox win{0, 0, 5, 5};
-  const auto cov = coverage({{0.5f, 0.5f}, {3.5f, 0.5f}, {3.5f, 3.5f}, {0.5f, 3.5f}}, win);
-  EXPECT_NEAR(at(cov, win, 1, 1), 1.0f, 1e-6);
-  EXPECT_NEAR(at(cov, win, 2, 2), 1.0f, 1e-6);
-  EXPECT_NEAR(at(cov, win, 0, 0), 0.25f, 1e-6);
-  EXPECT_NEAR(at(cov, win, 3, 1), 0.5f, 1e-6);
-  EXPECT_NEAR(at(cov, win, 4, 4), 0.0f, 1e-6);
-}
-
-TEST(RasterCoverage, AxisAlignedEdgeThroughPixelMiddleIsHalf) {
-  const PixelBox win{0, 0, 6, 4};
-  // Both orientations: the sign of the accumulated area must not matter.
-  for (bool reversed : {false, true}) {
-    std::vector<PixelPoint> poly = {{2.5f, -1.0f}, {10.0f, -1.0f}, {10.0f, 1.5f}, {2.5f, 1.5f}};
-    if (reversed) std::reverse(poly.begin(), poly.end());
-    const auto cov = coverage(poly, win);
-    EXPECT_NEAR(at(cov, win, 2, 0), 0.5f, 1e-6);  // vertical edge x = 2.5
-    EXPECT_NEAR(at(cov, win, 3, 1), 0.5f, 1e-6);  // horizontal edge y = 1.5
-    EXPECT_NEAR(at(cov, win, 2, 1), 0.25f, 1e-6);
-    EXPECT_NEAR(at(cov, win, 4, 0), 1.0f, 1e-6);
-    EXPECT_NEAR(at(cov, win, 1, 0), 0.0f, 1e-6);
-    EXPECT_NEAR(at(cov, win, 4, 2), 0.0f, 1e-6);
-  }
-}
-
-TEST(RasterCoverage, TriangleTotalCoverageIsItsArea) {
-  const PixelBox win{0, 0, 12, 12};
-  const std::vector<std::vector<PixelPoint>> tris = {
-      {{0.3f, 0.7f}, {7.9f, 2.2f}, {3.1f, 6.6f}},
-      {{5.5f, 0.2f}, {5.9f, 11.3f}, {5.2f, 11.0f}},     // thin, steep
-      {{0.1f, 5.05f}, {11.8f, 5.6f}, {11.9f, 5.3f}},    // thin, flat
-      {{1.0f, 1.0f}, {2.0f, 1.0f}, {1.5f, 1.3f}},       // inside one row
-      {{2.25f, 3.75f}, {2.75f, 3.25f}, {2.5f, 3.9f}}};  // inside one pixel
-  for (const auto& t : tris) {
-    const auto cov = coverage(t, win);
-    EXPECT_NEAR(total(cov, win), area(t), 1e-3 * area(t));
-  }
-}
-
-TEST(RasterCoverage, ClippedPolygonMatchesTheSameCutFromALargerWindow) {
-  // A triangle crossing all four sides of the 10 x 10 image: each pixel's coverage must
-  // equal the one computed in a window that holds the whole triangle.
-  const std::vector<PixelPoint> tri = {{-6.3f, 2.1f}, {15.7f, -4.4f}, {7.2f, 17.9f}};
-  const PixelBox small{0, 0, 10, 10}, big{-8, -6, 18, 20};
-  const auto a = coverage(tri, small), b = coverage(tri, big);
-  for (int y = 0; y < 10; ++y) {
-    for (int x = 0; x < 10; ++x) EXPECT_NEAR(at(a, small, x, y), at(b, big, x, y), 1e-5);
-  }
-  EXPECT_NEAR(total(b, big), area(tri), 1e-3 * area(tri));
-}
-
-TEST(RasterCoverage, NeverExceedsOneAndOverlapsClamp) {
-  const PixelBox win{0, 0, 16, 16};
-  std::vector<float> acc(static_cast<size_t>(win.stride()) * win.height(), 0.0f);
-  const std::vector<PixelPoint> a = {{1.2f, 1.7f}, {14.1f, 3.3f}, {6.6f, 13.9f}};
-  const std::vector<PixelPoint> b = {{3.3f, 0.4f}, {15.5f, 12.2f}, {0.6f, 9.9f}, {2.0f, 4.0f}};
-  for (int k = 0; k < 3; ++k) render::accumulate_polygon(a.data(), 3, win, acc.data());
-  render::accumulate_polygon(b.data(), 4, win, acc.data());
-  render::resolve_coverage(win, acc.data());
-  float max_c = 0.0f;
-  int full = 0;
-  for (int y = 0; y < 16; ++y) {
-    for (int x = 0; x < 16; ++x) {
-      const float c = at(acc, win, x, y);
-      EXPECT_GE(c, 0.0f);
-      EXPECT_LE(c, 1.0f);
-      max_c = std::max(max_c, c);
-      full += c == 1.0f;
-    }
-  }
-  EXPECT_EQ(max_c, 1.0f);
-  EXPECT_GT(full, 20);
-}
-
-TEST(RasterFill, BlendsByCoverageTouchesOnlyItsBoxAndLeavesScratchZeroed) {
-  const int w = 8, h = 6;
-  std::vector<uint8_t> img(w * h, 200);
-  std::vector<float> scratch((w + 1) * h, 0.0f);
-  // Square [2, 4.5] x [1, 3]: columns 2, 3 full, column 4 half.
-  const PixelPoint sq[4] = {{2.0f, 1.0f}, {4.5f, 1.0f}, {4.5f, 3.0f}, {2.0f, 3.0f}};
-  render::fill_polygon(sq, 4, 100, img.data(), w, h, scratch.data());
-  EXPECT_EQ(img[1 * w + 2], 100);
-  EXPECT_EQ(img[2 * w + 3], 100);
-  EXPECT_EQ(img[1 * w + 4], 150);
-  EXPECT_EQ(img[1 * w + 1], 200);
-  EXPECT_EQ(img[0 * w + 3], 200);
-  EXPECT_EQ(img[3 * w + 3], 200);
-  for (float v : scratch) ASSERT_EQ(v, 0.0f);
-  // Entirely outside, or degenerate: nothing changes.
-  const PixelPoint off[3] = {{-9.0f, 1.0f}, {-1.0f, 1.0f}, {-4.0f, 5.0f}};
-  const PixelPoint nan[3] = {{NAN, 1.0f}, {3.0f, 1.0f}, {4.0f, 5.0f}};
-  const std::vector<uint8_t> before = img;
-  render::fill_polygon(off, 3, 0, img.data(), w, h, scratch.data());
-  render::fill_polygon(nan, 3, 0, img.data(), w, h, scratch.data());
-  EXPECT_EQ(img, before);
-}
 
 // ---------------------------------------------------------------- geometry helpers
 
@@ -176,38 +44,57 @@ TEST(RenderLaneTable, MatchesNetworkPositionAndHeading) {
   }
 }
 
-TEST(RenderVehicleCenter, HalfALengthBehindTheBumperAlongTheRoute) {
+TEST(RenderVehicleCenter, HalfALengthBehindTheBumperAsTheBodyIsDrawn) {
   scenarios::Scenario sc = scenarios::build_scenario("ring", {}, 1);
   sim::State& s = sc.initial;
   const double half = 0.5 * sc.params.types[s.type[0]].length_m;
-  // Well inside its lane: straight back along the lane.
+  const double radius = sc.network.total_length_m() / (2.0 * std::numbers::pi);
+  // The centre lies on the lane (the ring's circle, up to the chords' sagitta of 8 mm)
+  // half a length back from the bumper (a 2.5 m arc's chord is 0.4 mm shorter). `slack`:
+  // walking back through a 0.1 m junction lane that overlaps the next lane's start.
+  auto check = [&](const char* what, double slack) {
+    const sim::Vec2 c = render::vehicle_center(sc.network, sc.params, s, 0);
+    const sim::Vec2 f = sc.network.position(s.lane[0], s.pos_m[0]);
+    EXPECT_NEAR(std::hypot(c.x, c.y), radius, 0.01) << what;
+    EXPECT_LE(std::hypot(c.x - f.x, c.y - f.y), half + 0.001) << what;
+    EXPECT_GE(std::hypot(c.x - f.x, c.y - f.y), half - 0.001 - slack) << what;
+  };
   s.pos_m[0] = 10.0;
-  const sim::Vec2 a = render::vehicle_center(sc.network, sc.params, s, 0);
-  const sim::Vec2 ea = sc.network.position(s.lane[0], 10.0 - half);
-  EXPECT_NEAR(a.x, ea.x, 1e-12);
-  EXPECT_NEAR(a.y, ea.y, 1e-12);
-  // 1 m into the first lane of the looping route: the centre lies on the lane before it,
-  // which is the route's last lane (the ring's 0.1 m junction lane is skipped over too).
-  const sim::Route& route = sc.network.routes[s.route[0]];
+  check("inside its lane", 0.0);
+  // 1 m into the first lane of the looping route: the centre lies back on the route's
+  // last lanes, past the junction lane.
   s.route_pos[0] = 0;
   s.lane[0] = sc.network.route_lane(s.route[0], 0);
   s.pos_m[0] = 1.0;
-  const sim::Vec2 b = render::vehicle_center(sc.network, sc.params, s, 0);
-  double back = half - 1.0;
-  int32_t rp = route.lanes.count - 1;
-  while (back > sc.network.lanes[sc.network.route_lane(s.route[0], rp)].length_m) {
-    back -= sc.network.lanes[sc.network.route_lane(s.route[0], rp)].length_m;
-    --rp;
+  check("over the loop's seam", 0.1);
+  EXPECT_EQ(render::vehicle_center(sc.network, sc.params, s, 1000000).x, 0.0);  // no such id
+
+  // A straight lane whose driving length (280 m) exceeds its drawn length (240 m): the
+  // centre is the drawn body's midpoint exactly, for a 21.9 m semi-truck too.
+  scenarios::Scenario bn = scenarios::build_scenario("bottleneck", {}, 1);
+  int32_t lane4 = -1;
+  for (int32_t l = 0; l < bn.network.num_lanes(); ++l) {
+    if (bn.network.lanes[l].edge_id == "4" && bn.network.lanes[l].lane_number == 0) lane4 = l;
   }
-  const int32_t prev_lane = sc.network.route_lane(s.route[0], rp);
-  const sim::Vec2 eb =
-      sc.network.position(prev_lane, sc.network.lanes[prev_lane].length_m - back);
-  EXPECT_NEAR(b.x, eb.x, 1e-9);
-  EXPECT_NEAR(b.y, eb.y, 1e-9);
-  // The bumper-to-centre distance is about half a length: the ring bends little over
-  // 2.5 m, but the 0.1 m junction lane passed on the way is drawn as a point.
-  const sim::Vec2 f = sc.network.position(s.lane[0], 1.0);
-  EXPECT_NEAR(std::hypot(f.x - b.x, f.y - b.y), half - 0.1, 0.01);
+  ASSERT_GE(lane4, 0);
+  ASSERT_GT(bn.network.lanes[lane4].length_m, bn.network.lanes[lane4].shape_length_m + 1.0);
+  sim::State& t = bn.initial;
+  int32_t rp = 0;
+  while (bn.network.route_lane(0, rp) != lane4) ++rp;
+  for (int32_t type = 0; type < static_cast<int32_t>(bn.params.types.size()); ++type) {
+    t.active[0] = 1, t.type[0] = type, t.route[0] = 0, t.route_pos[0] = rp, t.lane[0] = lane4;
+    t.pos_m[0] = 100.0;
+    const sim::Vec2 c = render::vehicle_center(bn.network, bn.params, t, 0);
+    const sim::Vec2 f = bn.network.position(lane4, 100.0);
+    EXPECT_NEAR(c.x, f.x - 0.5 * bn.params.types[type].length_m, 1e-9);
+    EXPECT_NEAR(c.y, f.y, 1e-9);
+  }
+  // An open route's first lane has nothing behind it: clamp at its start.
+  t.route_pos[0] = 0, t.lane[0] = bn.network.route_lane(0, 0), t.pos_m[0] = 1.0;
+  const sim::Vec2 start = bn.network.position(t.lane[0], 0.0);
+  const sim::Vec2 c = render::vehicle_center(bn.network, bn.params, t, 0);
+  EXPECT_EQ(c.x, start.x);
+  EXPECT_EQ(c.y, start.y);
 }
 
 // ---------------------------------------------------------------- vehicle shapes
@@ -307,7 +194,7 @@ render::Camera camera_for(const std::string& env) {
 struct Scene {
   scenarios::Scenario sc;
   sim::State s;
-  int32_t rv = -1;               // the vehicle drawn as the RV
+  int32_t rv = -1;  // the vehicle drawn as the RV
   std::vector<uint8_t> draw_as_rv;
 };
 
@@ -411,10 +298,12 @@ struct RoadModel {
         const sim::Vec2 a = net.shape_points[k], b = net.shape_points[k + 1];
         const double len = std::hypot(b.x - a.x, b.y - a.y);
         if (len > 1e-9) {
-          lane_segs[l].push_back({a, (b.x - a.x) / len, (b.y - a.y) / len, len, 0.5 * lane.width_m});
+          lane_segs[l].push_back(
+              {a, (b.x - a.x) / len, (b.y - a.y) / len, len, 0.5 * lane.width_m});
         }
       }
-      for (size_t k = 1; k < lane_segs[l].size(); ++k) discs.push_back({lane_segs[l][k].a, 0.5 * lane.width_m});
+      for (size_t k = 1; k < lane_segs[l].size(); ++k)
+        discs.push_back({lane_segs[l][k].a, 0.5 * lane.width_m});
       segs.insert(segs.end(), lane_segs[l].begin(), lane_segs[l].end());
     }
     for (const sim::Link& link : net.links) {
@@ -436,7 +325,8 @@ struct RoadModel {
     bool in = false;
     for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
       const sim::Vec2 a = poly[i], b = poly[j];
-      if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+      if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y))
+        in = !in;
     }
     return in;
   }
@@ -524,8 +414,8 @@ TEST_P(RenderEnv, RoadLayerIsPureBlackAndWhiteAwayFromEdges) {
         }
         if (all_in) {
           ++inside;
-          ASSERT_EQ(v, render::kRoad) << env << " at " << cc << "," << rr << " view on lane "
-                                      << lane.edge_id;
+          ASSERT_EQ(v, render::kRoad)
+              << env << " at " << cc << "," << rr << " view on lane " << lane.edge_id;
         } else {
           ++uncertain;
         }

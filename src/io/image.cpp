@@ -1,11 +1,11 @@
 #include "io/image.h"
 
+#include <stb_image_write.h>
+
 #include <cctype>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
-
-#include <stb_image_write.h>
 
 #include "io/output_dir.h"
 
@@ -32,7 +32,8 @@ std::string header_token(const std::string& data, size_t& at) {
     }
   }
   const size_t begin = at;
-  while (at < data.size() && !std::isspace(static_cast<unsigned char>(data[at])) && data[at] != '#') {
+  while (at < data.size() && !std::isspace(static_cast<unsigned char>(data[at])) &&
+         data[at] != '#') {
     ++at;
   }
   return data.substr(begin, at - begin);
@@ -40,8 +41,7 @@ std::string header_token(const std::string& data, size_t& at) {
 
 int header_int(const std::string& path, const std::string& data, size_t& at, const char* what) {
   const std::string tok = header_token(data, at);
-  if (tok.empty() || tok.size() > 9 ||
-      tok.find_first_not_of("0123456789") != std::string::npos) {
+  if (tok.empty() || tok.size() > 9 || tok.find_first_not_of("0123456789") != std::string::npos) {
     fail(path, std::string("not a binary PGM (bad ") + what + ")");
   }
   return std::stoi(tok);

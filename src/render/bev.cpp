@@ -82,7 +82,9 @@ void BevRenderer::render(const sim::Params& params, const sim::State& s, const u
   double reach = 0.0;
   for (const sim::VehicleType& t : params.types) reach = std::max(reach, t.length_m + t.width_m);
   const WorldBox view{ox - reach, oy - n * mpp_ - reach, ox + n * mpp_ + reach, oy + reach};
-  for (int32_t l = 0; l < lanes_.num_lanes(); ++l) lane_visible_[l] = overlaps(lanes_.bounds(l), view);
+  for (int32_t l = 0; l < lanes_.num_lanes(); ++l) {
+    lane_visible_[l] = overlaps(lanes_.bounds(l), view);
+  }
 
   for (int32_t id = 0; id < s.capacity(); ++id) {
     const int32_t lane = s.lane[id];
@@ -126,11 +128,20 @@ sim::Vec2 vehicle_center(const sim::Network& net, const sim::Params& params, con
   if (id < 0 || id >= s.capacity() || !s.active[id] || s.lane[id] < 0) return {};
   const sim::Route& route = net.routes[s.route[id]];
   int32_t lane = s.lane[id], rp = s.route_pos[id];
-  double pos = s.pos_m[id] - 0.5 * params.types[s.type[id]].length_m;
-  // The rear half may reach back over several short lanes (0.1 m junction lanes), so walk
-  // as far as needed. A looping route's first lane is entered from its last one (every
-  // looping route in mtc loops to lane 0); an open route's first lane has nothing behind.
-  for (int32_t guard = 0; pos < 0.0 && guard < route.lanes.count; ++guard) {
+  double pos = s.pos_m[id];
+  // The body is drawn L world metres long behind the bumper, so walk back L/2 drawn
+  // metres. Positions scale onto lane shapes (Network::position): the bottleneck's edges
+  // drive 280 m over 240 drawn, the ring's 0.1 m junction lanes are drawn as points.
+  double back_m = 0.5 * params.types[s.type[id]].length_m;
+  // The rear half may reach back over several short lanes, so walk as far as needed. A
+  // looping route's first lane is entered from its last one (every looping route in mtc
+  // loops to lane 0); an open route's first lane has nothing behind it: clamp there.
+  for (int32_t guard = 0; guard <= route.lanes.count; ++guard) {
+    const sim::Lane& l = net.lanes[lane];
+    const double scale = l.length_m > 0.0 ? l.shape_length_m / l.length_m : 0.0;
+    const double drawn = std::clamp(pos, 0.0, l.length_m) * scale;
+    if (scale > 0.0 && drawn >= back_m) return net.position(lane, pos - back_m / scale);
+    back_m -= drawn;
     int32_t prev = rp - 1;
     if (rp == 0) {
       if (route.loop_to < 0) break;
@@ -138,9 +149,9 @@ sim::Vec2 vehicle_center(const sim::Network& net, const sim::Params& params, con
     }
     rp = prev;
     lane = net.route_lane(s.route[id], rp);
-    pos += net.lanes[lane].length_m;
+    pos = net.lanes[lane].length_m;
   }
-  return net.position(lane, std::max(0.0, pos));
+  return net.position(lane, 0.0);
 }
 
 }  // namespace mtc::render

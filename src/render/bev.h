@@ -54,9 +54,10 @@ class BevRenderer {
   std::vector<uint8_t> lane_visible_;  // (num_lanes) per-frame culling flags
 };
 
-// Centre point of vehicle id: the midpoint of its length along its route (if the rear
-// half reaches back onto earlier route lanes, walk back along the route; a route without
-// earlier lanes clamps at its first lane's start). {0, 0} for an inactive id.
+// Centre point of vehicle id: the midpoint of its body, half its length behind the front
+// bumper along its route (in drawn metres, as render() draws the body; if the rear half
+// reaches back onto earlier route lanes, walk back along the route; a route with nothing
+// behind its first lane clamps at that lane's start). {0, 0} for an inactive id.
 sim::Vec2 vehicle_center(const sim::Network& net, const sim::Params& params, const sim::State& s,
                          int32_t id);
 

@@ -41,9 +41,8 @@ Pose LaneTable::pose(int32_t lane, double s_m) const {
   // Network's walk picks it.
   const Segment* first = segs_.data() + info.seg_begin;
   const Segment* last = first + info.seg_count - 1;
-  const Segment* seg = std::lower_bound(first, last, d, [](const Segment& sg, double dist) {
-    return sg.end_m < dist;
-  });
+  const Segment* seg = std::lower_bound(
+      first, last, d, [](const Segment& sg, double dist) { return sg.end_m < dist; });
   const double len = seg->end_m - seg->start_m;
   const double t = len > 0.0 ? std::clamp((d - seg->start_m) / len, 0.0, 1.0) : 0.0;
   return {{seg->a.x + t * (seg->b.x - seg->a.x), seg->a.y + t * (seg->b.y - seg->a.y)},

@@ -14,7 +14,7 @@
 namespace mtc::render {
 
 struct Pose {
-  sim::Vec2 p;               // world position (m)
+  sim::Vec2 p;                // world position (m)
   double ux = 1.0, uy = 0.0;  // unit heading, (cos, sin) of Network::heading
 };
 

@@ -26,7 +26,7 @@ void deposit_edge(float* acc, int stride, int w, int h, float x0, float y0, floa
   // 1 / (x span of a full row), so only partial rows pay for a division.
   const float inv_span = 1.0f / std::fabs(dxdy);
   const float fw = static_cast<float>(w);
-  const int row_begin = static_cast<int>(std::max(0.0f, y0));  // floor: non-negative
+  const int row_begin = static_cast<int>(std::max(0.0f, y0));           // floor: non-negative
   int row_end = static_cast<int>(std::min(y1, static_cast<float>(h)));  // ceil: y1 > 0
   row_end = std::min(h, row_end + (static_cast<float>(row_end) < y1));
   float x = std::clamp(x0 + (std::max(0.0f, y0) - y0) * dxdy, 0.0f, fw);

@@ -33,6 +33,7 @@ PixelBox polygon_box(const PixelPoint* pts, int n, int w, int h);
 // the polygon outside the window are clipped exactly: what lies left of it still covers
 // the pixels to its right, what lies above, below or right of it contributes nothing.
 // Several polygons may be accumulated into one window; their signed areas add up.
+// Coordinates must be finite (fill_polygon checks; the static layer's are by construction).
 void accumulate_polygon(const PixelPoint* pts, int n, const PixelBox& window, float* acc);
 
 // Turns accumulated rows into coverage in place: cell x of each row becomes
@@ -45,6 +46,6 @@ void resolve_coverage(const PixelBox& window, float* acc);
 // and is left zeroed again, so one buffer serves every polygon of a frame without clears.
 // Returns the box it touched (empty if the polygon misses the image).
 PixelBox fill_polygon(const PixelPoint* pts, int n, uint8_t gray, uint8_t* img, int w, int h,
-                  float* scratch);
+                      float* scratch);
 
 }  // namespace mtc::render
