@@ -144,7 +144,9 @@ TEST(PreciseObservation, MergeSlotNeighboursAndBottleneckSegments) {
   ASSERT_GE(rv, 0);
   EXPECT_NEAR(obs[0], s.speed_mps[rv] / 30.0, 1e-6);
   const int32_t lead = s.leader[rv];
-  if (lead >= 0) EXPECT_NEAR(obs[1], (s.speed_mps[lead] - s.speed_mps[rv]) / 30.0, 1e-6);
+  if (lead >= 0) {
+    EXPECT_NEAR(obs[1], (s.speed_mps[lead] - s.speed_mps[rv]) / 30.0, 1e-6);
+  }
 
   env::EnvConfig b = env::default_config("bottleneck");
   b.observation = "precise";

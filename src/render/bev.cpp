@@ -40,6 +40,17 @@ BevRenderer::BevRenderer(const sim::Network& net, const Camera& cam)
           !cam.circle_mask || dx * dx + dy * dy <= half * half ? 0xFF : 0;
     }
   }
+  // A circle meets each row in one run of columns: the crop copies only that run.
+  row_lo_.assign(static_cast<size_t>(cam.size), 0);
+  row_hi_.assign(static_cast<size_t>(cam.size), 0);
+  for (int r = 0; r < cam.size; ++r) {
+    const uint8_t* m = mask_.data() + static_cast<size_t>(r) * cam.size;
+    int lo = 0, hi = cam.size;
+    while (lo < cam.size && m[lo] == 0) ++lo;
+    while (hi > lo && m[hi - 1] == 0) --hi;
+    row_lo_[r] = lo;
+    row_hi_[r] = hi;
+  }
 }
 
 void BevRenderer::render(const sim::Params& params, const sim::State& s, const uint8_t* draw_as_rv,
@@ -59,19 +70,25 @@ void BevRenderer::render(const sim::Params& params, const sim::State& s, const u
   const int64_t c_lo = std::clamp<int64_t>(-u0, 0, n), c_hi = std::clamp<int64_t>(lw - u0, 0, n);
   const uint8_t* mask = mask_.data();
   for (int r = 0; r < n; ++r) {
-    uint8_t* __restrict row = out + static_cast<std::ptrdiff_t>(r) * n;
-    const uint8_t* __restrict m = mask + static_cast<std::ptrdiff_t>(r) * n;
+    uint8_t* row = out + static_cast<std::ptrdiff_t>(r) * n;
     const int64_t lr = v0 + r;
+    // Outside the circle: 0. Inside: the layer where it exists, background beyond it.
+    const int64_t lo = row_lo_[r], hi = row_hi_[r];
+    std::memset(row, 0, static_cast<size_t>(lo));
+    std::memset(row + hi, 0, static_cast<size_t>(n - hi));
     if (lr < 0 || lr >= lh || c_lo >= c_hi) {
-      for (int c = 0; c < n; ++c) row[c] = kBackground & m[c];
+      std::memset(row + lo, kBackground, static_cast<size_t>(hi - lo));
       continue;
     }
-    // Copy and mask in one pass (no library calls: rows are only 84 bytes); columns
-    // beyond the layer's sides are background.
-    const uint8_t* __restrict src = layer_.pixels.data() + lr * lw;
-    for (int64_t c = 0; c < c_lo; ++c) row[c] = kBackground & m[c];
-    for (int64_t c = c_lo; c < c_hi; ++c) row[c] = src[u0 + c] & m[c];
-    for (int64_t c = c_hi; c < n; ++c) row[c] = kBackground & m[c];
+    const uint8_t* src = layer_.pixels.data() + lr * lw;
+    const int64_t a = std::max(lo, c_lo), b = std::min(hi, c_hi);
+    if (a >= b) {
+      std::memset(row + lo, kBackground, static_cast<size_t>(hi - lo));
+      continue;
+    }
+    std::memset(row + lo, kBackground, static_cast<size_t>(a - lo));
+    std::memcpy(row + a, src + u0 + a, static_cast<size_t>(b - a));
+    std::memset(row + b, kBackground, static_cast<size_t>(hi - b));
   }
 
   // World -> image pixels: x_px = (x - ox) / mpp, y_px = (oy - y) / mpp (north up).
@@ -86,7 +103,29 @@ void BevRenderer::render(const sim::Params& params, const sim::State& s, const u
     lane_visible_[l] = overlaps(lanes_.bounds(l), view);
   }
 
-  for (int32_t id = 0; id < s.capacity(); ++id) {
+  // Visit only the vehicles of visible lanes through the state's lane index (kept current
+  // by sim::step and sim::refresh), lane by lane, rear to front: a 1 km bottleneck holds
+  // hundreds of vehicles but a view sees a dozen.
+  // (A state whose index is stale — vehicles added by hand without sim::refresh — is
+  // drawn by scanning every slot instead.)
+  const bool indexed = static_cast<int32_t>(s.lane_start.size()) == lanes_.num_lanes() + 1 &&
+                       s.num_pending == 0 && !s.index_dirty;
+  int32_t lane_cursor = 0, k = indexed ? 0 : -1, k_end = 0;
+  for (;;) {
+    int32_t id = -1;
+    if (indexed) {
+      while (k >= k_end && lane_cursor < lanes_.num_lanes()) {
+        const int32_t l = lane_cursor++;
+        if (!lane_visible_[l]) continue;
+        k = s.lane_start[l];
+        k_end = s.lane_start[l + 1];
+      }
+      if (k >= k_end) break;
+      id = s.lane_order[k++];
+    } else {
+      if (++k >= s.capacity()) break;
+      id = k;
+    }
     const int32_t lane = s.lane[id];
     if (!s.active[id] || lane < 0 || !lane_visible_[lane]) continue;
     const sim::VehicleType& t = params.types[s.type[id]];
@@ -95,6 +134,10 @@ void BevRenderer::render(const sim::Params& params, const sim::State& s, const u
     // Backwards along the vehicle and to its left, in image pixels (the y axis flips).
     const double bx = -ps.ux, by = ps.uy, lx = -ps.uy, ly = -ps.ux;
     const double len = t.length_m * inv, hw = 0.5 * t.width_m * inv;
+    // The whole shape lies within len + hw of its front bumper: skip it when that disc
+    // misses the view (most vehicles of a lane that reaches into the view).
+    const double reach_px = len + hw + 1.0;
+    if (fx < -reach_px || fy < -reach_px || fx > n + reach_px || fy > n + reach_px) continue;
     auto at = [&](double back, double left) {
       return PixelPoint{static_cast<float>(fx + bx * back + lx * left),
                         static_cast<float>(fy + by * back + ly * left)};
