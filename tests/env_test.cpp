@@ -120,6 +120,43 @@ TEST(PreciseObservation, RingAndPositionOnly) {
   EXPECT_FLOAT_EQ(pos[0], obs[2]);
 }
 
+TEST(PreciseObservation, FigureEightAllVehiclesAndIntersectionApproaches) {
+  // Figure eight: [v_i / 30] then [x_i / L], vehicle id order.
+  const scenarios::Scenario f8 = scenarios::build_scenario("figure_eight", {}, 0);
+  sim::State s = f8.initial;
+  for (int32_t id = 0; id < 14; ++id) s.speed_mps[id] = 0.5 * id;
+  env::RvSlots slots(1, 14);
+  slots.update(s);
+  env::PreciseScratch scratch;
+  std::vector<float> obs(28);
+  env::precise_observation(env::PreciseKind::kAllVehicles, env::default_config("figure_eight"), f8, s,
+                           slots, 0, scratch, obs.data());
+  const double lap = f8.loop_length_m;                   // 4r + 3 pi r + 19.2 at r = 25
+  const double spacing = (100.0 + 3.0 * M_PI * 25.0) / 14;  // uniform over the normal lanes
+  EXPECT_NEAR(obs[3], 1.5 / 30, 1e-7);
+  EXPECT_NEAR(obs[14], 0.0, 1e-7);                      // vehicle 0 at the start of "bottom"
+  EXPECT_NEAR(obs[15], spacing / lap, 1e-6);            // vehicle 1 still on "bottom" (25 m)
+  EXPECT_NEAR(obs[16], (2 * spacing + 9.4) / lap, 1e-6);  // past the 9.4 m crossing lane
+
+  // Intersection: one HV 6 m into each approach, at rest.
+  const scenarios::Scenario ix = scenarios::build_scenario("intersection", {}, 0);
+  env::RvSlots none(5, ix.initial.capacity());
+  none.update(ix.initial);
+  std::vector<float> o(40);
+  env::precise_observation(env::PreciseKind::kApproaches, env::default_config("intersection"), ix,
+                           ix.initial, none, 0, scratch, o.data());
+  for (int e = 0; e < 4; ++e) {
+    EXPECT_FLOAT_EQ(o[6 * e + 0], 0.0f);                 // speed / 25
+    EXPECT_FLOAT_EQ(o[6 * e + 1], 0.94f);                // (100 - 6) / 100 to the junction
+    EXPECT_FLOAT_EQ(o[6 * e + 2], static_cast<float>(e / 7.0));  // edge index / 7
+    EXPECT_FLOAT_EQ(o[6 * e + 3] + o[6 * e + 4] + o[6 * e + 5], 0.0f);  // no second vehicle
+  }
+  for (int e = 0; e < 8; ++e) {
+    EXPECT_FLOAT_EQ(o[24 + 2 * e], e < 4 ? 0.05f : 0.0f);  // 5 n / length
+    EXPECT_FLOAT_EQ(o[25 + 2 * e], 0.0f);
+  }
+}
+
 TEST(PreciseObservation, DimensionsPerEnvironment) {
   const int expected[5] = {3, 28, 40, 25, 141};
   const char* envs[5] = {"ring", "figure_eight", "intersection", "merge", "bottleneck"};
