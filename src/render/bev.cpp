@@ -51,6 +51,8 @@ BevRenderer::BevRenderer(const sim::Network& net, const Camera& cam)
     row_lo_[r] = lo;
     row_hi_[r] = hi;
   }
+  blank_.resize(mask_.size());
+  for (size_t k = 0; k < mask_.size(); ++k) blank_[k] = kBackground & mask_[k];
 }
 
 void BevRenderer::render(const sim::Params& params, const sim::State& s, const uint8_t* draw_as_rv,
@@ -69,26 +71,16 @@ void BevRenderer::render(const sim::Params& params, const sim::State& s, const u
   const int64_t lw = layer_.width, lh = layer_.height;
   const int64_t c_lo = std::clamp<int64_t>(-u0, 0, n), c_hi = std::clamp<int64_t>(lw - u0, 0, n);
   const uint8_t* mask = mask_.data();
+  // Start from the blank frame (background inside the circle, 0 outside: one copy), then
+  // copy, row by row, the part of the layer that lies inside the circle.
+  std::memcpy(out, blank_.data(), blank_.size());
   for (int r = 0; r < n; ++r) {
-    uint8_t* row = out + static_cast<std::ptrdiff_t>(r) * n;
     const int64_t lr = v0 + r;
-    // Outside the circle: 0. Inside: the layer where it exists, background beyond it.
-    const int64_t lo = row_lo_[r], hi = row_hi_[r];
-    std::memset(row, 0, static_cast<size_t>(lo));
-    std::memset(row + hi, 0, static_cast<size_t>(n - hi));
-    if (lr < 0 || lr >= lh || c_lo >= c_hi) {
-      std::memset(row + lo, kBackground, static_cast<size_t>(hi - lo));
-      continue;
-    }
-    const uint8_t* src = layer_.pixels.data() + lr * lw;
-    const int64_t a = std::max(lo, c_lo), b = std::min(hi, c_hi);
-    if (a >= b) {
-      std::memset(row + lo, kBackground, static_cast<size_t>(hi - lo));
-      continue;
-    }
-    std::memset(row + lo, kBackground, static_cast<size_t>(a - lo));
-    std::memcpy(row + a, src + u0 + a, static_cast<size_t>(b - a));
-    std::memset(row + b, kBackground, static_cast<size_t>(hi - b));
+    if (lr < 0 || lr >= lh) continue;
+    const int64_t a = std::max<int64_t>(row_lo_[r], c_lo), b = std::min<int64_t>(row_hi_[r], c_hi);
+    if (a >= b) continue;
+    std::memcpy(out + static_cast<std::ptrdiff_t>(r) * n + a,
+                layer_.pixels.data() + lr * lw + u0 + a, static_cast<size_t>(b - a));
   }
 
   // World -> image pixels: x_px = (x - ox) / mpp, y_px = (oy - y) / mpp (north up).
