@@ -1,5 +1,6 @@
 // `mtc bench`: runs the registered google-benchmark cases in this process and writes
 // bench/results/<machine>/ring.csv (one row per case) so regressions can be diffed.
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -24,6 +25,7 @@ struct BenchOptions {
   std::string results_dir = "bench/results";
   std::string filter = ".*";
   double min_time_s = 1.0;
+  int repetitions = 3;
 };
 
 struct Row {
@@ -40,15 +42,22 @@ class Collector : public benchmark::BenchmarkReporter {
   bool ReportContext(const Context&) override { return true; }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      if (r.error_occurred) continue;
-      Row row{r.benchmark_name(), r.iterations, r.GetAdjustedRealTime(), 0.0, 0.0};
+      if (r.error_occurred || r.run_type == Run::RT_Aggregate) continue;
+      // With repetitions keep each case's fastest run: on a shared 2-core VM the noise is
+      // one-sided (other work only ever slows a run down).
+      Row row{r.run_name.function_name, r.iterations, r.GetAdjustedRealTime(), 0.0, 0.0};
       if (auto it = r.counters.find("steps_per_s"); it != r.counters.end()) {
         row.steps_per_s = it->second.value;
       }
       if (auto it = r.counters.find("vehicle_steps_per_s"); it != r.counters.end()) {
         row.vehicle_steps_per_s = it->second.value;
       }
-      rows.push_back(row);
+      auto same = std::find_if(rows.begin(), rows.end(), [&](const Row& x) { return x.name == row.name; });
+      if (same == rows.end()) {
+        rows.push_back(row);
+      } else if (row.ns_per_iter < same->ns_per_iter) {
+        *same = row;
+      }
     }
   }
   std::vector<Row> rows;
@@ -64,7 +73,8 @@ void run_bench(const BenchOptions& o) {
   bench::register_env_cases();
   std::vector<std::string> args_store = {"mtc-bench",
                                          fmt::format("--benchmark_min_time={}", o.min_time_s),
-                                         "--benchmark_filter=" + o.filter};
+                                         "--benchmark_filter=" + o.filter,
+                                         fmt::format("--benchmark_repetitions={}", o.repetitions)};
   std::vector<char*> argv;
   for (auto& a : args_store) argv.push_back(a.data());
   int argc = static_cast<int>(argv.size());
@@ -76,11 +86,11 @@ void run_bench(const BenchOptions& o) {
   const std::string rev = io::git_revision();
   const std::string when = io::utc_timestamp();
   std::string csv =
-      "case,iterations,ns_per_iteration,steps_per_s,vehicle_steps_per_s,machine,git_rev,date\n";
+      "case,iterations,ns_per_iteration,steps_per_s,vehicle_steps_per_s,repetitions_best_of,machine,git_rev,date\n";
   nlohmann::json j = {{"machine", machine}, {"git_rev", rev}, {"date", when}, {"cases", {}}};
   for (const Row& r : o.json ? collector.rows : collector.rows) {
-    csv += fmt::format("{},{},{:.2f},{:.0f},{:.0f},{},{},{}\n", r.name, r.iterations, r.ns_per_iter,
-                       r.steps_per_s, r.vehicle_steps_per_s, machine, rev, when);
+    csv += fmt::format("{},{},{:.2f},{:.0f},{:.0f},{},{},{},{}\n", r.name, r.iterations, r.ns_per_iter,
+                       r.steps_per_s, r.vehicle_steps_per_s, o.repetitions, machine, rev, when);
     j["cases"].push_back({{"case", r.name},
                           {"iterations", r.iterations},
                           {"ns_per_iteration", r.ns_per_iter},
@@ -128,6 +138,8 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--filter", o->filter, "Regex of cases to run");
   cmd->add_option("--min-time", o->min_time_s, "Minimum seconds per case")
       ->check(CLI::Range(0.01, 600.0));
+  cmd->add_option("--repetitions", o->repetitions, "Runs per case; the fastest is kept")
+      ->check(CLI::Range(1, 100));
   cmd->callback([o] { run_bench(*o); });
 }
 
