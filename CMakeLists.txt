@@ -35,6 +35,7 @@ add_subdirectory(src/scenarios)
 add_subdirectory(src/render)
 add_subdirectory(src/env)
 add_subdirectory(src/io)
+add_subdirectory(src/rl)
 add_subdirectory(bench)  # `mtc bench` runs the same google-benchmark cases
 add_subdirectory(apps/mtc)
 
