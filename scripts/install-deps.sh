@@ -11,7 +11,7 @@ PACKAGES=(
   # tests and micro-benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # figures: gnuplot renders the CSV + script pairs mtc writes
-  gnuplot-nox
+  gnuplot-nox fonts-dejavu-core
 )
 
 missing=()
