@@ -88,8 +88,12 @@ void run_simulate(const SimulateOptions& o) {
   if (is_tty && !o.json) fmt::print(stderr, "\r\033[K");
 
   io::TimeSpaceSpec spec;
-  spec.title = fmt::format("{} ({}), seed {}: all vehicles driven by their driver model", o.env,
-                           sc.network.routes[0].name, o.seed);
+  const double noise = sc.params.types.empty() ? 0.0 : sc.params.types[0].noise_sigma;
+  spec.title = sc.loop_length_m > 0
+                   ? fmt::format("{}, {:.1f} m loop, {} vehicles, HV noise {:.2f}, seed {}", o.env,
+                                 sc.loop_length_m, sc.initial.num_active, noise, o.seed)
+                   : fmt::format("{} (route '{}'), HV noise {:.2f}, seed {}", o.env,
+                                 sc.network.routes[0].name, noise, o.seed);
   spec.road_length_m = road_length;
   spec.warmup_end_s = sc.warmup_steps > 0 && steps > sc.warmup_steps ? sc.warmup_steps * dt : -1.0;
   std::string warning;

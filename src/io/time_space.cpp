@@ -50,7 +50,9 @@ std::string write_time_space(const std::string& dir, const std::string& stem,
   if (spec.warmup_end_s >= 0.0) {
     script += fmt::format(
         "set arrow from {0:.1f}, graph 0 to {0:.1f}, graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
-        "set label 'end of warm-up' at {0:.1f}, graph 1.02 center\n",
+        "set label 'end of warm-up' at {0:.1f}, graph 0.96 left offset 0.5,0 front "
+        "tc rgb 'black' boxed\n"
+        "set style textbox opaque noborder\n",
         spec.warmup_end_s);
   }
   script += fmt::format("plot '{}' every ::1 using 1:2:3 with dots lc palette\n",
