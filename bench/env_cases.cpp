@@ -1,10 +1,10 @@
 #include "env_cases.h"
 
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <string>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "env/environment.h"
 
@@ -25,7 +25,8 @@ void env_step(benchmark::State& bs, const char* env_name, const char* obs) {
   int64_t t = 0;
   for (auto _ : bs) {
     for (size_t k = 0; k < actions.size(); ++k) {
-      actions[k] = cap ? 20.0f : static_cast<float>(0.3 * std::sin(0.01 * static_cast<double>(t + k)));
+      actions[k] =
+          cap ? 20.0f : static_cast<float>(0.3 * std::sin(0.01 * static_cast<double>(t + k)));
     }
     const env::StepResult r = e.step(actions.data(), img, v);
     ++t;

@@ -22,8 +22,8 @@ void ring_step(benchmark::State& bs, double noise) {
     sim::step(sc.network, sc.params, s);
     benchmark::DoNotOptimize(s.pos_m.data());
   }
-  bs.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(bs.iterations()),
-                                                  benchmark::Counter::kIsRate);
+  bs.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(bs.iterations()), benchmark::Counter::kIsRate);
   bs.counters["vehicle_steps_per_s"] = benchmark::Counter(
       static_cast<double>(bs.iterations()) * s.num_active, benchmark::Counter::kIsRate);
 }
@@ -58,8 +58,8 @@ void episode(benchmark::State& bs, const char* env, double inflow) {
     }
     benchmark::DoNotOptimize(s.pos_m.data());
   }
-  bs.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(bs.iterations() * steps),
-                                                  benchmark::Counter::kIsRate);
+  bs.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(bs.iterations() * steps), benchmark::Counter::kIsRate);
   bs.counters["vehicle_steps_per_s"] =
       benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
 }

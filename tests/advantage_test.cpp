@@ -1,10 +1,10 @@
 // GAE against a sequence computed by hand, and the adaptive KL coefficient.
 #include "rl/advantage.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "rl/kl_controller.h"
 
@@ -40,8 +40,9 @@ TEST(Gae, LambdaOneIsTheDiscountedReturnMinusValue) {
   for (int k = 0; k < n; ++k) r[k] = std::sin(0.3f * k);
   term[n - 1] = 1;
   std::vector<float> adv(n), tgt(n);
-  rl::compute_gae({r.data(), v.data(), term.data(), trunc.data(), nv.data(), static_cast<size_t>(n)},
-                  0.99f, 1.0f, adv.data(), tgt.data());
+  rl::compute_gae(
+      {r.data(), v.data(), term.data(), trunc.data(), nv.data(), static_cast<size_t>(n)}, 0.99f,
+      1.0f, adv.data(), tgt.data());
   double ret = 0.0;
   for (int k = n - 1; k >= 0; --k) {
     ret = r[k] + 0.99 * ret;
@@ -62,11 +63,11 @@ TEST(Gae, StandardizeGivesZeroMeanUnitStd) {
 
 TEST(KlController, AdaptsAsRllibDoes) {
   rl::KlController kl(0.2, 0.02);
-  EXPECT_DOUBLE_EQ(kl.update(0.05), 0.3);    // > 2 x target: x1.5
-  EXPECT_DOUBLE_EQ(kl.update(0.02), 0.3);    // in band: unchanged
+  EXPECT_DOUBLE_EQ(kl.update(0.05), 0.3);  // > 2 x target: x1.5
+  EXPECT_DOUBLE_EQ(kl.update(0.02), 0.3);  // in band: unchanged
   EXPECT_DOUBLE_EQ(kl.update(0.041), 0.45);
-  EXPECT_DOUBLE_EQ(kl.update(0.009), 0.225); // < target / 2: x0.5
-  EXPECT_DOUBLE_EQ(kl.update(0.01), 0.225);  // exactly target / 2 is in band
+  EXPECT_DOUBLE_EQ(kl.update(0.009), 0.225);  // < target / 2: x0.5
+  EXPECT_DOUBLE_EQ(kl.update(0.01), 0.225);   // exactly target / 2 is in band
 }
 
 }  // namespace

@@ -1,12 +1,12 @@
 // Config loading: every environment's file loads, and bad files fail with file:line:hint.
 #include "env/config.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace mtc {
 namespace {
@@ -65,16 +65,21 @@ TEST(Config, UnknownKeyNamesFileLineAndHint) {
 }
 
 TEST(Config, WrongTypesAndRangesAreRejected) {
-  EXPECT_NE(error_of(temp_file("mtc_t1.yaml", "env: ring\nsim:\n  dt_s: fast\n")).find("must be a number"),
+  EXPECT_NE(error_of(temp_file("mtc_t1.yaml", "env: ring\nsim:\n  dt_s: fast\n"))
+                .find("must be a number"),
             std::string::npos);
-  EXPECT_NE(error_of(temp_file("mtc_t2.yaml", "env: ring\nsim:\n  dt_s: -1\n")).find("out of range"),
-            std::string::npos);
-  EXPECT_NE(error_of(temp_file("mtc_t3.yaml", "env: ring\nsim:\n  warmup_steps: 2.5\n")).find("integer"),
-            std::string::npos);
-  EXPECT_NE(error_of(temp_file("mtc_t4.yaml", "env: ring\nobservation:\n  kind: lidar\n")).find("one of image"),
+  EXPECT_NE(
+      error_of(temp_file("mtc_t2.yaml", "env: ring\nsim:\n  dt_s: -1\n")).find("out of range"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(temp_file("mtc_t3.yaml", "env: ring\nsim:\n  warmup_steps: 2.5\n")).find("integer"),
+      std::string::npos);
+  EXPECT_NE(error_of(temp_file("mtc_t4.yaml", "env: ring\nobservation:\n  kind: lidar\n"))
+                .find("one of image"),
             std::string::npos);
   // A key of another environment is unknown here.
-  EXPECT_NE(error_of(temp_file("mtc_t5.yaml", "env: merge\nnetwork:\n  length_m: 230\n")).find("unknown key"),
+  EXPECT_NE(error_of(temp_file("mtc_t5.yaml", "env: merge\nnetwork:\n  length_m: 230\n"))
+                .find("unknown key"),
             std::string::npos);
   EXPECT_NE(error_of(temp_file("mtc_t6.yaml", "sim:\n  dt_s: 0.1\n")).find("must start with 'env"),
             std::string::npos);
@@ -82,13 +87,15 @@ TEST(Config, WrongTypesAndRangesAreRejected) {
             std::string::npos);
   EXPECT_NE(error_of("/nonexistent/x.yaml").find("cannot read"), std::string::npos);
   // Inconsistent values: position observations exist only on the ring.
-  EXPECT_NE(error_of(temp_file("mtc_t8.yaml", "env: merge\nobservation:\n  kind: position\n")).find("one of"),
+  EXPECT_NE(error_of(temp_file("mtc_t8.yaml", "env: merge\nobservation:\n  kind: position\n"))
+                .find("one of"),
             std::string::npos);
 }
 
 TEST(Config, OverridesUseTheSameSchema) {
   env::EnvConfig c = env::default_config("ring");
-  env::apply_overrides(c, {"observation.kind=precise", "reward.speed_weight=0.2", "network.length_range_m=[230, 240]"});
+  env::apply_overrides(c, {"observation.kind=precise", "reward.speed_weight=0.2",
+                           "network.length_range_m=[230, 240]"});
   EXPECT_EQ(c.observation, "precise");
   EXPECT_DOUBLE_EQ(c.reward_speed_weight, 0.2);
   EXPECT_EQ(c.ring_length_range_m[0], 230);

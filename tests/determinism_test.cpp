@@ -1,8 +1,8 @@
 // A run is a pure function of (config, seed): same seed, same bits, on any thread.
+#include <gtest/gtest.h>
+
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "scenarios/ring.h"
 #include "sim/step.h"

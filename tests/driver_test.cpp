@@ -1,17 +1,21 @@
 #include "sim/driver.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "sim/rng.h"
 
 namespace mtc::sim {
 namespace {
 
-const IdmParams kFlowIdm{.v0_mps = 30, .time_headway_s = 1, .accel_mps2 = 1, .decel_mps2 = 1.5,
-                         .delta = 4, .min_gap_m = 2};
+const IdmParams kFlowIdm{.v0_mps = 30,
+                         .time_headway_s = 1,
+                         .accel_mps2 = 1,
+                         .decel_mps2 = 1.5,
+                         .delta = 4,
+                         .min_gap_m = 2};
 
 TEST(Idm, MatchesHandComputation) {
   // s* = 2 + 10 + 10*2/(2 sqrt(1.5)) = 20.16497; a = 1 - (1/3)^4 - (20.16497/20)^2

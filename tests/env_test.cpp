@@ -1,11 +1,11 @@
 // RL environment layer: slots, rewards and precise observations against hand computations,
 // episode logic, and VecEnv determinism across thread counts.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "env/environment.h"
 #include "env/precise_obs.h"
@@ -37,10 +37,10 @@ TEST(Slots, FifoFillsShiftsAndIgnoresExtraRvs) {
   slots.update(s);
   EXPECT_EQ(slots.vehicle(0), a);
   EXPECT_EQ(slots.vehicle(1), b);
-  EXPECT_EQ(slots.queued(), 3);           // c waits: more RVs than slots
-  EXPECT_FALSE(slots.controlled()[c]);    // and drives / looks like an HV
+  EXPECT_EQ(slots.queued(), 3);         // c waits: more RVs than slots
+  EXPECT_FALSE(slots.controlled()[c]);  // and drives / looks like an HV
   EXPECT_FALSE(slots.controlled()[hv]);
-  s.active[a] = 0;                        // a leaves: b moves up, c gets a slot
+  s.active[a] = 0;  // a leaves: b moves up, c gets a slot
   slots.update(s);
   EXPECT_EQ(slots.vehicle(0), b);
   EXPECT_EQ(slots.vehicle(1), c);
@@ -66,7 +66,8 @@ TEST(Rewards, MatchHandComputations) {
   sim::State s = sim::make_state(net, 1, 4, 0);
   const double speeds[3] = {4.0, 6.0, 0.0};
   for (int k = 0; k < 3; ++k) {
-    const int32_t id = sim::add_vehicle(net, s, {.type = 0, .is_rv = k == 1, .pos_m = 500.0 - 20 * k});
+    const int32_t id =
+        sim::add_vehicle(net, s, {.type = 0, .is_rv = k == 1, .pos_m = 500.0 - 20 * k});
     s.speed_mps[id] = speeds[k];
   }
   sim::refresh(net, sc.params, s);
@@ -75,9 +76,11 @@ TEST(Rewards, MatchHandComputations) {
   const float action[1] = {-0.5f};
   // Ring: mean(v) - 4 mean|a| = 10/3 - 2.
   env::EnvConfig ring = env::default_config("ring");
-  EXPECT_NEAR(env::compute_reward(env::RewardKind::kWave, ring, sc, s, slots, action, 0), 10.0 / 3 - 2.0, 1e-9);
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kWave, ring, sc, s, slots, action, 0),
+              10.0 / 3 - 2.0, 1e-9);
   ring.reward_speed_weight = 0.2;  // reference
-  EXPECT_NEAR(env::compute_reward(env::RewardKind::kWave, ring, sc, s, slots, action, 0), 0.2 * 10 / 3 - 2.0, 1e-9);
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kWave, ring, sc, s, slots, action, 0),
+              0.2 * 10 / 3 - 2.0, 1e-9);
   // Desired velocity 10: (sqrt(300) - sqrt(36 + 16 + 100)) / sqrt(300).
   const double dv = (std::sqrt(300.0) - std::sqrt(152.0)) / std::sqrt(300.0);
   EXPECT_NEAR(env::desired_velocity(s, 10.0), dv, 1e-6);
@@ -89,15 +92,19 @@ TEST(Rewards, MatchHandComputations) {
   // Merge: desired velocity (20) + 0.1 min(gap/v - 1, 0) for the RV (gap 15 m at 6 m/s:
   // headway 2.5 s, no penalty), clipped at 0.
   env::EnvConfig merge = env::default_config("merge");
-  const double dv20 = std::max(0.0, (std::sqrt(1200.0) - std::sqrt(256.0 + 196.0 + 400.0)) / std::sqrt(1200.0));
-  EXPECT_NEAR(env::compute_reward(env::RewardKind::kMergeHeadway, merge, sc, s, slots, action, 0), dv20, 1e-6);
+  const double dv20 =
+      std::max(0.0, (std::sqrt(1200.0) - std::sqrt(256.0 + 196.0 + 400.0)) / std::sqrt(1200.0));
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kMergeHeadway, merge, sc, s, slots, action, 0),
+              dv20, 1e-6);
   s.speed_mps[1] = 30.0;  // headway 0.5 s: penalty 0.1 x (0.5 - 1)
-  const double dv20b = std::max(0.0, (std::sqrt(1200.0) - std::sqrt(256.0 + 100.0 + 400.0)) / std::sqrt(1200.0));
+  const double dv20b =
+      std::max(0.0, (std::sqrt(1200.0) - std::sqrt(256.0 + 100.0 + 400.0)) / std::sqrt(1200.0));
   EXPECT_NEAR(env::compute_reward(env::RewardKind::kMergeHeadway, merge, sc, s, slots, action, 0),
               std::max(0.0, dv20b - 0.05), 1e-6);
   // Bottleneck: outflow / 2000.
   env::EnvConfig bn = env::default_config("bottleneck");
-  EXPECT_NEAR(env::compute_reward(env::RewardKind::kOutflow, bn, sc, s, slots, action, 1440), 0.72, 1e-12);
+  EXPECT_NEAR(env::compute_reward(env::RewardKind::kOutflow, bn, sc, s, slots, action, 1440), 0.72,
+              1e-12);
 }
 
 TEST(PreciseObservation, RingAndPositionOnly) {
@@ -129,13 +136,13 @@ TEST(PreciseObservation, FigureEightAllVehiclesAndIntersectionApproaches) {
   slots.update(s);
   env::PreciseScratch scratch;
   std::vector<float> obs(28);
-  env::precise_observation(env::PreciseKind::kAllVehicles, env::default_config("figure_eight"), f8, s,
-                           slots, 0, scratch, obs.data());
-  const double lap = f8.loop_length_m;                   // 4r + 3 pi r + 19.2 at r = 25
+  env::precise_observation(env::PreciseKind::kAllVehicles, env::default_config("figure_eight"), f8,
+                           s, slots, 0, scratch, obs.data());
+  const double lap = f8.loop_length_m;                      // 4r + 3 pi r + 19.2 at r = 25
   const double spacing = (100.0 + 3.0 * M_PI * 25.0) / 14;  // uniform over the normal lanes
   EXPECT_NEAR(obs[3], 1.5 / 30, 1e-7);
-  EXPECT_NEAR(obs[14], 0.0, 1e-7);                      // vehicle 0 at the start of "bottom"
-  EXPECT_NEAR(obs[15], spacing / lap, 1e-6);            // vehicle 1 still on "bottom" (25 m)
+  EXPECT_NEAR(obs[14], 0.0, 1e-7);                        // vehicle 0 at the start of "bottom"
+  EXPECT_NEAR(obs[15], spacing / lap, 1e-6);              // vehicle 1 still on "bottom" (25 m)
   EXPECT_NEAR(obs[16], (2 * spacing + 9.4) / lap, 1e-6);  // past the 9.4 m crossing lane
 
   // Intersection: one HV 6 m into each approach, at rest.
@@ -146,8 +153,8 @@ TEST(PreciseObservation, FigureEightAllVehiclesAndIntersectionApproaches) {
   env::precise_observation(env::PreciseKind::kApproaches, env::default_config("intersection"), ix,
                            ix.initial, none, 0, scratch, o.data());
   for (int e = 0; e < 4; ++e) {
-    EXPECT_FLOAT_EQ(o[6 * e + 0], 0.0f);                 // speed / 25
-    EXPECT_FLOAT_EQ(o[6 * e + 1], 0.94f);                // (100 - 6) / 100 to the junction
+    EXPECT_FLOAT_EQ(o[6 * e + 0], 0.0f);                         // speed / 25
+    EXPECT_FLOAT_EQ(o[6 * e + 1], 0.94f);                        // (100 - 6) / 100 to the junction
     EXPECT_FLOAT_EQ(o[6 * e + 2], static_cast<float>(e / 7.0));  // edge index / 7
     EXPECT_FLOAT_EQ(o[6 * e + 3] + o[6 * e + 4] + o[6 * e + 5], 0.0f);  // no second vehicle
   }
@@ -277,7 +284,8 @@ uint64_t run_vec(const char* env_name, const char* obs, int threads, uint64_t se
   std::vector<float> actions(4 * v.num_slots());
   uint64_t h = 1469598103934665603ull;
   for (int t = 0; t < steps; ++t) {
-    for (size_t k = 0; k < actions.size(); ++k) actions[k] = static_cast<float>(std::sin(0.1 * t + k));
+    for (size_t k = 0; k < actions.size(); ++k)
+      actions[k] = static_cast<float>(std::sin(0.1 * t + k));
     v.step(actions.data(), batch);
     h = fnv(rewards.data(), rewards.size() * 4, h);
     h = fnv(term.data(), 4, h);

@@ -1,9 +1,9 @@
 #include "sim/network.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "scenarios/ring.h"
 

@@ -1,9 +1,9 @@
 #include "scenarios/registry.h"
 
+#include <gtest/gtest.h>
+
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace mtc {
 namespace {

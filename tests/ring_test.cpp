@@ -1,10 +1,11 @@
 // The ring's dynamics against closed forms and the paper's qualitative facts.
-#include <cmath>
+#include "scenarios/ring.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "env/speed_stats.h"
-#include "scenarios/ring.h"
 #include "sim/step.h"
 
 namespace mtc {

@@ -1,10 +1,10 @@
 #include "sim/rng.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace mtc::sim {
 namespace {
@@ -50,9 +50,9 @@ TEST(CounterRng, NormalMoments) {
     beyond3 += std::abs(z) > 3.0;
   }
   const double mean = sum / n, var = sum2 / n - mean * mean;
-  EXPECT_NEAR(mean, 0.0, 0.01);      // 6 standard errors
+  EXPECT_NEAR(mean, 0.0, 0.01);  // 6 standard errors
   EXPECT_NEAR(var, 1.0, 0.015);
-  EXPECT_NEAR(sum4 / n, 3.0, 0.1);   // kurtosis of a Gaussian
+  EXPECT_NEAR(sum4 / n, 3.0, 0.1);  // kurtosis of a Gaussian
   EXPECT_NEAR(beyond3 / double(n), 0.0027, 0.0006);
 }
 

@@ -1,12 +1,12 @@
 // The four networks against the reference tables, and their traffic invariants.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "scenarios/bottleneck.h"
 #include "scenarios/build.h"
@@ -46,7 +46,8 @@ TEST(FigureEightNetwork, MatchesTheReference) {
     def.radius_m = r;
     const Scenario sc = scenarios::build_figure_eight(def, 0);
     const auto e = edges_of(sc.network);
-    for (const char* name : {"bottom", "top", "right", "left"}) EXPECT_DOUBLE_EQ(e.at(name).second, r);
+    for (const char* name : {"bottom", "top", "right", "left"})
+      EXPECT_DOUBLE_EQ(e.at(name).second, r);
     EXPECT_NEAR(e.at("upper_ring").second, 1.5 * std::numbers::pi * r, 1e-9);
     EXPECT_NEAR(e.at("lower_ring").second, 1.5 * std::numbers::pi * r, 1e-9);
     EXPECT_DOUBLE_EQ(e.at(":center_0").second, 9.4);
@@ -68,8 +69,8 @@ TEST(FigureEightNetwork, MatchesTheReference) {
 TEST(IntersectionNetwork, MatchesTheReference) {
   const Scenario sc = scenarios::build_intersection({}, 0);
   const auto e = edges_of(sc.network);
-  for (const char* name : {"right0_0", "left1_0", "bot0_0", "top0_1", "right1_0", "left0_0",
-                           "bot0_1", "top0_0"}) {
+  for (const char* name :
+       {"right0_0", "left1_0", "bot0_0", "top0_1", "right1_0", "left0_0", "bot0_1", "top0_0"}) {
     EXPECT_DOUBLE_EQ(e.at(name).second, 100.0) << name;
   }
   int internal = 0;
@@ -81,8 +82,10 @@ TEST(IntersectionNetwork, MatchesTheReference) {
   }
   EXPECT_EQ(internal, 4);
   EXPECT_EQ(sc.network.conflicts.size(), 8u);  // 4 crossings x 2 sides
-  EXPECT_EQ(route_edges(sc.network, 0), (std::vector<std::string>{"right0_0", ":center0_0", "right1_0"}));
-  EXPECT_EQ(route_edges(sc.network, 3), (std::vector<std::string>{"top0_1", ":center0_3", "top0_0"}));
+  EXPECT_EQ(route_edges(sc.network, 0),
+            (std::vector<std::string>{"right0_0", ":center0_0", "right1_0"}));
+  EXPECT_EQ(route_edges(sc.network, 3),
+            (std::vector<std::string>{"top0_1", ":center0_3", "top0_0"}));
   for (const sim::Link& l : sc.network.links) {
     if (!sc.network.lanes[l.to_lane].internal) continue;
     const std::string& from = sc.network.lanes[l.from_lane].edge_id;
@@ -92,8 +95,9 @@ TEST(IntersectionNetwork, MatchesTheReference) {
   // N/S 1333 veh/h (20 % RV), E/W 500 veh/h HVs only.
   double ns = 0, ns_rv = 0, ew = 0;
   for (const sim::Flow& f : sc.params.demand.flows) {
-    const std::string& edge = sc.network.lanes[sc.network.route_lane(
-        sc.params.demand.flow_routes[f.routes.begin], 0)].edge_id;
+    const std::string& edge =
+        sc.network.lanes[sc.network.route_lane(sc.params.demand.flow_routes[f.routes.begin], 0)]
+            .edge_id;
     if (edge == "right0_0" || edge == "left1_0") {
       ns += f.vehs_per_hour;
       if (f.is_rv) ns_rv += f.vehs_per_hour;
@@ -111,9 +115,12 @@ TEST(MergeNetwork, MatchesTheReference) {
   const Scenario sc = scenarios::build_merge({}, 0);
   const auto e = edges_of(sc.network);
   const std::map<std::string, double> expected = {
-      {"inflow_highway", 100}, {"left", 150},  {"top_merge", 200}, {"center", 100},
-      {"inflow_merge_top", 100}, {"top", 50}, {"inflow_merge_bottom", 100}, {"bottom", 50},
-      {":top_merge_0", 24.5}, {":top_merge_1", 23.3}, {":center_0", 24.5}, {":center_1", 23.3}};
+      {"inflow_highway", 100},      {"left", 150},
+      {"top_merge", 200},           {"center", 100},
+      {"inflow_merge_top", 100},    {"top", 50},
+      {"inflow_merge_bottom", 100}, {"bottom", 50},
+      {":top_merge_0", 24.5},       {":top_merge_1", 23.3},
+      {":center_0", 24.5},          {":center_1", 23.3}};
   for (const auto& [name, len] : expected) EXPECT_DOUBLE_EQ(e.at(name).second, len) << name;
   EXPECT_EQ(route_edges(sc.network, 0),
             (std::vector<std::string>{"inflow_highway", ":left_0", "left", ":top_merge_0",
@@ -231,7 +238,8 @@ TEST(Collisions, NoneInAMillionIntersectionVehicleSteps) {
 
 TEST(Collisions, NoneInAMillionMergeVehicleSteps) {
   int64_t n = 0;
-  const std::pair<double, double> pairs[] = {{1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
+  const std::pair<double, double> pairs[] = {
+      {1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
   for (auto [f, m] : pairs) {
     scenarios::Overrides o;
     o.inflow_vph = f;
@@ -287,7 +295,8 @@ void expect_exclusive_crossings(const std::string& env, scenarios::Overrides o, 
         const sim::Conflict& c = net.conflicts[k];
         if (c.merge) continue;
         const bool minor_in = in_area(sc, s, li, c.distance_m, c.half_length_m);
-        const bool major_in = in_area(sc, s, c.other_link, c.other_distance_m, c.other_half_length_m);
+        const bool major_in =
+            in_area(sc, s, c.other_link, c.other_distance_m, c.other_half_length_m);
         minor_occupied_steps += minor_in;
         ASSERT_FALSE(minor_in && major_in) << env << " step " << s.step << " link " << li;
       }
@@ -321,7 +330,8 @@ TEST(Junctions, IntersectionMinorNeverSharesTheCrossing) {
         for (int32_t c = l.conflicts.begin; c < l.conflicts.end(); ++c) {
           const sim::Conflict& cf = sc.network.conflicts[c];
           const bool minor_in = in_area(sc, s, li, cf.distance_m, cf.half_length_m);
-          const bool major_in = in_area(sc, s, cf.other_link, cf.other_distance_m, cf.other_half_length_m);
+          const bool major_in =
+              in_area(sc, s, cf.other_link, cf.other_distance_m, cf.other_half_length_m);
           minor_steps += minor_in;
           ASSERT_FALSE(minor_in && major_in) << "seed " << seed << " step " << k;
         }
@@ -364,7 +374,12 @@ TEST(Junctions, ZipperMergesAlternate) {
   sim::Params params;
   params.dt_s = 0.5;
   sim::VehicleType t;
-  t.idm = {.v0_mps = 20, .time_headway_s = 1, .accel_mps2 = 2.6, .decel_mps2 = 4.5, .delta = 4, .min_gap_m = 2.5};
+  t.idm = {.v0_mps = 20,
+           .time_headway_s = 1,
+           .accel_mps2 = 2.6,
+           .decel_mps2 = 4.5,
+           .delta = 4,
+           .min_gap_m = 2.5};
   t.noise_sigma = 0.0;
   params.types = {t};
   sim::State s = sim::make_state(net, 1, 20, 0);

@@ -1,8 +1,8 @@
 #include "env/speed_stats.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "scenarios/ring.h"
 

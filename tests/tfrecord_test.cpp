@@ -1,11 +1,11 @@
 // TensorBoard event files: CRC32C check value, framing read back, protobuf fields decoded.
 #include "io/tfrecord.h"
 
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace mtc {
 namespace {

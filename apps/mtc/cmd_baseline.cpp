@@ -1,17 +1,16 @@
 // `mtc baseline <env|all>`: all-HV episodes on the paper's evaluation grids, mean and std
 // of the paper's metric across seeds, as a table, JSON, CSV and (bottleneck) a figure.
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "env/baseline.h"
@@ -50,18 +49,19 @@ void write_curve(const std::string& dir, const std::vector<env::BaselineRow>& ro
     }
   }
   io::write_file_atomic(dir + "/bottleneck_inflow_curve.csv", csv);
-  io::write_file_atomic(dir + "/bottleneck_inflow_curve.gp",
-                        "# Outflow vs inflow of the all-HV bottleneck; re-render: gnuplot "
-                        "bottleneck_inflow_curve.gp\n"
-                        "set terminal pngcairo size 800,500 font 'Sans,11'\n"
-                        "set output 'bottleneck_inflow_curve.png'\n"
-                        "set datafile separator ','\n"
-                        "set title 'Bottleneck, all HVs: outflow over the last 500 s' noenhanced\n"
-                        "set xlabel 'inflow (veh/h)'\nset ylabel 'outflow (veh/h)'\nset key top left\n"
-                        "set grid\n"
-                        "plot 'bottleneck_inflow_curve.csv' every ::1 using 1:2:3 with yerrorlines "
-                        "lw 2 pt 7 title 'mtc (mean ± std over seeds)', x with lines dt 2 lc "
-                        "'gray' title 'outflow = inflow'\n");
+  io::write_file_atomic(
+      dir + "/bottleneck_inflow_curve.gp",
+      "# Outflow vs inflow of the all-HV bottleneck; re-render: gnuplot "
+      "bottleneck_inflow_curve.gp\n"
+      "set terminal pngcairo size 800,500 font 'Sans,11'\n"
+      "set output 'bottleneck_inflow_curve.png'\n"
+      "set datafile separator ','\n"
+      "set title 'Bottleneck, all HVs: outflow over the last 500 s' noenhanced\n"
+      "set xlabel 'inflow (veh/h)'\nset ylabel 'outflow (veh/h)'\nset key top left\n"
+      "set grid\n"
+      "plot 'bottleneck_inflow_curve.csv' every ::1 using 1:2:3 with yerrorlines "
+      "lw 2 pt 7 title 'mtc (mean ± std over seeds)', x with lines dt 2 lc "
+      "'gray' title 'outflow = inflow'\n");
   const std::string cmd = fmt::format("cd '{}' && gnuplot bottleneck_inflow_curve.gp 2>&1", dir);
   if (std::system(cmd.c_str()) != 0) {
     fmt::print(stderr, "mtc: warning: gnuplot could not render the inflow curve\n");
@@ -103,20 +103,34 @@ void run_baseline_cmd(const BaselineOptions& o) {
   for (auto& t : pool) t.join();
   if (tty) fmt::print(stderr, "\r\033[K");
 
-  nlohmann::json j = {{"seeds", o.seeds}, {"seed_base", o.seed_base},
-                      {"hv_noise", o.noise->count() ? nlohmann::json(o.hv_noise) : nlohmann::json("default")},
-                      {"git_rev", io::git_revision()}, {"rows", nlohmann::json::array()}};
-  std::string csv = "env,grid,setting,x,seeds,paper_metric,metric_mean,metric_std,mean_speed_mean,"
-                    "mean_speed_std,outflow_mean,outflow_std,collisions\n";
-  std::string md = fmt::format("| env | grid | setting | paper metric | mean speed (m/s) | outflow (veh/h) | stopped at end |\n"
-                               "|---|---|---|---|---|---|---|\n");
+  nlohmann::json j = {
+      {"seeds", o.seeds},
+      {"seed_base", o.seed_base},
+      {"hv_noise", o.noise->count() ? nlohmann::json(o.hv_noise) : nlohmann::json("default")},
+      {"git_rev", io::git_revision()},
+      {"rows", nlohmann::json::array()}};
+  std::string csv =
+      "env,grid,setting,x,seeds,paper_metric,metric_mean,metric_std,mean_speed_mean,"
+      "mean_speed_std,outflow_mean,outflow_std,collisions\n";
+  std::string md = fmt::format(
+      "| env | grid | setting | paper metric | mean speed (m/s) | outflow (veh/h) | stopped at end "
+      "|\n"
+      "|---|---|---|---|---|---|---|\n");
   for (const auto& r : rows) {
-    nlohmann::json jr = {{"env", r.env}, {"grid", r.grid}, {"setting", r.label}, {"x", r.x},
-                         {"seeds", r.seeds}, {"paper_metric", r.paper_metric},
-                         {"metric_mean", r.metric.mean}, {"metric_std", r.metric.std},
-                         {"mean_speed_mean", r.mean_speed.mean}, {"mean_speed_std", r.mean_speed.std},
-                         {"outflow_mean", r.outflow.mean}, {"outflow_std", r.outflow.std},
-                         {"collisions", r.collisions}, {"max_backlog", r.max_backlog}};
+    nlohmann::json jr = {{"env", r.env},
+                         {"grid", r.grid},
+                         {"setting", r.label},
+                         {"x", r.x},
+                         {"seeds", r.seeds},
+                         {"paper_metric", r.paper_metric},
+                         {"metric_mean", r.metric.mean},
+                         {"metric_std", r.metric.std},
+                         {"mean_speed_mean", r.mean_speed.mean},
+                         {"mean_speed_std", r.mean_speed.std},
+                         {"outflow_mean", r.outflow.mean},
+                         {"outflow_std", r.outflow.std},
+                         {"collisions", r.collisions},
+                         {"max_backlog", r.max_backlog}};
     std::string stopped;
     for (const auto& [g, m] : r.stopped) {
       jr["stopped_" + g + "_mean"] = m.mean;
@@ -124,10 +138,10 @@ void run_baseline_cmd(const BaselineOptions& o) {
       stopped += fmt::format("{}{} {}", stopped.empty() ? "" : "; ", g, fmt_moments(m, 1));
     }
     j["rows"].push_back(jr);
-    csv += fmt::format("{},{},{},{:.3f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{}\n", r.env,
-                       r.grid, r.label, r.x, r.seeds, r.paper_metric, r.metric.mean, r.metric.std,
-                       r.mean_speed.mean, r.mean_speed.std, r.outflow.mean, r.outflow.std,
-                       r.collisions);
+    csv += fmt::format("{},{},{},{:.3f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{}\n",
+                       r.env, r.grid, r.label, r.x, r.seeds, r.paper_metric, r.metric.mean,
+                       r.metric.std, r.mean_speed.mean, r.mean_speed.std, r.outflow.mean,
+                       r.outflow.std, r.collisions);
     md += fmt::format("| {} | {} | {} | {} {} | {} | {} | {} |\n", r.env, r.grid, r.label,
                       r.paper_metric, fmt_moments(r.metric, r.paper_metric == "outflow" ? 1 : 3),
                       fmt_moments(r.mean_speed, 3), fmt_moments(r.outflow, 1),
@@ -152,12 +166,14 @@ void run_baseline_cmd(const BaselineOptions& o) {
 
 void add_baseline_command(CLI::App& app) {
   auto o = std::make_shared<BaselineOptions>();
-  CLI::App* cmd = app.add_subcommand("baseline", "All-HV baselines on the paper's evaluation grids");
+  CLI::App* cmd =
+      app.add_subcommand("baseline", "All-HV baselines on the paper's evaluation grids");
   cmd->add_option("env", o->env, "Environment name or 'all'")->required();
   cmd->add_option("--seeds", o->seeds, "Episodes per setting")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed-base", o->seed_base, "First seed");
-  o->noise = cmd->add_option("--hv-noise", o->hv_noise, "Std of the HV acceleration noise (0 = reference)")
-                 ->check(CLI::Range(0.0, 10.0));
+  o->noise =
+      cmd->add_option("--hv-noise", o->hv_noise, "Std of the HV acceleration noise (0 = reference)")
+          ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--threads", o->threads, "Settings run in parallel (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--out", o->out, "Output folder (default out/baseline)");

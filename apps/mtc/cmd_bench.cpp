@@ -1,19 +1,19 @@
 // `mtc bench`: runs the registered google-benchmark cases in this process and writes
 // bench/results/<machine>/ring.csv (one row per case) so regressions can be diffed.
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <benchmark/benchmark.h>
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
-
 #include "commands.h"
+#include "env_cases.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
-#include "env_cases.h"
 #include "render_cases.h"
 #include "sim_cases.h"
 
@@ -52,7 +52,8 @@ class Collector : public benchmark::BenchmarkReporter {
       if (auto it = r.counters.find("vehicle_steps_per_s"); it != r.counters.end()) {
         row.vehicle_steps_per_s = it->second.value;
       }
-      auto same = std::find_if(rows.begin(), rows.end(), [&](const Row& x) { return x.name == row.name; });
+      auto same =
+          std::find_if(rows.begin(), rows.end(), [&](const Row& x) { return x.name == row.name; });
       if (same == rows.end()) {
         rows.push_back(row);
       } else if (row.ns_per_iter < same->ns_per_iter) {
@@ -71,10 +72,9 @@ void run_bench(const BenchOptions& o) {
   bench::register_sim_cases();
   bench::register_render_cases();
   bench::register_env_cases();
-  std::vector<std::string> args_store = {"mtc-bench",
-                                         fmt::format("--benchmark_min_time={}", o.min_time_s),
-                                         "--benchmark_filter=" + o.filter,
-                                         fmt::format("--benchmark_repetitions={}", o.repetitions)};
+  std::vector<std::string> args_store = {
+      "mtc-bench", fmt::format("--benchmark_min_time={}", o.min_time_s),
+      "--benchmark_filter=" + o.filter, fmt::format("--benchmark_repetitions={}", o.repetitions)};
   std::vector<char*> argv;
   for (auto& a : args_store) argv.push_back(a.data());
   int argc = static_cast<int>(argv.size());
@@ -86,11 +86,13 @@ void run_bench(const BenchOptions& o) {
   const std::string rev = io::git_revision();
   const std::string when = io::utc_timestamp();
   std::string csv =
-      "case,iterations,ns_per_iteration,steps_per_s,vehicle_steps_per_s,repetitions_best_of,machine,git_rev,date\n";
+      "case,iterations,ns_per_iteration,steps_per_s,vehicle_steps_per_s,repetitions_best_of,"
+      "machine,git_rev,date\n";
   nlohmann::json j = {{"machine", machine}, {"git_rev", rev}, {"date", when}, {"cases", {}}};
   for (const Row& r : o.json ? collector.rows : collector.rows) {
-    csv += fmt::format("{},{},{:.2f},{:.0f},{:.0f},{},{},{},{}\n", r.name, r.iterations, r.ns_per_iter,
-                       r.steps_per_s, r.vehicle_steps_per_s, o.repetitions, machine, rev, when);
+    csv +=
+        fmt::format("{},{},{:.2f},{:.0f},{:.0f},{},{},{},{}\n", r.name, r.iterations, r.ns_per_iter,
+                    r.steps_per_s, r.vehicle_steps_per_s, o.repetitions, machine, rev, when);
     j["cases"].push_back({{"case", r.name},
                           {"iterations", r.iterations},
                           {"ns_per_iteration", r.ns_per_iter},
@@ -100,18 +102,23 @@ void run_bench(const BenchOptions& o) {
   // SUMO 1.15 on the same scenarios, this machine type. Not in this process yet (the SUMO
   // backend will time it in-process): ring from ../shared/spec/DEPENDENCIES.md, bottleneck
   // from tools/sumo_reference/time_bottleneck.sh (libsumo, simulationStep only).
-  const std::vector<std::pair<std::string, double>> sumo = {
-      {"ring_step", 27000.0}, {"episode/bottleneck_2300", 2900.0}, {"episode/bottleneck_2500", 2330.0}};
-  std::string ratio_csv = "case,mtc_steps_per_s,sumo_1_15_steps_per_s,ratio,sumo_source,machine,git_rev,date\n";
+  const std::vector<std::pair<std::string, double>> sumo = {{"ring_step", 27000.0},
+                                                            {"episode/bottleneck_2300", 2900.0},
+                                                            {"episode/bottleneck_2500", 2330.0}};
+  std::string ratio_csv =
+      "case,mtc_steps_per_s,sumo_1_15_steps_per_s,ratio,sumo_source,machine,git_rev,date\n";
   for (const auto& [name, sumo_sps] : sumo) {
     for (const Row& r : collector.rows) {
       if (r.name != name) continue;
-      const char* source = name == "ring_step" ? "DEPENDENCIES.md (libsumo)"
-                                               : "tools/sumo_reference/time_bottleneck.sh (libsumo)";
-      ratio_csv += fmt::format("{},{:.0f},{:.0f},{:.1f},{},{},{},{}\n", name, r.steps_per_s, sumo_sps,
-                               r.steps_per_s / sumo_sps, source, machine, rev, when);
-      j["vs_sumo"].push_back({{"case", name}, {"mtc_steps_per_s", r.steps_per_s},
-                              {"sumo_steps_per_s", sumo_sps}, {"ratio", r.steps_per_s / sumo_sps}});
+      const char* source = name == "ring_step"
+                               ? "DEPENDENCIES.md (libsumo)"
+                               : "tools/sumo_reference/time_bottleneck.sh (libsumo)";
+      ratio_csv += fmt::format("{},{:.0f},{:.0f},{:.1f},{},{},{},{}\n", name, r.steps_per_s,
+                               sumo_sps, r.steps_per_s / sumo_sps, source, machine, rev, when);
+      j["vs_sumo"].push_back({{"case", name},
+                              {"mtc_steps_per_s", r.steps_per_s},
+                              {"sumo_steps_per_s", sumo_sps},
+                              {"ratio", r.steps_per_s / sumo_sps}});
     }
   }
   const std::string path = (std::filesystem::path(dir) / "ring.csv").string();
@@ -121,8 +128,8 @@ void run_bench(const BenchOptions& o) {
     fmt::print("{}\n", j.dump(2));
   } else {
     for (const Row& r : collector.rows) {
-      fmt::print("{:<22} {:>12.1f} ns/iter  {:>14.0f} steps/s  {:>14.0f} vehicle-steps/s\n",
-                 r.name, r.ns_per_iter, r.steps_per_s, r.vehicle_steps_per_s);
+      fmt::print("{:<22} {:>12.1f} ns/iter  {:>14.0f} steps/s  {:>14.0f} vehicle-steps/s\n", r.name,
+                 r.ns_per_iter, r.steps_per_s, r.vehicle_steps_per_s);
     }
     fmt::print("wrote {} and vs_sumo.csv\n", path);
   }

@@ -3,12 +3,12 @@
 // `mtc render <env> --frames N --out DIR`: N steps of the RL environment's image observation
 // as PNGs (the slot frames side by side) and an animated GIF of the whole network with the
 // RVs' observation windows next to their 84x84 views.
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "commands.h"
 #include "env/config.h"
@@ -17,9 +17,9 @@
 #include "io/gif.h"
 #include "io/image.h"
 #include "io/network_plot.h"
-#include "scenarios/registry.h"
 #include "io/output_dir.h"
 #include "scenario_flags.h"
+#include "scenarios/registry.h"
 #include "sim/step.h"
 
 namespace mtc::app {
@@ -41,7 +41,8 @@ struct RenderOptions {
 void render_frames(const RenderOptions& o) {
   namespace fs = std::filesystem;
   scenarios::require_environment(o.env);
-  env::EnvConfig c = env::load_config(o.config.empty() ? env::default_config_path(o.env) : o.config, o.env);
+  env::EnvConfig c =
+      env::load_config(o.config.empty() ? env::default_config_path(o.env) : o.config, o.env);
   env::apply_overrides(c, o.set);
   c.observation = "image";
   const std::string dir = o.out.empty() ? "out/render-" + o.env : o.out;
@@ -56,7 +57,8 @@ void render_frames(const RenderOptions& o) {
   io::GifWriter gif((fs::path(dir) / "episode.gif").string(), view.width(), view.height(),
                     std::max(2, static_cast<int>(std::lround(100 * c.dt_s))));
   // Hold speed: zero acceleration, or the lane limit as speed cap.
-  std::vector<float> actions(e.num_slots(), c.action_kind == "speed_cap" ? static_cast<float>(c.action_range[1]) : 0.0f);
+  std::vector<float> actions(
+      e.num_slots(), c.action_kind == "speed_cap" ? static_cast<float>(c.action_range[1]) : 0.0f);
   for (int64_t k = 0; k < o.frames; ++k) {
     // Frames side by side: row y of channel ch goes to strip[y][ch * side ...].
     for (int32_t ch = 0; ch < channels; ++ch) {
@@ -74,9 +76,12 @@ void render_frames(const RenderOptions& o) {
   }
   gif.close();
   // The last composed picture as a PNG too, for documents.
-  io::write_png_gray((fs::path(dir) / "overview.png").string(), canvas.data(), view.width(), view.height());
-  fmt::print("wrote {} observation PNGs (obs_*.png, {} frame(s) of 84x84 each) episode.gif and overview.png to {}/\n",
-             o.frames, channels, dir);
+  io::write_png_gray((fs::path(dir) / "overview.png").string(), canvas.data(), view.width(),
+                     view.height());
+  fmt::print(
+      "wrote {} observation PNGs (obs_*.png, {} frame(s) of 84x84 each) episode.gif and "
+      "overview.png to {}/\n",
+      o.frames, channels, dir);
 }
 
 void run_render(const RenderOptions& o) {
@@ -92,7 +97,8 @@ void run_render(const RenderOptions& o) {
   const std::string dir = out.has_parent_path() ? out.parent_path().string() : ".";
   io::ensure_writable_dir(dir);
   sim::State s = sc.initial;
-  const int64_t steps = o.steps >= 0 ? o.steps : std::max<int64_t>(sc.warmup_steps, sc.horizon_steps / 2);
+  const int64_t steps =
+      o.steps >= 0 ? o.steps : std::max<int64_t>(sc.warmup_steps, sc.horizon_steps / 2);
   for (int64_t k = 0; k < steps; ++k) sim::step(sc.network, sc.params, s);
   std::string warning;
   const std::string title = fmt::format("{} after {} steps ({:.0f} s), {} vehicles, seed {}", o.env,
@@ -111,15 +117,18 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("env", o->env, "Environment name (see 'mtc envs')")->required();
   o->flags.add_to(cmd);
   cmd->add_flag("--network", o->network, "Draw the whole network");
-  cmd->add_option("--frames", o->frames, "Write N steps of image observations (PNGs + GIF) to --out DIR")
+  cmd->add_option("--frames", o->frames,
+                  "Write N steps of image observations (PNGs + GIF) to --out DIR")
       ->check(CLI::Range(int64_t{1}, int64_t{100000}));
   cmd->add_option("--config", o->config, "Environment config (default configs/<env>.yaml)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--set", o->set, "Config overrides key=value (repeatable)");
-  cmd->add_option("--steps", o->steps, "Steps to simulate first (default: warm-up or half the horizon)")
+  cmd->add_option("--steps", o->steps,
+                  "Steps to simulate first (default: warm-up or half the horizon)")
       ->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
   cmd->add_option("--seed", o->seed, "Seed");
-  cmd->add_option("--out", o->out, "--network: PNG file (default out/network-<env>.png); --frames: folder");
+  cmd->add_option("--out", o->out,
+                  "--network: PNG file (default out/network-<env>.png); --frames: folder");
   cmd->callback([o] { run_render(*o); });
 }
 

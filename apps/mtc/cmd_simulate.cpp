@@ -1,16 +1,15 @@
 // `mtc simulate <env>`: an episode with every vehicle driven by its driver model, written
 // as an emission CSV, a time-space diagram and a summary with the paper's metric.
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "env/episode_metrics.h"
@@ -42,8 +41,7 @@ std::vector<double> route0_offsets(const sim::Network& net) {
 }
 
 void run_simulate(const SimulateOptions& o) {
-  const scenarios::Scenario sc =
-      scenarios::build_scenario(o.env, o.flags.overrides(), o.seed);
+  const scenarios::Scenario sc = scenarios::build_scenario(o.env, o.flags.overrides(), o.seed);
   const int64_t steps = o.steps > 0 ? o.steps : sc.warmup_steps + sc.horizon_steps;
   const std::string out = o.out.empty() ? "out/simulate-" + o.env : o.out;
   io::ensure_writable_dir(out);
@@ -57,9 +55,12 @@ void run_simulate(const SimulateOptions& o) {
   sim::State s = sc.initial;
   env::EpisodeRecorder recorder(sc, steps);
   const std::vector<double> offsets = route0_offsets(sc.network);
-  const double road_length = sc.loop_length_m > 0 ? sc.loop_length_m
-                                                  : sc.network.route_offset(0, sc.network.routes[0].lanes.count - 1) +
-                                                        sc.network.lanes[sc.network.route_lane(0, sc.network.routes[0].lanes.count - 1)].length_m;
+  const double road_length =
+      sc.loop_length_m > 0
+          ? sc.loop_length_m
+          : sc.network.route_offset(0, sc.network.routes[0].lanes.count - 1) +
+                sc.network.lanes[sc.network.route_lane(0, sc.network.routes[0].lanes.count - 1)]
+                    .length_m;
   std::vector<io::TimeSpaceSample> ts;
   const bool is_tty = isatty(fileno(stderr));
 
@@ -101,7 +102,8 @@ void run_simulate(const SimulateOptions& o) {
   if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
 
   const env::EpisodeMetrics m = recorder.result(s);
-  const double steps_per_second = sim_seconds > 0.0 ? static_cast<double>(steps) / sim_seconds : 0.0;
+  const double steps_per_second =
+      sim_seconds > 0.0 ? static_cast<double>(steps) / sim_seconds : 0.0;
   const auto w = static_cast<int>(std::lround(m.speed_window_s));
   nlohmann::json j = {
       {"env", o.env},
@@ -139,10 +141,11 @@ void run_simulate(const SimulateOptions& o) {
   if (o.json) {
     fmt::print("{}\n", j.dump(2));
   } else {
-    fmt::print("{} {} steps: mean speed {:.3f} m/s over the last {:.0f} s, outflow {:.0f} veh/h; "
-               "collisions {}; {:.0f} steps/s\n",
-               o.env, steps, m.mean_speed_mps, m.speed_window_s, m.outflow_vph, m.collisions,
-               steps_per_second);
+    fmt::print(
+        "{} {} steps: mean speed {:.3f} m/s over the last {:.0f} s, outflow {:.0f} veh/h; "
+        "collisions {}; {:.0f} steps/s\n",
+        o.env, steps, m.mean_speed_mps, m.speed_window_s, m.outflow_vph, m.collisions,
+        steps_per_second);
     fmt::print("wrote {}/ (summary.json{}{})\n", out, emission ? ", emission.csv" : "",
                png.empty() ? ", time_space.csv/.gp" : ", time_space.png");
   }

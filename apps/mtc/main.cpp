@@ -1,9 +1,9 @@
 // mtc: mixed traffic control from pixels. Entry point: subcommands live in cmd_*.cpp.
-#include <cstdio>
-#include <exception>
+#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
+#include <cstdio>
+#include <exception>
 
 #include "commands.h"
 

@@ -11,8 +11,9 @@ void ScenarioFlags::add_to(CLI::App* cmd) {
                ->check(CLI::Range(0.0, 20000.0));
   ramp = cmd->add_option("--ramp-inflow", ramp_inflow_vph, "Inflow of each ramp M (veh/h; merge)")
              ->check(CLI::Range(0.0, 20000.0));
-  noise = cmd->add_option("--hv-noise", hv_noise, "Std of the HV acceleration noise (0 = reference)")
-              ->check(CLI::Range(0.0, 10.0));
+  noise =
+      cmd->add_option("--hv-noise", hv_noise, "Std of the HV acceleration noise (0 = reference)")
+          ->check(CLI::Range(0.0, 10.0));
   warmup = cmd->add_option("--rv-warmup", rv_warmup,
                            "How the ring RV drives before a policy does: paper (as an HV) or "
                            "reference (SUMO's IDM, as the authors' code)")

@@ -1,9 +1,8 @@
 #pragma once
 // The scenario flags shared by simulate, baseline and render.
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "scenarios/build.h"
 

@@ -1,8 +1,8 @@
 #include "env/baseline.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "sim/step.h"
 
@@ -44,7 +44,8 @@ std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
   } else if (env == "intersection") {
     eval.push_back(with({"paper", 0.0, {}}));
   } else if (env == "merge") {
-    const std::pair<int, int> pairs[] = {{1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
+    const std::pair<int, int> pairs[] = {
+        {1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
     for (auto [f, m] : pairs) {
       BaselineSetting s{fmt::format("F={}/M={}", f, m), static_cast<double>(f), {}};
       s.overrides.inflow_vph = f;
@@ -100,7 +101,8 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
     stopped.resize(m.stopped.size());
     for (size_t g = 0; g < m.stopped.size(); ++g) {
       stopped[g].push_back(m.stopped[g].second);
-      if (row.stopped.size() < m.stopped.size()) row.stopped.emplace_back(m.stopped[g].first, Moments{});
+      if (row.stopped.size() < m.stopped.size())
+        row.stopped.emplace_back(m.stopped[g].first, Moments{});
     }
     row.collisions += m.collisions;
   }

@@ -13,8 +13,8 @@
 namespace mtc::env {
 
 struct BaselineSetting {
-  std::string label;              // "L=230", "r=25", "F=1500/M=200", ...
-  double x = 0.0;                 // the grid's axis value (density veh/km, radius m, inflow veh/h)
+  std::string label;  // "L=230", "r=25", "F=1500/M=200", ...
+  double x = 0.0;     // the grid's axis value (density veh/km, radius m, inflow veh/h)
   scenarios::Overrides overrides;
 };
 
@@ -40,8 +40,8 @@ std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
     std::string_view env, const scenarios::Overrides& common);
 
 // Runs seeds base_seed .. base_seed + seeds - 1 of one setting (pure: any thread may call).
-BaselineRow run_baseline(std::string_view env, const std::string& grid, const BaselineSetting& setting,
-                         int32_t seeds, uint64_t base_seed);
+BaselineRow run_baseline(std::string_view env, const std::string& grid,
+                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed);
 
 Moments moments(const std::vector<double>& v);
 

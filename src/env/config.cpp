@@ -1,10 +1,10 @@
 #include "env/config.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "scenarios/registry.h"
 
@@ -57,38 +57,48 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
   add("env", T::kChoice, &c.env, 0, 0, "environment name",
       {"ring", "figure_eight", "intersection", "merge", "bottleneck"});
   if (e == "ring") {
-    add("network.length_m", T::kDouble, &c.ring_length_m, 120, 10000, "circumference when not randomised");
-    add("network.length_range_m", T::kIntRange, c.ring_length_range_m, 120, 10000, "L ~ U{low..high} per reset");
+    add("network.length_m", T::kDouble, &c.ring_length_m, 120, 10000,
+        "circumference when not randomised");
+    add("network.length_range_m", T::kIntRange, c.ring_length_range_m, 120, 10000,
+        "L ~ U{low..high} per reset");
   }
   if (e == "figure_eight") {
     add("network.radius_m", T::kDouble, &c.radius_m, 8, 1000, "loop radius when not randomised");
-    add("network.radius_range_m", T::kDoubleRange, c.radius_range_m, 8, 1000, "r ~ U on a 0.1 m grid per reset");
+    add("network.radius_range_m", T::kDoubleRange, c.radius_range_m, 8, 1000,
+        "r ~ U on a 0.1 m grid per reset");
   }
   if (e == "ring" || e == "figure_eight") {
-    add("network.randomize", T::kBool, &c.randomize_network, 0, 0, "draw the network size per reset");
+    add("network.randomize", T::kBool, &c.randomize_network, 0, 0,
+        "draw the network size per reset");
   }
   if (e == "merge" || e == "bottleneck") {
     add("network.inflow_vph", T::kDouble, &c.inflow_vph, 0, 20000, "main inflow F (veh/h)");
   }
-  if (e == "merge") add("network.ramp_inflow_vph", T::kDouble, &c.ramp_inflow_vph, 0, 20000, "each ramp M (veh/h)");
+  if (e == "merge")
+    add("network.ramp_inflow_vph", T::kDouble, &c.ramp_inflow_vph, 0, 20000, "each ramp M (veh/h)");
   add("network.all_hv", T::kBool, &c.all_hv, 0, 0, "replace RVs by HVs (baselines)");
   add("sim.dt_s", T::kDouble, &c.dt_s, 1e-3, 10, "simulation step (s)");
-  add("sim.warmup_steps", T::kInt, &c.warmup_steps, 0, 1e7, "steps with every vehicle an HV, never returned");
+  add("sim.warmup_steps", T::kInt, &c.warmup_steps, 0, 1e7,
+      "steps with every vehicle an HV, never returned");
   add("sim.horizon_steps", T::kInt, &c.horizon_steps, 1, 1e7, "RL steps per episode");
-  add("sim.hv_noise", T::kDouble, &c.hv_noise, 0, 10, "std of the HV acceleration noise (0: reference)");
+  add("sim.hv_noise", T::kDouble, &c.hv_noise, 0, 10,
+      "std of the HV acceleration noise (0: reference)");
   if (e == "ring") {
     add("sim.rv_warmup", T::kChoice, &c.rv_warmup, 0, 0, "how the RV drives during warm-up",
         {"paper", "reference"});
   }
-  add("action.kind", T::kChoice, &c.action_kind, 0, 0, "accel (m/s^2) or speed_cap (m/s)", {"accel", "speed_cap"});
+  add("action.kind", T::kChoice, &c.action_kind, 0, 0, "accel (m/s^2) or speed_cap (m/s)",
+      {"accel", "speed_cap"});
   add("action.range", T::kDoubleRange, c.action_range, -100, 100, "bounds of each slot's action");
   add("action.slots", T::kInt, &c.slots, 1, 64, "controlled RVs (FIFO)");
   add("observation.kind", T::kChoice, &c.observation, 0, 0, "image, precise or position",
       e == "ring" ? std::vector<std::string>{"image", "precise", "position"}
                   : std::vector<std::string>{"image", "precise"});
-  add("observation.camera.radius_m", T::kDouble, &c.camera_radius_m, 1, 1000, "mask radius (m); fixed view: half side");
+  add("observation.camera.radius_m", T::kDouble, &c.camera_radius_m, 1, 1000,
+      "mask radius (m); fixed view: half side");
   add("observation.camera.mask", T::kBool, &c.camera_mask, 0, 0, "zero pixels outside the circle");
-  add("observation.camera.fixed", T::kBool, &c.camera_fixed, 0, 0, "fixed view at the junction centre");
+  add("observation.camera.fixed", T::kBool, &c.camera_fixed, 0, 0,
+      "fixed view at the junction centre");
   add("observation.camera.anchor", T::kChoice, &c.camera_anchor, 0, 0,
       "centre the view on the RV's centre or its front bumper (reference)", {"center", "front"});
   if (e == "bottleneck") {
@@ -96,24 +106,30 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
         "precise observation's outflow window: paper 20 s, reference 10 s");
   }
   if (e == "ring") {
-    add("reward.speed_weight", T::kDouble, &c.reward_speed_weight, 0, 100, "paper 1, reference 0.2");
-    add("reward.accel_penalty", T::kDouble, &c.reward_accel_penalty, 0, 100, "weight of mean |a_RV|");
+    add("reward.speed_weight", T::kDouble, &c.reward_speed_weight, 0, 100,
+        "paper 1, reference 0.2");
+    add("reward.accel_penalty", T::kDouble, &c.reward_accel_penalty, 0, 100,
+        "weight of mean |a_RV|");
   }
   if (e == "figure_eight" || e == "merge") {
     add("reward.desired_velocity_mps", T::kDouble, &c.desired_velocity_mps, 0.1, 100,
         "figure eight: paper 10, reference 20; merge 20");
   }
   if (e == "merge") {
-    add("reward.headway_weight", T::kDouble, &c.headway_weight, 0, 100, "alpha of the headway term");
+    add("reward.headway_weight", T::kDouble, &c.headway_weight, 0, 100,
+        "alpha of the headway term");
     add("reward.headway_max_s", T::kDouble, &c.headway_max_s, 0, 100, "h_max of the headway term");
-    add("reward.clip_at_zero", T::kBool, &c.reward_clip_at_zero, 0, 0, "reward = max(r, 0) (reference)");
+    add("reward.clip_at_zero", T::kBool, &c.reward_clip_at_zero, 0, 0,
+        "reward = max(r, 0) (reference)");
   }
   if (e == "intersection") {
     add("reward.stop_penalty", T::kDouble, &c.stop_penalty, 0, 100, "per vehicle at a standstill");
   }
   if (e == "bottleneck") {
-    add("reward.outflow_window_s", T::kDouble, &c.outflow_window_s, 0.1, 10000, "paper 10 s, reference 5 s");
-    add("reward.outflow_scale_vph", T::kDouble, &c.outflow_scale_vph, 1, 1e6, "reward = outflow / scale");
+    add("reward.outflow_window_s", T::kDouble, &c.outflow_window_s, 0.1, 10000,
+        "paper 10 s, reference 5 s");
+    add("reward.outflow_scale_vph", T::kDouble, &c.outflow_scale_vph, 1, 1e6,
+        "reward = outflow / scale");
   }
   return s;
 }

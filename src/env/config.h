@@ -15,7 +15,7 @@ struct EnvConfig {
   std::string env = "ring";
 
   // --- network / demand (per environment; the schema admits only the env's own keys) ---
-  double ring_length_m = 260.0;          // evaluation length (randomize off)
+  double ring_length_m = 260.0;             // evaluation length (randomize off)
   int ring_length_range_m[2] = {220, 270};  // training: L ~ U{low..high} per reset
   double radius_m = 25.0;
   double radius_range_m[2] = {20.0, 30.0};  // training: r ~ U on a 0.1 m grid per reset
@@ -40,18 +40,18 @@ struct EnvConfig {
   std::string observation = "image";  // image | precise | position (ring only)
   double camera_radius_m = 28.75;     // metres per pixel = 2 r / 84 (fixed view: half side)
   bool camera_mask = true;
-  bool camera_fixed = false;          // intersection: a fixed square at the junction centre
+  bool camera_fixed = false;             // intersection: a fixed square at the junction centre
   std::string camera_anchor = "center";  // center of the RV | front bumper (reference crops)
 
   // --- rewards ---
-  double reward_speed_weight = 1.0;   // ring: w mean(v) - c mean|a|  (reference w = 0.2)
+  double reward_speed_weight = 1.0;  // ring: w mean(v) - c mean|a|  (reference w = 0.2)
   double reward_accel_penalty = 4.0;
   double desired_velocity_mps = 10.0;  // figure eight (paper 10, reference 20), merge 20
-  double headway_weight = 0.1;        // merge: + alpha sum_slots min(h_i - h_max, 0)
+  double headway_weight = 0.1;         // merge: + alpha sum_slots min(h_i - h_max, 0)
   double headway_max_s = 1.0;
-  bool reward_clip_at_zero = true;    // merge
-  double stop_penalty = 0.2;          // intersection: - 0.2 x (vehicles at a standstill)
-  double outflow_window_s = 10.0;     // bottleneck: outflow over the last 10 s (ref. 5 s) / 2000
+  bool reward_clip_at_zero = true;  // merge
+  double stop_penalty = 0.2;        // intersection: - 0.2 x (vehicles at a standstill)
+  double outflow_window_s = 10.0;   // bottleneck: outflow over the last 10 s (ref. 5 s) / 2000
   double outflow_scale_vph = 2000.0;
   double precise_outflow_window_s = 20.0;  // bottleneck precise observation (ref. 10 s)
 };

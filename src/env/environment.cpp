@@ -22,7 +22,9 @@ uint64_t mix(uint64_t x) {
 }  // namespace
 
 Env::Env(EnvConfig config, uint64_t seed)
-    : cfg_(std::move(config)), seed_(seed), precise_kind_(precise_kind(cfg_)),
+    : cfg_(std::move(config)),
+      seed_(seed),
+      precise_kind_(precise_kind(cfg_)),
       reward_kind_(reward_kind(cfg_)) {
   check(cfg_);
   const double longest_s = std::max({cfg_.outflow_window_s, cfg_.precise_outflow_window_s, 1.0});
@@ -95,7 +97,8 @@ double Env::outflow_vph(double window_s) const {
                                    std::max<int64_t>(1, std::llround(window_s / cfg_.dt_s)));
   const int64_t now = s_.step;
   const int64_t then = std::max<int64_t>(0, now - w);
-  const int64_t base = then >= sc_->initial.step ? arrivals_[static_cast<size_t>(then) % arrivals_.size()] : 0;
+  const int64_t base =
+      then >= sc_->initial.step ? arrivals_[static_cast<size_t>(then) % arrivals_.size()] : 0;
   return 3600.0 * static_cast<double>(s_.arrivals - base) / (static_cast<double>(w) * cfg_.dt_s);
 }
 
@@ -119,7 +122,8 @@ StepResult Env::step(const float* actions, uint8_t* image, float* vec) {
                              static_cast<float>(cfg_.action_range[1]));
     const int32_t id = slots_->vehicle(k);
     if (id < 0) continue;
-    s_.control[id] = static_cast<uint8_t>(speed_cap ? sim::Control::kSpeedCap : sim::Control::kAccel);
+    s_.control[id] =
+        static_cast<uint8_t>(speed_cap ? sim::Control::kSpeedCap : sim::Control::kAccel);
     s_.command[id] = clipped_[k];
   }
   sim::step(sc.network, sc.params, s_);

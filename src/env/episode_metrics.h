@@ -13,11 +13,11 @@
 namespace mtc::env {
 
 struct EpisodeMetrics {
-  double mean_speed_mps = 0.0;   // mean over the window's steps of the mean vehicle speed
-  double speed_std_mps = 0.0;    // over all (vehicle, step) samples of the window
+  double mean_speed_mps = 0.0;  // mean over the window's steps of the mean vehicle speed
+  double speed_std_mps = 0.0;   // over all (vehicle, step) samples of the window
   double min_speed_mps = 0.0;
   double max_speed_mps = 0.0;
-  double outflow_vph = 0.0;      // arrivals in the outflow window, per hour
+  double outflow_vph = 0.0;  // arrivals in the outflow window, per hour
   double speed_window_s = 0.0;
   double outflow_window_s = 0.0;
   std::vector<std::pair<std::string, int32_t>> stopped;  // per lane group, at the last step

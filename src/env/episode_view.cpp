@@ -67,7 +67,8 @@ void EpisodeView::compose(const Env& e, const uint8_t* obs, uint8_t* canvas) {
         const double m = std::max(std::abs(dx), std::abs(dy));
         dx /= m, dy /= m;
       }
-      put(canvas, width_, height_, static_cast<int32_t>(cx + r_px * dx), static_cast<int32_t>(cy + r_px * dy), kOutline);
+      put(canvas, width_, height_, static_cast<int32_t>(cx + r_px * dx),
+          static_cast<int32_t>(cy + r_px * dy), kOutline);
     }
   };
   if (e.config().camera_fixed) {
@@ -75,7 +76,8 @@ void EpisodeView::compose(const Env& e, const uint8_t* obs, uint8_t* canvas) {
   } else {
     for (int32_t k = 0; k < e.num_slots(); ++k) {
       const int32_t id = e.slots().vehicle(k);
-      if (id >= 0) outline(render::vehicle_center(e.scenario().network, e.scenario().params, s, id), false);
+      if (id >= 0)
+        outline(render::vehicle_center(e.scenario().network, e.scenario().params, s, id), false);
     }
   }
   // The views, scaled up by nearest neighbour.

@@ -27,7 +27,8 @@ const scenarios::LaneGroup& group(const scenarios::Scenario& sc, const char* nam
 }  // namespace
 
 PreciseKind precise_kind(const EnvConfig& c) {
-  if (c.env == "ring") return c.observation == "position" ? PreciseKind::kRingPosition : PreciseKind::kRingHeadway;
+  if (c.env == "ring")
+    return c.observation == "position" ? PreciseKind::kRingPosition : PreciseKind::kRingHeadway;
   if (c.env == "figure_eight") return PreciseKind::kAllVehicles;
   if (c.env == "intersection") return PreciseKind::kApproaches;
   if (c.env == "merge") return PreciseKind::kSlotNeighbours;
@@ -36,15 +37,19 @@ PreciseKind precise_kind(const EnvConfig& c) {
 
 int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc) {
   switch (kind) {
-    case PreciseKind::kRingHeadway: return 3;
-    case PreciseKind::kRingPosition: return 1;
-    case PreciseKind::kAllVehicles: return 2 * sc.initial.capacity();
+    case PreciseKind::kRingHeadway:
+      return 3;
+    case PreciseKind::kRingPosition:
+      return 1;
+    case PreciseKind::kAllVehicles:
+      return 2 * sc.initial.capacity();
     case PreciseKind::kApproaches: {
       const auto& in = group(sc, "obs_incoming");
       const auto& all = group(sc, "obs_edges");
       return static_cast<int32_t>(in.lanes.size() * 2 * 3 + all.lanes.size() * 2);
     }
-    case PreciseKind::kSlotNeighbours: return 5 * c.slots;
+    case PreciseKind::kSlotNeighbours:
+      return 5 * c.slots;
     case PreciseKind::kLaneSegments: {
       int32_t n = 0;
       for (int32_t k : group(sc, "obs_segments").segments) n += k;
@@ -100,7 +105,8 @@ void precise_observation(PreciseKind kind, const EnvConfig& c, const scenarios::
       for (int32_t lane : in.lanes) {
         // The two vehicles closest to the junction: the front of the lane's ascending order.
         const int32_t b = s.lane_start[lane], e = s.lane_start[lane + 1];
-        const auto edge_index = std::find(all.lanes.begin(), all.lanes.end(), lane) - all.lanes.begin();
+        const auto edge_index =
+            std::find(all.lanes.begin(), all.lanes.end(), lane) - all.lanes.begin();
         for (int32_t j = 0; j < 2; ++j, k += 3) {
           if (e - 1 - j < b) continue;
           const int32_t id = s.lane_order[e - 1 - j];

@@ -10,7 +10,14 @@
 
 namespace mtc::env {
 
-enum class PreciseKind { kRingHeadway, kRingPosition, kAllVehicles, kApproaches, kSlotNeighbours, kLaneSegments };
+enum class PreciseKind {
+  kRingHeadway,
+  kRingPosition,
+  kAllVehicles,
+  kApproaches,
+  kSlotNeighbours,
+  kLaneSegments
+};
 
 PreciseKind precise_kind(const EnvConfig& c);
 

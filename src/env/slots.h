@@ -23,7 +23,7 @@ class RvSlots {
   int32_t queued() const { return queue_len_; }
 
  private:
-  std::vector<int32_t> queue_;     // (capacity) RV ids in order of arrival, first queue_len_ valid
+  std::vector<int32_t> queue_;  // (capacity) RV ids in order of arrival, first queue_len_ valid
   int32_t queue_len_ = 0;
   std::vector<uint8_t> in_queue_;  // (capacity)
   std::vector<int32_t> serial_;    // (capacity) serial when queued: detects a reused id

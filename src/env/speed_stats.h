@@ -10,7 +10,7 @@ namespace mtc::env {
 
 struct SpeedStats {
   double mean_mps = 0.0;
-  double std_mps = 0.0;     // over every (vehicle, step) sample in the window
+  double std_mps = 0.0;  // over every (vehicle, step) sample in the window
   double min_mps = 0.0;
   double max_mps = 0.0;
   int64_t samples = 0;

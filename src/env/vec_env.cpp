@@ -23,7 +23,8 @@ VecEnv::VecEnv(const EnvConfig& config, int32_t num_envs, uint64_t seed, int32_t
   const int32_t n_threads = std::clamp(threads, 1, num_envs);
   // The calling thread does the work itself when there is one thread.
   // n_threads is passed in: a worker may start before threads_ holds all of its siblings.
-  for (int32_t t = 1; t < n_threads; ++t) threads_.emplace_back(&VecEnv::worker, this, t, n_threads);
+  for (int32_t t = 1; t < n_threads; ++t)
+    threads_.emplace_back(&VecEnv::worker, this, t, n_threads);
 }
 
 VecEnv::~VecEnv() {
@@ -38,7 +39,8 @@ VecEnv::~VecEnv() {
 
 void VecEnv::do_env(int32_t i, int job) {
   Env& e = envs_[i];
-  uint8_t* image = batch_.images ? batch_.images + static_cast<size_t>(i) * e.image_bytes() : nullptr;
+  uint8_t* image =
+      batch_.images ? batch_.images + static_cast<size_t>(i) * e.image_bytes() : nullptr;
   float* vec = batch_.vectors ? batch_.vectors + static_cast<size_t>(i) * e.vector_dim() : nullptr;
   if (job == 0) {
     e.reset(image, vec);

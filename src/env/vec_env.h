@@ -16,9 +16,9 @@
 namespace mtc::env {
 
 struct Batch {
-  uint8_t* images = nullptr;  // [N, C, 84, 84] for image observations
-  float* vectors = nullptr;   // [N, D] for precise / position observations
-  float* rewards = nullptr;   // [N]
+  uint8_t* images = nullptr;      // [N, C, 84, 84] for image observations
+  float* vectors = nullptr;       // [N, D] for precise / position observations
+  float* rewards = nullptr;       // [N]
   uint8_t* terminated = nullptr;  // [N]
   uint8_t* truncated = nullptr;   // [N]
 };
@@ -27,7 +27,7 @@ struct FinishedEpisode {
   int32_t env = 0;
   int64_t episode = 0;  // that env's episode counter
   double episode_return = 0.0;
-  int32_t length = 0;   // RL steps
+  int32_t length = 0;  // RL steps
   bool terminated = false;
   int32_t nonfinite_actions = 0;
   EpisodeMetrics metrics;

@@ -1,13 +1,13 @@
 #include "io/config.h"
 
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 namespace mtc::io {
 namespace {
@@ -18,7 +18,8 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
     }
     prev.swap(cur);
   }
@@ -32,12 +33,18 @@ std::string where(const std::string& name, const YAML::Node& n) {
 
 const char* type_name(ConfigField::Type t) {
   switch (t) {
-    case ConfigField::Type::kDouble: return "a number";
-    case ConfigField::Type::kInt: return "an integer";
-    case ConfigField::Type::kBool: return "true or false";
-    case ConfigField::Type::kChoice: return "one of the listed words";
-    case ConfigField::Type::kDoubleRange: return "a pair [low, high] of numbers";
-    case ConfigField::Type::kIntRange: return "a pair [low, high] of integers";
+    case ConfigField::Type::kDouble:
+      return "a number";
+    case ConfigField::Type::kInt:
+      return "an integer";
+    case ConfigField::Type::kBool:
+      return "true or false";
+    case ConfigField::Type::kChoice:
+      return "one of the listed words";
+    case ConfigField::Type::kDoubleRange:
+      return "a pair [low, high] of numbers";
+    case ConfigField::Type::kIntRange:
+      return "a pair [low, high] of integers";
   }
   return "?";
 }
@@ -54,11 +61,13 @@ double as_number(const YAML::Node& n, const std::string& name, const ConfigField
                                   type_name(f.type), n.Scalar()));
   }
   if (integer && v != std::floor(v)) {
-    throw ConfigError(fmt::format("{}: '{}' must be an integer, not {}", where(name, n), f.key, n.Scalar()));
+    throw ConfigError(
+        fmt::format("{}: '{}' must be an integer, not {}", where(name, n), f.key, n.Scalar()));
   }
   if (!(v >= f.min && v <= f.max)) {
     throw ConfigError(fmt::format("{}: '{}' = {} is out of range [{}, {}]{}", where(name, n), f.key,
-                                  n.Scalar(), f.min, f.max, f.help.empty() ? "" : " (" + f.help + ")"));
+                                  n.Scalar(), f.min, f.max,
+                                  f.help.empty() ? "" : " (" + f.help + ")"));
   }
   return v;
 }
@@ -85,7 +94,8 @@ void assign(const YAML::Node& n, const std::string& name, const ConfigField& f) 
       if (std::find(f.choices.begin(), f.choices.end(), v) == f.choices.end()) {
         std::string all;
         for (const auto& c : f.choices) all += (all.empty() ? "" : ", ") + c;
-        throw ConfigError(fmt::format("{}: '{}' must be one of {}, not '{}'", where(name, n), f.key, all, v));
+        throw ConfigError(
+            fmt::format("{}: '{}' must be one of {}, not '{}'", where(name, n), f.key, all, v));
       }
       *static_cast<std::string*>(f.target) = v;
       return;
@@ -93,7 +103,8 @@ void assign(const YAML::Node& n, const std::string& name, const ConfigField& f) 
     case T::kDoubleRange:
     case T::kIntRange: {
       if (!n.IsSequence() || n.size() != 2) {
-        throw ConfigError(fmt::format("{}: '{}' must be {}", where(name, n), f.key, type_name(f.type)));
+        throw ConfigError(
+            fmt::format("{}: '{}' must be {}", where(name, n), f.key, type_name(f.type)));
       }
       const bool integer = f.type == T::kIntRange;
       const double lo = as_number(n[0], name, f, integer), hi = as_number(n[1], name, f, integer);
@@ -114,7 +125,8 @@ void walk(const YAML::Node& node, const std::string& prefix, const std::string& 
           const std::vector<ConfigField>& schema, std::vector<std::string>& set) {
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = prefix.empty() ? it->first.Scalar() : prefix + "." + it->first.Scalar();
-    const auto f = std::find_if(schema.begin(), schema.end(), [&](const ConfigField& c) { return c.key == key; });
+    const auto f = std::find_if(schema.begin(), schema.end(),
+                                [&](const ConfigField& c) { return c.key == key; });
     if (f != schema.end()) {
       assign(it->second, name, *f);
       if (std::find(set.begin(), set.end(), key) != set.end()) {
@@ -139,10 +151,14 @@ void walk(const YAML::Node& node, const std::string& prefix, const std::string& 
 std::string format_value(const ConfigField& f) {
   using T = ConfigField::Type;
   switch (f.type) {
-    case T::kDouble: return fmt::format("{}", *static_cast<const double*>(f.target));
-    case T::kInt: return fmt::format("{}", *static_cast<const int*>(f.target));
-    case T::kBool: return *static_cast<const bool*>(f.target) ? "true" : "false";
-    case T::kChoice: return *static_cast<const std::string*>(f.target);
+    case T::kDouble:
+      return fmt::format("{}", *static_cast<const double*>(f.target));
+    case T::kInt:
+      return fmt::format("{}", *static_cast<const int*>(f.target));
+    case T::kBool:
+      return *static_cast<const bool*>(f.target) ? "true" : "false";
+    case T::kChoice:
+      return *static_cast<const std::string*>(f.target);
     case T::kDoubleRange: {
       const auto* p = static_cast<const double*>(f.target);
       return fmt::format("[{}, {}]", p[0], p[1]);
@@ -166,11 +182,13 @@ std::string closest_key(const std::string& key, const std::vector<ConfigField>& 
     const auto dot = f.key.rfind('.');
     const auto kdot = key.rfind('.');
     const size_t d2 = dot != std::string::npos
-                          ? edit_distance(kdot == std::string::npos ? key : key.substr(kdot + 1), f.key.substr(dot + 1))
+                          ? edit_distance(kdot == std::string::npos ? key : key.substr(kdot + 1),
+                                          f.key.substr(dot + 1))
                           : 99;
     size_t dm = std::min(d, d2);
     // A truncated key ("sim.horizon" for "sim.horizon_steps") is a near miss too.
-    if (f.key.size() > key.size() && f.key.compare(0, key.size(), key) == 0) dm = std::min<size_t>(dm, 1);
+    if (f.key.size() > key.size() && f.key.compare(0, key.size(), key) == 0)
+      dm = std::min<size_t>(dm, 1);
     if (dm < best_d) {
       best_d = dm;
       best = f.key;
@@ -194,7 +212,8 @@ std::vector<std::string> load_yaml_string(const std::string& text, const std::st
   return set;
 }
 
-std::vector<std::string> load_yaml(const std::string& path, const std::vector<ConfigField>& schema) {
+std::vector<std::string> load_yaml(const std::string& path,
+                                   const std::vector<ConfigField>& schema) {
   std::ifstream in(path);
   if (!in) throw ConfigError("cannot read config file '" + path + "'");
   std::stringstream ss;
@@ -211,12 +230,14 @@ std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string&
     size_t start = 0;
     for (;;) {
       const auto dot = f.key.find('.', start);
-      parts.push_back(f.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      parts.push_back(
+          f.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
       if (dot == std::string::npos) break;
       start = dot + 1;
     }
     size_t common = 0;
-    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common]) ++common;
+    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common])
+      ++common;
     open.resize(common);
     for (size_t d = common; d + 1 < parts.size(); ++d) {
       out += std::string(2 * d, ' ') + parts[d] + ":\n";

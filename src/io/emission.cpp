@@ -1,8 +1,8 @@
 #include "io/emission.h"
 
-#include <stdexcept>
-
 #include <fmt/format.h>
+
+#include <stdexcept>
 
 namespace mtc::io {
 
@@ -20,8 +20,8 @@ EmissionWriter::~EmissionWriter() {
   if (f_) std::fclose(f_);
 }
 
-void EmissionWriter::write(const sim::Network& net, const sim::Params& params,
-                           const sim::State& s, double time_s) {
+void EmissionWriter::write(const sim::Network& net, const sim::Params& params, const sim::State& s,
+                           double time_s) {
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (!s.active[id]) continue;
     const sim::Vec2 p = net.position(s.lane[id], s.pos_m[id]);

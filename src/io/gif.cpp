@@ -9,7 +9,8 @@ namespace mtc::io {
 
 GifWriter::GifWriter(const std::string& path, int width, int height, int delay_centiseconds)
     : width_(width), height_(height), delay_(delay_centiseconds), path_(path) {
-  for (int k = 0; k < 256; ++k) palette_[3 * k] = palette_[3 * k + 1] = palette_[3 * k + 2] = static_cast<uint8_t>(k);
+  for (int k = 0; k < 256; ++k)
+    palette_[3 * k] = palette_[3 * k + 1] = palette_[3 * k + 2] = static_cast<uint8_t>(k);
   CGIF_Config cfg{};
   cfg.pGlobalPalette = palette_;
   cfg.path = path_.c_str();
@@ -31,7 +32,8 @@ void GifWriter::add_frame(const uint8_t* gray) {
   std::vector<uint8_t> indices(gray, gray + static_cast<size_t>(width_) * height_);
   f.pImageData = indices.data();
   f.delay = static_cast<uint16_t>(delay_);
-  if (cgif_addframe(gif_, &f) != 0) throw std::runtime_error("cannot write a frame to '" + path_ + "'");
+  if (cgif_addframe(gif_, &f) != 0)
+    throw std::runtime_error("cannot write a frame to '" + path_ + "'");
 }
 
 void GifWriter::close() {

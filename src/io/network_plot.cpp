@@ -1,11 +1,11 @@
 #include "io/network_plot.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-
-#include <fmt/format.h>
 
 #include "io/output_dir.h"
 
@@ -31,7 +31,8 @@ void lane_polygon(const sim::Network& net, int32_t lane, std::string& out) {
   }
   if (left.empty()) return;
   for (const auto& q : left) out += fmt::format("{:.3f} {:.3f}\n", q.x, q.y);
-  for (auto it = right.rbegin(); it != right.rend(); ++it) out += fmt::format("{:.3f} {:.3f}\n", it->x, it->y);
+  for (auto it = right.rbegin(); it != right.rend(); ++it)
+    out += fmt::format("{:.3f} {:.3f}\n", it->x, it->y);
   out += fmt::format("{:.3f} {:.3f}\n\n", left.front().x, left.front().y);
 }
 
@@ -43,7 +44,8 @@ void vehicle_polygon(const sim::Network& net, const sim::VehicleType& t, int32_t
   const double dx = std::cos(h), dy = std::sin(h);
   const double w = t.width_m / 2.0, len = t.length_m;
   auto pt = [&](double along, double side) {
-    out += fmt::format("{:.3f} {:.3f}\n", f.x - dx * along - dy * side, f.y - dy * along + dx * side);
+    out +=
+        fmt::format("{:.3f} {:.3f}\n", f.x - dx * along - dy * side, f.y - dy * along + dx * side);
   };
   if (len < 8.0) {
     pt(0, 0), pt(len, w), pt(len, -w), pt(0, 0);
@@ -65,7 +67,8 @@ std::string write_network_plot(const std::string& dir, const std::string& stem,
   for (int32_t l = 0; l < net.num_lanes(); ++l) lane_polygon(net, l, lanes);
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (!s.active[id]) continue;
-    vehicle_polygon(net, params.types[s.type[id]], s.lane[id], s.pos_m[id], s.is_rv[id] ? rvs : hvs);
+    vehicle_polygon(net, params.types[s.type[id]], s.lane[id], s.pos_m[id],
+                    s.is_rv[id] ? rvs : hvs);
   }
   // gnuplot indexes data blocks separated by two blank lines.
   write_file_atomic((fs::path(dir) / (stem + ".dat")).string(),
@@ -91,7 +94,10 @@ std::string write_network_plot(const std::string& dir, const std::string& stem,
       "     '' index 1 with filledcurves closed fc rgb '#00ffff', \\\n"
       "     '' index 2 with filledcurves closed fc rgb '#ff0000'\n",
       fmt::arg("stem", stem), fmt::arg("title", full_title),
-      fmt::arg("ratio", stretch ? "set size ratio 0.2\nset terminal pngcairo size 2000,700 font 'Sans,11'\nset output '" + stem + ".png'" : "set size ratio -1"));
+      fmt::arg("ratio", stretch ? "set size ratio 0.2\nset terminal pngcairo size 2000,700 font "
+                                  "'Sans,11'\nset output '" +
+                                      stem + ".png'"
+                                : "set size ratio -1"));
   write_file_atomic((fs::path(dir) / (stem + ".gp")).string(), script);
   const std::string cmd = fmt::format("cd '{}' && gnuplot '{}.gp' 2>&1", dir, stem);
   const fs::path png = fs::path(dir) / (stem + ".png");

@@ -1,12 +1,12 @@
 #include "io/tfrecord.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace mtc::io {
 namespace {
@@ -15,7 +15,8 @@ constexpr std::array<uint32_t, 256> make_crc_table() {
   std::array<uint32_t, 256> t{};
   for (uint32_t i = 0; i < 256; ++i) {
     uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1) ? (c >> 1) ^ 0x82F63B78u : c >> 1;  // reflected 0x1EDC6F41
+    for (int k = 0; k < 8; ++k)
+      c = (c & 1) ? (c >> 1) ^ 0x82F63B78u : c >> 1;  // reflected 0x1EDC6F41
     t[i] = c;
   }
   return t;
@@ -30,7 +31,9 @@ void varint(std::vector<uint8_t>& out, uint64_t v) {
   }
   out.push_back(static_cast<uint8_t>(v));
 }
-void key(std::vector<uint8_t>& out, uint32_t field, uint32_t wire) { varint(out, (field << 3) | wire); }
+void key(std::vector<uint8_t>& out, uint32_t field, uint32_t wire) {
+  varint(out, (field << 3) | wire);
+}
 void fixed64(std::vector<uint8_t>& out, double v) {
   uint64_t bits;
   std::memcpy(&bits, &v, 8);
@@ -64,8 +67,8 @@ uint32_t masked_crc32c(const uint8_t* data, size_t n) {
   return ((c >> 15) | (c << 17)) + 0xa282ead8u;
 }
 
-std::vector<uint8_t> encode_scalar_event(double wall_time_s, int64_t step,
-                                         const std::vector<std::pair<std::string, float>>& scalars) {
+std::vector<uint8_t> encode_scalar_event(
+    double wall_time_s, int64_t step, const std::vector<std::pair<std::string, float>>& scalars) {
   // Event: wall_time = 1 (double), step = 2 (int64), summary = 5 (Summary).
   // Summary: value = 1 (repeated Value). Value: tag = 1 (string), simple_value = 2 (float).
   std::vector<uint8_t> summary;

@@ -1,20 +1,20 @@
 #include "io/time_space.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
 #include "io/output_dir.h"
 
 namespace mtc::io {
 
 std::string write_time_space(const std::string& dir, const std::string& stem,
-                             const std::vector<TimeSpaceSample>& samples,
-                             const TimeSpaceSpec& spec, std::string* warning) {
+                             const std::vector<TimeSpaceSample>& samples, const TimeSpaceSpec& spec,
+                             std::string* warning) {
   namespace fs = std::filesystem;
   const fs::path csv = fs::path(dir) / (stem + ".csv");
   const fs::path gp = fs::path(dir) / (stem + ".gp");

@@ -26,7 +26,7 @@ struct TimeSpaceSpec {
 // Returns the PNG path, or "" (with `warning` set) when gnuplot is missing or failed:
 // the CSV and script are still there to render later.
 std::string write_time_space(const std::string& dir, const std::string& stem,
-                             const std::vector<TimeSpaceSample>& samples,
-                             const TimeSpaceSpec& spec, std::string* warning);
+                             const std::vector<TimeSpaceSample>& samples, const TimeSpaceSpec& spec,
+                             std::string* warning);
 
 }  // namespace mtc::io

@@ -49,11 +49,11 @@ class BevRenderer {
   double mpp_;
   RoadLayer layer_;
   LaneTable lanes_;
-  std::vector<uint8_t> mask_;          // (size, size): 0xFF inside the circle (or no mask), else 0
+  std::vector<uint8_t> mask_;  // (size, size): 0xFF inside the circle (or no mask), else 0
   std::vector<int32_t> row_lo_, row_hi_;  // (size) the circle's columns [lo, hi) in each row
-  std::vector<uint8_t> blank_;         // (size, size): background inside the circle, 0 outside
-  std::vector<float> scratch_;         // (size, size + 1) accumulation rows, kept zeroed
-  std::vector<uint8_t> lane_visible_;  // (num_lanes) per-frame culling flags
+  std::vector<uint8_t> blank_;            // (size, size): background inside the circle, 0 outside
+  std::vector<float> scratch_;            // (size, size + 1) accumulation rows, kept zeroed
+  std::vector<uint8_t> lane_visible_;     // (num_lanes) per-frame culling flags
 };
 
 // Centre point of vehicle id: the midpoint of its body, half its length behind the front

@@ -10,7 +10,8 @@ void compute_gae(const GaeInput& in, float gamma, float lambda, float* advantage
   for (size_t k = in.steps; k-- > 0;) {
     const bool end = in.terminated[k] || in.truncated[k];
     // A crash has no future; a truncation's future is worth V(s_{t+1}).
-    const double bootstrap = in.terminated[k] ? 0.0 : gamma * static_cast<double>(in.next_values[k]);
+    const double bootstrap =
+        in.terminated[k] ? 0.0 : gamma * static_cast<double>(in.next_values[k]);
     const double delta = in.rewards[k] + bootstrap - in.values[k];
     const double adv = delta + (end ? 0.0 : gamma * lambda * next_adv);
     advantages[k] = static_cast<float>(adv);

@@ -11,11 +11,11 @@
 namespace mtc::rl {
 
 struct GaeInput {
-  const float* rewards;      // (T)
-  const float* values;       // (T) V(s_t)
-  const uint8_t* terminated; // (T) episode ended by a crash: no bootstrap
-  const uint8_t* truncated;  // (T) episode cut by the horizon: bootstrap from last_values
-  const float* next_values;  // (T) V(s_{t+1}) of the state the step led to (before auto-reset)
+  const float* rewards;       // (T)
+  const float* values;        // (T) V(s_t)
+  const uint8_t* terminated;  // (T) episode ended by a crash: no bootstrap
+  const uint8_t* truncated;   // (T) episode cut by the horizon: bootstrap from last_values
+  const float* next_values;   // (T) V(s_{t+1}) of the state the step led to (before auto-reset)
   size_t steps;
 };
 

@@ -51,8 +51,8 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
   b.add_merge(zip5[0], zip5[1]);
   std::vector<int32_t> routes;
   for (int k = 0; k < 4; ++k) {
-    routes.push_back(b.add_route("lane_" + std::to_string(k),
-                                 {e1[k], j2[k], e2[k], j3[k], e3[k], z4[k], e4[k / 2], z5[k / 2], e5}));
+    routes.push_back(b.add_route("lane_" + std::to_string(k), {e1[k], j2[k], e2[k], j3[k], e3[k],
+                                                               z4[k], e4[k / 2], z5[k / 2], e5}));
   }
 
   Scenario sc;

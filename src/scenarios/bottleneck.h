@@ -26,9 +26,11 @@ struct HvShare {
   double length_m;
   double share;
 };
-inline constexpr HvShare kBottleneckHvMix[5] = {
-    {"passenger", 5.0, 0.70}, {"semitruck", 21.9, 0.10}, {"motorcycle", 1.5, 0.10},
-    {"delivery", 8.0, 0.05},  {"public_bus", 12.2, 0.05}};
+inline constexpr HvShare kBottleneckHvMix[5] = {{"passenger", 5.0, 0.70},
+                                                {"semitruck", 21.9, 0.10},
+                                                {"motorcycle", 1.5, 0.10},
+                                                {"delivery", 8.0, 0.05},
+                                                {"public_bus", 12.2, 0.05}};
 
 Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed);
 

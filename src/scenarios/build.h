@@ -10,13 +10,13 @@
 namespace mtc::scenarios {
 
 struct Overrides {
-  std::optional<double> ring_length_m;     // ring
-  std::optional<double> radius_m;          // figure eight
-  std::optional<double> inflow_vph;        // merge highway F, bottleneck F
-  std::optional<double> ramp_inflow_vph;   // merge M
-  std::optional<double> hv_noise;          // all
-  std::optional<RvWarmup> rv_warmup;       // ring
-  bool all_hv = false;                     // RVs replaced by HVs (baselines)
+  std::optional<double> ring_length_m;    // ring
+  std::optional<double> radius_m;         // figure eight
+  std::optional<double> inflow_vph;       // merge highway F, bottleneck F
+  std::optional<double> ramp_inflow_vph;  // merge M
+  std::optional<double> hv_noise;         // all
+  std::optional<RvWarmup> rv_warmup;      // ring
+  bool all_hv = false;                    // RVs replaced by HVs (baselines)
 };
 
 // Throws std::invalid_argument for unknown names, and for overrides the environment does

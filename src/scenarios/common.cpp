@@ -1,8 +1,8 @@
 #include "scenarios/common.h"
 
-#include "sim/step.h"
-
 #include <cmath>
+
+#include "sim/step.h"
 
 namespace mtc::scenarios {
 
@@ -11,8 +11,12 @@ sim::VehicleType sumo_idm_type(std::string name, double length_m, double noise_s
   t.name = std::move(name);
   t.length_m = length_m;
   t.width_m = 1.8;
-  t.idm = {.v0_mps = 30.0, .time_headway_s = 1.0, .accel_mps2 = 2.6, .decel_mps2 = 4.5,
-           .delta = 4.0, .min_gap_m = 2.5};
+  t.idm = {.v0_mps = 30.0,
+           .time_headway_s = 1.0,
+           .accel_mps2 = 2.6,
+           .decel_mps2 = 4.5,
+           .delta = 4.0,
+           .min_gap_m = 2.5};
   t.noise_sigma = noise_sigma;
   t.safe_decel_mps2 = 4.5;
   t.max_speed_mps = 30.0;

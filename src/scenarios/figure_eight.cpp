@@ -18,8 +18,8 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
   if (n <= 0) throw std::invalid_argument("figure eight needs at least one vehicle");
   const double normal_length = 4.0 * r + 1.5 * std::numbers::pi * r * 2.0;
   if (normal_length / n <= 5.0) {
-    throw std::invalid_argument("figure eight of radius " + std::to_string(r) +
-                                " m cannot hold " + std::to_string(n) + " vehicles");
+    throw std::invalid_argument("figure eight of radius " + std::to_string(r) + " m cannot hold " +
+                                std::to_string(n) + " vehicles");
   }
   const double v = def.speed_limit_mps;
   const double pi = std::numbers::pi;
@@ -28,7 +28,8 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
   sim::NetworkBuilder b;
   // Driving order of the closed route; edge lengths are FLOW's explicit ones.
   const int32_t bottom = b.add_lane("bottom", 0, r, v, {{0, -r}, {0, -j}});
-  const int32_t c_ns = b.add_lane(":center_0", 0, def.crossing_length_m, v, {{0, -j}, {0, j}}, true);
+  const int32_t c_ns =
+      b.add_lane(":center_0", 0, def.crossing_length_m, v, {{0, -j}, {0, j}}, true);
   const int32_t top = b.add_lane("top", 0, r, v, {{0, j}, {0, r}});
   const int32_t j_top = b.add_lane(":top_0", 0, kShortJunctionM, v, {{0, r}, {0, r + 0.1}}, true);
   // upper_ring: centred (r, r), clockwise from (0, r) over the top down to (r, 0).
@@ -37,17 +38,18 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
   const int32_t j_right =
       b.add_lane(":right_0", 0, kShortJunctionM, v, {{r, 0}, {r - 0.1, 0}}, true);
   const int32_t right = b.add_lane("right", 0, r, v, {{r, 0}, {j, 0}});
-  const int32_t c_ew = b.add_lane(":center_1", 0, def.crossing_length_m, v, {{j, 0}, {-j, 0}}, true);
+  const int32_t c_ew =
+      b.add_lane(":center_1", 0, def.crossing_length_m, v, {{j, 0}, {-j, 0}}, true);
   const int32_t left = b.add_lane("left", 0, r, v, {{-j, 0}, {-r, 0}});
   const int32_t j_left =
       b.add_lane(":left_0", 0, kShortJunctionM, v, {{-r, 0}, {-r - 0.1, 0}}, true);
   // lower_ring: centred (-r, -r), counter-clockwise from (-r, 0) round to (0, -r).
-  const int32_t lower = b.add_lane("lower_ring", 0, arc_len, v,
-                                   arc({-r, -r}, r, pi / 2.0, 2.0 * pi, def.arc_points));
+  const int32_t lower =
+      b.add_lane("lower_ring", 0, arc_len, v, arc({-r, -r}, r, pi / 2.0, 2.0 * pi, def.arc_points));
   const int32_t j_bottom =
       b.add_lane(":bottom_0", 0, kShortJunctionM, v, {{0, -r}, {0.1, -r}}, true);
 
-  const std::vector<int32_t> loop = {bottom, c_ns, top,   j_top, upper, j_right,
+  const std::vector<int32_t> loop = {bottom, c_ns, top,  j_top,  upper, j_right,
                                      right,  c_ew, left, j_left, lower, j_bottom};
   // Northbound (edge priority 78) is major, westbound (46) minor, as netconvert decides.
   const int32_t major = b.connect(bottom, c_ns, sim::LinkRule::kMajor);
@@ -61,7 +63,8 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
   b.add_crossing(major, minor, j, j, half_area, half_area);
   b.add_route("figure_eight", loop, /*loop_to=*/0);
   // The centre node's junction area (netconvert radius 3.1 m): a square around the crossing.
-  b.add_junction_shape({{-j, -1.6}, {-1.6, -j}, {1.6, -j}, {j, -1.6}, {j, 1.6}, {1.6, j}, {-1.6, j}, {-j, 1.6}});
+  b.add_junction_shape(
+      {{-j, -1.6}, {-1.6, -j}, {1.6, -j}, {j, -1.6}, {j, 1.6}, {1.6, j}, {-1.6, j}, {-j, 1.6}});
 
   Scenario sc;
   sc.name = "figure_eight";

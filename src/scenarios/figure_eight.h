@@ -8,7 +8,7 @@
 namespace mtc::scenarios {
 
 struct FigureEightDef {
-  double radius_m = 25.0;          // evaluation sweeps 18..32; training draws U[20, 30]
+  double radius_m = 25.0;  // evaluation sweeps 18..32; training draws U[20, 30]
   double train_radius_min_m = 20.0;
   double train_radius_max_m = 30.0;
   int32_t num_hv = 13;
@@ -17,7 +17,7 @@ struct FigureEightDef {
   double crossing_length_m = 9.4;  // internal lanes through the centre node (netconvert)
   int32_t arc_points = 40;
   double hv_noise = 0.2;
-  bool all_hv = false;             // RVs replaced by HVs (baselines)
+  bool all_hv = false;  // RVs replaced by HVs (baselines)
   double dt_s = 0.1;
   int32_t warmup_steps = 750;
   int32_t horizon_steps = 1500;

@@ -8,8 +8,10 @@ namespace mtc::scenarios {
 
 Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
   const double len = def.approach_length_m, h = def.junction_half_m, v = def.speed_limit_mps;
-  if (!(len > h)) throw std::invalid_argument("intersection approaches must be longer than the junction");
-  if (def.rv_share < 0.0 || def.rv_share > 1.0) throw std::invalid_argument("rv_share must be in [0, 1]");
+  if (!(len > h))
+    throw std::invalid_argument("intersection approaches must be longer than the junction");
+  if (def.rv_share < 0.0 || def.rv_share > 1.0)
+    throw std::invalid_argument("rv_share must be in [0, 1]");
   const double o = 1.6;  // lane centres 1.6 m right of the axes (right-hand traffic)
   const double cross = 2.0 * h;
 
@@ -22,10 +24,10 @@ Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
   };
   // Edge names as FLOW's 1x1 grid calls them.
   const Approach ap[4] = {
-      {"right0_0", ":center0_0", "right1_0", {o, -len}, {o, -h}, {o, h}, {o, len}},      // north
-      {"left1_0", ":center0_1", "left0_0", {-o, len}, {-o, h}, {-o, -h}, {-o, -len}},   // south
-      {"bot0_0", ":center0_2", "bot0_1", {-len, -o}, {-h, -o}, {h, -o}, {len, -o}},     // east
-      {"top0_1", ":center0_3", "top0_0", {len, o}, {h, o}, {-h, o}, {-len, o}},         // west
+      {"right0_0", ":center0_0", "right1_0", {o, -len}, {o, -h}, {o, h}, {o, len}},    // north
+      {"left1_0", ":center0_1", "left0_0", {-o, len}, {-o, h}, {-o, -h}, {-o, -len}},  // south
+      {"bot0_0", ":center0_2", "bot0_1", {-len, -o}, {-h, -o}, {h, -o}, {len, -o}},    // east
+      {"top0_1", ":center0_3", "top0_0", {len, o}, {h, o}, {-h, o}, {-len, o}},        // west
   };
   int32_t link[4], route[4], in_lane[4];
   for (int k = 0; k < 4; ++k) {
@@ -97,8 +99,7 @@ Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
   }
   // Room for every lane packed with 5 m cars at 2.5 m gaps.
   const int32_t capacity = capacity_for(sc.network, 7.5);
-  sc.initial = sim::make_state(sc.network, 2, capacity, seed,
-                               static_cast<int32_t>(d.flows.size()));
+  sc.initial = sim::make_state(sc.network, 2, capacity, seed, static_cast<int32_t>(d.flows.size()));
   // One HV on each incoming edge, 6 m from its start, at rest (FLOW's "custom" spacing).
   for (int k = 0; k < 4; ++k) {
     sim::VehicleSpec spec;

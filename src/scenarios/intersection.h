@@ -10,10 +10,10 @@ namespace mtc::scenarios {
 struct IntersectionDef {
   double approach_length_m = 100.0;
   double speed_limit_mps = 25.0;
-  double junction_half_m = 9.4;     // the junction polygon spans +-9.4 m (netconvert)
+  double junction_half_m = 9.4;         // the junction polygon spans +-9.4 m (netconvert)
   double ns_inflow_vph = 4000.0 / 3.0;  // per N/S approach, of which rv_share are RVs
   double rv_share = 0.2;
-  double ew_inflow_vph = 500.0;     // per E/W approach, HVs only
+  double ew_inflow_vph = 500.0;  // per E/W approach, HVs only
   double depart_speed_mps = 20.0;
   double max_speed_mps = 20.0;
   double decel_mps2 = 7.5;

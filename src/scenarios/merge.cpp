@@ -28,15 +28,15 @@ Scenario build_merge(const MergeDef& def, uint64_t seed) {
   const int32_t j_top = b.add_lane(":top_0", 0, kShortJunctionM, v,
                                    {top_node, {top_node.x + 0.07, top_node.y - 0.07}}, true);
   const int32_t top = b.add_lane("top", 0, 50, v, {top_node, {150 - 10 * c45, 10 * c45}});
-  const int32_t j_top_ramp = b.add_lane(":top_merge_1", 0, 23.3, v,
-                                        {{150 - 10 * c45, 10 * c45}, {150, 1.5}, {162.25, 0}}, true);
+  const int32_t j_top_ramp = b.add_lane(
+      ":top_merge_1", 0, 23.3, v, {{150 - 10 * c45, 10 * c45}, {150, 1.5}, {162.25, 0}}, true);
   const sim::Vec2 bot_start{350 - 150 * c45, -150 * c45}, bot_node{350 - 50 * c45, -50 * c45};
   const int32_t inflow_bot = b.add_lane("inflow_merge_bottom", 0, 100, v, {bot_start, bot_node});
   const int32_t j_bot = b.add_lane(":bottom_0", 0, kShortJunctionM, v,
                                    {bot_node, {bot_node.x + 0.07, bot_node.y + 0.07}}, true);
   const int32_t bottom = b.add_lane("bottom", 0, 50, v, {bot_node, {350 - 10 * c45, -10 * c45}});
-  const int32_t j_center_ramp = b.add_lane(":center_1", 0, 23.3, v,
-                                           {{350 - 10 * c45, -10 * c45}, {350, -1.5}, {362.25, 0}}, true);
+  const int32_t j_center_ramp = b.add_lane(
+      ":center_1", 0, 23.3, v, {{350 - 10 * c45, -10 * c45}, {350, -1.5}, {362.25, 0}}, true);
 
   b.connect(inflow_hw, j_left);
   b.connect(j_left, left);
@@ -55,12 +55,13 @@ Scenario build_merge(const MergeDef& def, uint64_t seed) {
   b.add_merge(hw_at_top, ramp_at_top);
   b.add_merge(hw_at_center, ramp_at_center);
 
-  const int32_t r_hw = b.add_route(
-      "highway", {inflow_hw, j_left, left, j_top_hw, top_merge, j_center_hw, center});
+  const int32_t r_hw =
+      b.add_route("highway", {inflow_hw, j_left, left, j_top_hw, top_merge, j_center_hw, center});
   std::vector<int32_t> top_route = {inflow_top, j_top, top, j_top_ramp, top_merge};
   if (!def.top_ramp_leaves_early) top_route.insert(top_route.end(), {j_center_hw, center});
   const int32_t r_top = b.add_route("top_ramp", top_route);
-  const int32_t r_bot = b.add_route("bottom_ramp", {inflow_bot, j_bot, bottom, j_center_ramp, center});
+  const int32_t r_bot =
+      b.add_route("bottom_ramp", {inflow_bot, j_bot, bottom, j_center_ramp, center});
 
   Scenario sc;
   sc.name = "merge";

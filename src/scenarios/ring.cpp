@@ -12,8 +12,12 @@ sim::VehicleType ring_human_type(double noise_sigma) {
   sim::VehicleType t;
   t.name = "human";
   t.length_m = 5.0;
-  t.idm = {.v0_mps = 30.0, .time_headway_s = 1.0, .accel_mps2 = 1.0, .decel_mps2 = 1.5,
-           .delta = 4.0, .min_gap_m = 2.0};
+  t.idm = {.v0_mps = 30.0,
+           .time_headway_s = 1.0,
+           .accel_mps2 = 1.0,
+           .decel_mps2 = 1.5,
+           .delta = 4.0,
+           .min_gap_m = 2.0};
   t.noise_sigma = noise_sigma;
   t.safe_decel_mps2 = 4.5;  // SUMO's default vType decel (FLOW leaves it unset for the ring)
   t.max_speed_mps = 30.0;
@@ -25,8 +29,12 @@ sim::VehicleType ring_robot_type(double noise_sigma, RvWarmup warmup) {
   t.name = "rl";
   if (warmup == RvWarmup::kReferenceSumoIdm) {
     // FLOW leaves the RV to SUMO's car following: IDM with SumoCarFollowingParams defaults.
-    t.idm = {.v0_mps = 30.0, .time_headway_s = 1.0, .accel_mps2 = 2.6, .decel_mps2 = 4.5,
-             .delta = 4.0, .min_gap_m = 2.5};
+    t.idm = {.v0_mps = 30.0,
+             .time_headway_s = 1.0,
+             .accel_mps2 = 2.6,
+             .decel_mps2 = 4.5,
+             .delta = 4.0,
+             .min_gap_m = 2.5};
     t.noise_sigma = 0.0;
   }
   return t;

@@ -14,8 +14,8 @@ enum class RvWarmup {
 };
 
 struct RingDef {
-  double length_m = 260.0;          // circumference of the normal lanes
-  int32_t train_length_min_m = 220; // training draws L ~ U{min..max} per reset
+  double length_m = 260.0;           // circumference of the normal lanes
+  int32_t train_length_min_m = 220;  // training draws L ~ U{min..max} per reset
   int32_t train_length_max_m = 270;
   int32_t num_hv = 21;
   int32_t num_rv = 1;
@@ -23,8 +23,8 @@ struct RingDef {
   // Each of the 4 nodes has an internal junction lane of this length, as netconvert
   // builds it for FLOW's ring (network length L + 0.4 m). 0 removes them.
   double junction_length_m = 0.1;
-  int32_t arc_points = 40;          // polyline points per quarter (FLOW's resolution)
-  double hv_noise = 0.2;            // sigma of the HV acceleration noise
+  int32_t arc_points = 40;  // polyline points per quarter (FLOW's resolution)
+  double hv_noise = 0.2;    // sigma of the HV acceleration noise
   RvWarmup rv_warmup = RvWarmup::kHuman;
   double dt_s = 0.1;
   int32_t warmup_steps = 3000;

@@ -21,8 +21,8 @@ struct LaneGroup {
 struct Scenario {
   std::string name;
   sim::Network network;
-  sim::Params params;     // dt, lookahead, vehicle types
-  sim::State initial;     // vehicles placed, derived fields refreshed
+  sim::Params params;         // dt, lookahead, vehicle types
+  sim::State initial;         // vehicles placed, derived fields refreshed
   int32_t warmup_steps = 0;   // simulated with every vehicle driven as an HV, never returned
   int32_t horizon_steps = 0;  // RL steps after the warm-up
   std::vector<LaneGroup> lane_groups;

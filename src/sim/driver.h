@@ -38,8 +38,8 @@ inline double idm_accel(const IdmParams& p, double v0_mps, double v_mps, double 
 // leader keeps the gap concave-then-shrinking in time, so the smallest gap is at one of the
 // ends and the stopping-distance test is enough (with a harder-braking follower the
 // closest approach would be mid-way and the test would not be).
-inline double safe_speed(double gap_m, double v_lead_mps, double decel_mps2,
-                         double lead_decel_mps2, double dt_s) {
+inline double safe_speed(double gap_m, double v_lead_mps, double decel_mps2, double lead_decel_mps2,
+                         double dt_s) {
   const double b = std::min(decel_mps2, lead_decel_mps2);
   const double lead_stop =
       std::max(0.0, v_lead_mps * v_lead_mps / (2.0 * lead_decel_mps2) - 0.5 * v_lead_mps * dt_s);

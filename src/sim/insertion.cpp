@@ -12,7 +12,7 @@ namespace {
 
 struct Room {
   int32_t leader = -1;
-  double gap_m = kNoGap;      // from a new vehicle's front at x0 to the leader's rear
+  double gap_m = kNoGap;         // from a new vehicle's front at x0 to the leader's rear
   double free_start_m = kNoGap;  // free space from the lane start (for DepartLane::kFree)
 };
 
@@ -69,8 +69,8 @@ void insert_vehicles(const Network& net, const Params& params, State& s) {
       for (int32_t f = 0; f < static_cast<int32_t>(demand.flows.size()); ++f) {
         const Flow& flow = demand.flows[f];
         if (flow.queue != q || due_count(flow, now_s) <= s.flow_inserted[f]) continue;
-        const double due = flow.begin_s + static_cast<double>(s.flow_inserted[f]) * 3600.0 /
-                                              flow.vehs_per_hour;
+        const double due =
+            flow.begin_s + static_cast<double>(s.flow_inserted[f]) * 3600.0 / flow.vehs_per_hour;
         if (head < 0 || due < head_due) {
           head = f;
           head_due = due;
@@ -105,8 +105,8 @@ void insert_vehicles(const Network& net, const Params& params, State& s) {
       const Room room = room_ahead(net, params, s, route, x0);
       if (room.leader >= 0) {
         const VehicleType& lt = params.types[s.type[room.leader]];
-        const double safe = safe_speed(room.gap_m, s.speed_mps[room.leader],
-                                       type.safe_decel_mps2, lt.safe_decel_mps2, params.dt_s);
+        const double safe = safe_speed(room.gap_m, s.speed_mps[room.leader], type.safe_decel_mps2,
+                                       lt.safe_decel_mps2, params.dt_s);
         if (room.gap_m < type.idm.min_gap_m || flow.depart_speed_mps > safe) break;
       }
       VehicleSpec spec;

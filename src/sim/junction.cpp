@@ -114,29 +114,29 @@ bool crossing_occupied(const Ctx& c, int32_t foe_link, double point_m, double ha
 }
 
 // The arrival/leave-time test of a minor vehicle against every major foe of a conflict.
-bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m,
-                  const Conflict& cf) {
+bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m, const Conflict& cf) {
   const VehicleType& t = c.params.types[c.s.type[id]];
   const double v = c.s.speed_mps[id], vmax = c.max_speed(id);
   const double g = c.params.junction_gap_s;
   const double t_arr = travel_time(to_point_m - half_m, v, t.idm.accel_mps2, vmax);
   const double t_clear = travel_time(to_point_m + half_m + t.length_m, v, t.idm.accel_mps2, vmax);
   bool ok = true;
-  for_each_approaching_foe(c, cf.other_link, cf.other_distance_m, c.params.junction_lookahead_m,
-                           /*include_upstream=*/true, [&](int32_t foe, double d) {
-    if (!ok) return true;
-    const VehicleType& ft = c.params.types[c.s.type[foe]];
-    const double fv = c.s.speed_mps[foe];
-    const double half_f = cf.other_half_length_m;
-    if (d - half_f <= 0.0) {  // already in the area
-      ok = false;
-      return true;
-    }
-    const double f_arr = travel_time(d - half_f, fv, ft.idm.accel_mps2, c.max_speed(foe));
-    const double f_clear = (d + half_f + ft.length_m) / std::max(fv, kCrawlMps);
-    if (f_arr < t_clear + g && t_arr - g < f_clear) ok = false;
-    return !ok;
-  });
+  for_each_approaching_foe(
+      c, cf.other_link, cf.other_distance_m, c.params.junction_lookahead_m,
+      /*include_upstream=*/true, [&](int32_t foe, double d) {
+        if (!ok) return true;
+        const VehicleType& ft = c.params.types[c.s.type[foe]];
+        const double fv = c.s.speed_mps[foe];
+        const double half_f = cf.other_half_length_m;
+        if (d - half_f <= 0.0) {  // already in the area
+          ok = false;
+          return true;
+        }
+        const double f_arr = travel_time(d - half_f, fv, ft.idm.accel_mps2, c.max_speed(foe));
+        const double f_clear = (d + half_f + ft.length_m) / std::max(fv, kCrawlMps);
+        if (f_arr < t_clear + g && t_arr - g < f_clear) ok = false;
+        return !ok;
+      });
   return ok;
 }
 
@@ -156,7 +156,8 @@ double zipper_cap(const Ctx& c, int32_t id, double to_point_m, int32_t foe, doub
   const double u_end = std::min(umax, std::sqrt(u * u + 2.0 * ft.idm.accel_mps2 * foe_to_point_m));
   const double u_avg = 0.5 * (u + u_end);
   const double t_f = std::max(1.0, foe_to_point_m / std::max(1e-6, u_avg));
-  const double v_end = std::min({vmax, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_point_m), u_end});
+  const double v_end =
+      std::min({vmax, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_point_m), u_end});
   const double v_avg = 0.5 * (v + v_end);
   const double t_e = std::max(1.0, to_point_m / std::max(1e-6, v_avg));
   const double safe_gap = t.idm.min_gap_m + v_end * t.idm.time_headway_s;
@@ -184,17 +185,17 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
   const double inside_m = cf.other_distance_m;  // foes closer than this are in the junction
   int32_t hard = -1, soft = -1;
   double hard_d = -1.0, soft_d = -1.0;
-  for_each_approaching_foe(c, cf.other_link, cf.other_distance_m, range, zipper,
-                           [&](int32_t foe, double d) {
-    const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
-    if (!ahead) return false;
-    if (d <= inside_m) {
-      if (d > hard_d) hard_d = d, hard = foe;
-    } else if (d > soft_d) {
-      soft_d = d, soft = foe;
-    }
-    return true;  // the rest of this lane is further ahead: not the closest
-  });
+  for_each_approaching_foe(
+      c, cf.other_link, cf.other_distance_m, range, zipper, [&](int32_t foe, double d) {
+        const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
+        if (!ahead) return false;
+        if (d <= inside_m) {
+          if (d > hard_d) hard_d = d, hard = foe;
+        } else if (d > soft_d) {
+          soft_d = d, soft = foe;
+        }
+        return true;  // the rest of this lane is further ahead: not the closest
+      });
   if (hard >= 0) {
     const double gap = to_point_m - hard_d - c.length(hard);
     if (gap < c.s.gap_m[id]) {
@@ -203,7 +204,8 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
     }
   }
   if (soft >= 0) {
-    c.s.speed_cap_mps[id] = std::min(c.s.speed_cap_mps[id], zipper_cap(c, id, to_point_m, soft, soft_d));
+    c.s.speed_cap_mps[id] =
+        std::min(c.s.speed_cap_mps[id], zipper_cap(c, id, to_point_m, soft, soft_d));
   }
 }
 

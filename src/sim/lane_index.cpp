@@ -1,7 +1,7 @@
-#include "sim/phases.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "sim/phases.h"
 
 namespace mtc::sim::detail {
 

@@ -1,9 +1,8 @@
-#include "sim/phases.h"
-
 #include <algorithm>
 #include <cmath>
 
 #include "sim/driver.h"
+#include "sim/phases.h"
 #include "sim/rng.h"
 
 namespace mtc::sim::detail {
@@ -58,10 +57,11 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
     v_next = std::min(v_next, max_speed);
     if (leader >= 0) {
       const double lead_decel = params.types[s.type[leader]].safe_decel_mps2;
-      v_next = std::min(v_next, safe_speed(s.gap_m[id], v_lead, vt.safe_decel_mps2, lead_decel, dt));
+      v_next =
+          std::min(v_next, safe_speed(s.gap_m[id], v_lead, vt.safe_decel_mps2, lead_decel, dt));
     }
-    if (has_stop) v_next = std::min(v_next, safe_speed(stop, 0.0, vt.safe_decel_mps2,
-                                                        vt.safe_decel_mps2, dt));
+    if (has_stop)
+      v_next = std::min(v_next, safe_speed(stop, 0.0, vt.safe_decel_mps2, vt.safe_decel_mps2, dt));
     v_next = std::min(v_next, s.speed_cap_mps[id]);
     // Stash the committed speed in accel_mps2 until `move` (no extra buffer needed).
     s.accel_mps2[id] = v_next;

@@ -107,8 +107,8 @@ int32_t NetworkBuilder::add_route(std::string name, const std::vector<int32_t>& 
   return static_cast<int32_t>(pending_routes_.size()) - 1;
 }
 
-void NetworkBuilder::add_crossing(int32_t link_a, int32_t link_b, double dist_a_m,
-                                  double dist_b_m, double half_a_m, double half_b_m) {
+void NetworkBuilder::add_crossing(int32_t link_a, int32_t link_b, double dist_a_m, double dist_b_m,
+                                  double half_a_m, double half_b_m) {
   const auto n = static_cast<int32_t>(pending_links_.size());
   if (link_a < 0 || link_a >= n || link_b < 0 || link_b >= n || link_a == link_b) {
     throw std::invalid_argument("add_crossing: bad link indices");
@@ -130,8 +130,8 @@ void NetworkBuilder::add_merge(int32_t link_a, int32_t link_b) {
 
 void NetworkBuilder::add_junction_shape(const std::vector<Vec2>& polygon) {
   if (polygon.size() < 3) throw std::invalid_argument("junction shape needs at least 3 points");
-  net_.junction_shapes.push_back({static_cast<int32_t>(net_.junction_points.size()),
-                                  static_cast<int32_t>(polygon.size())});
+  net_.junction_shapes.push_back(
+      {static_cast<int32_t>(net_.junction_points.size()), static_cast<int32_t>(polygon.size())});
   net_.junction_points.insert(net_.junction_points.end(), polygon.begin(), polygon.end());
 }
 
@@ -174,11 +174,13 @@ Network NetworkBuilder::build() {
     c.link = final_index[c.link];
     c.other = final_index[c.other];
   }
-  std::stable_sort(conflicts.begin(), conflicts.end(),
-                   [](const PendingConflict& a, const PendingConflict& b) { return a.link < b.link; });
+  std::stable_sort(
+      conflicts.begin(), conflicts.end(),
+      [](const PendingConflict& a, const PendingConflict& b) { return a.link < b.link; });
   for (const PendingConflict& c : conflicts) {
     Link& link = net.links[c.link];
-    if (link.conflicts.count == 0) link.conflicts.begin = static_cast<int32_t>(net.conflicts.size());
+    if (link.conflicts.count == 0)
+      link.conflicts.begin = static_cast<int32_t>(net.conflicts.size());
     ++link.conflicts.count;
     net.conflicts.push_back({c.other, c.dist, c.other_dist, c.half, c.other_half, c.merge});
   }
@@ -199,8 +201,8 @@ Network NetworkBuilder::build() {
       const int32_t next = last ? (route.loop_to >= 0 ? lanes[route.loop_to] : -1) : lanes[k + 1];
       if (next >= 0 && net.find_link(lane, next) < 0) {
         throw std::invalid_argument("route '" + route.name + "': no link from lane '" +
-                                    net.lanes[lane].edge_id + "' to '" +
-                                    net.lanes[next].edge_id + "'");
+                                    net.lanes[lane].edge_id + "' to '" + net.lanes[next].edge_id +
+                                    "'");
       }
       net.route_lanes.push_back(lane);
       net.route_offsets_m.push_back(offset);

@@ -21,16 +21,16 @@ struct Range {
 };
 
 struct Lane {
-  std::string edge_id;         // SUMO-style edge name ("bottom", ":center_0", ...)
-  int32_t lane_number = 0;     // index within its edge, 0 = rightmost
-  bool internal = false;       // a junction-internal lane (SUMO ids starting with ':')
-  double length_m = 0.0;       // driving length (positions run over [0, length_m])
+  std::string edge_id;      // SUMO-style edge name ("bottom", ":center_0", ...)
+  int32_t lane_number = 0;  // index within its edge, 0 = rightmost
+  bool internal = false;    // a junction-internal lane (SUMO ids starting with ':')
+  double length_m = 0.0;    // driving length (positions run over [0, length_m])
   double speed_limit_mps = 0.0;
   double width_m = 3.2;
-  Range shape;                 // into Network::shape_points; >= 2 points
-  double shape_length_m = 0.0; // geometric length of the polyline; positions scale onto it
-  Range links;                 // outgoing links, into Network::links
-  Range in_links;              // incoming links, into Network::in_links (for upstream walks)
+  Range shape;                  // into Network::shape_points; >= 2 points
+  double shape_length_m = 0.0;  // geometric length of the polyline; positions scale onto it
+  Range links;                  // outgoing links, into Network::links
+  Range in_links;               // incoming links, into Network::in_links (for upstream walks)
 };
 
 // How a link's traffic yields at its junction (filled in by the junction model).
@@ -43,9 +43,9 @@ enum class LinkRule : uint8_t {
 
 struct Link {
   int32_t from_lane = -1;
-  int32_t to_lane = -1;        // the lane entered: an internal lane or the next edge's lane
+  int32_t to_lane = -1;  // the lane entered: an internal lane or the next edge's lane
   LinkRule rule = LinkRule::kFree;
-  Range conflicts;             // into Network::conflicts
+  Range conflicts;  // into Network::conflicts
 };
 
 // One pair of links whose paths cross or merge, stored once per side. Distances are
@@ -60,14 +60,14 @@ struct Conflict {
   // [distance - half, distance + half]. Unused for merges.
   double half_length_m = 0.0;
   double other_half_length_m = 0.0;
-  bool merge = false;             // both to_lanes end in the same lane (vs. a crossing)
+  bool merge = false;  // both to_lanes end in the same lane (vs. a crossing)
 };
 
 // A fixed sequence of lanes. A looping route (ring, figure eight) continues at
 // lanes[loop_to] after its last lane; a route with loop_to = -1 ends and the vehicle leaves.
 struct Route {
   std::string name;
-  Range lanes;             // into Network::route_lanes, route_offsets_m and route_links
+  Range lanes;  // into Network::route_lanes, route_offsets_m and route_links
   int32_t loop_to = -1;
   double loop_length_m = 0.0;  // length of one lap from lanes[loop_to] (looping routes only)
 };

@@ -15,8 +15,8 @@ struct Philox4x32 {
   static constexpr uint32_t kW0 = 0x9E3779B9u, kW1 = 0xBB67AE85u;
 
   // Returns four 32-bit words for counter (c0..c3) under key (k0, k1).
-  static void generate(uint32_t k0, uint32_t k1, uint32_t c0, uint32_t c1, uint32_t c2,
-                       uint32_t c3, uint32_t out[4]) {
+  static void generate(uint32_t k0, uint32_t k1, uint32_t c0, uint32_t c1, uint32_t c2, uint32_t c3,
+                       uint32_t out[4]) {
     for (int round = 0; round < 10; ++round) {
       const uint64_t p0 = uint64_t{kM0} * c0;
       const uint64_t p1 = uint64_t{kM1} * c2;
@@ -57,8 +57,8 @@ struct ZigguratTables {
 // A keyed generator: draws are addressed by (stream, a, b), e.g. (noise, step, vehicle).
 class CounterRng {
  public:
-  explicit CounterRng(uint64_t seed = 0) : key0_(static_cast<uint32_t>(seed)),
-                                           key1_(static_cast<uint32_t>(seed >> 32)) {}
+  explicit CounterRng(uint64_t seed = 0)
+      : key0_(static_cast<uint32_t>(seed)), key1_(static_cast<uint32_t>(seed >> 32)) {}
 
   // Uniform in (0, 1): 53 random bits, offset by half an ulp so log() never sees 0.
   double uniform(Stream stream, uint64_t a, uint32_t b) const {
@@ -88,7 +88,8 @@ class CounterRng {
       const auto hz = static_cast<int32_t>(w[j]);
       const uint32_t iz = w[j] & 127u;
       const uint32_t mag = hz < 0 ? 0u - static_cast<uint32_t>(hz) : static_cast<uint32_t>(hz);
-      out[j] = mag < z.k[iz] ? hz * z.w[iz] : ziggurat_slow(a, b * 4u + static_cast<uint32_t>(j), hz, iz);
+      out[j] = mag < z.k[iz] ? hz * z.w[iz]
+                             : ziggurat_slow(a, b * 4u + static_cast<uint32_t>(j), hz, iz);
     }
   }
 
@@ -98,8 +99,8 @@ class CounterRng {
   static constexpr double kTwoPi = 6.283185307179586476925286766559;
 
   void draw(Stream stream, uint64_t a, uint32_t b, uint32_t w[4]) const {
-    Philox4x32::generate(key0_, key1_, static_cast<uint32_t>(a), static_cast<uint32_t>(a >> 32),
-                         b, static_cast<uint32_t>(stream), w);
+    Philox4x32::generate(key0_, key1_, static_cast<uint32_t>(a), static_cast<uint32_t>(a >> 32), b,
+                         static_cast<uint32_t>(stream), w);
   }
   static double to_open_unit(uint32_t hi, uint32_t lo) {
     const uint64_t bits = ((uint64_t{hi} << 32) | lo) >> 11;  // 53 bits

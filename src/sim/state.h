@@ -15,8 +15,8 @@ namespace mtc::sim {
 
 // Who decides a vehicle's acceleration this step.
 enum class Control : uint8_t {
-  kDriver = 0,  // the human-driver model of its type (IDM + noise)
-  kAccel = 1,   // command[i] is an acceleration in m/s^2 (already clipped by the caller)
+  kDriver = 0,    // the human-driver model of its type (IDM + noise)
+  kAccel = 1,     // command[i] is an acceleration in m/s^2 (already clipped by the caller)
   kSpeedCap = 2,  // the driver model drives, with its top speed capped at command[i] m/s
                   // (the bottleneck's action: SUMO setMaxSpeed in the reference)
 };
@@ -26,19 +26,19 @@ inline constexpr double kNoGap = std::numeric_limits<double>::infinity();
 struct State {
   // --- per vehicle, shape (capacity) ---
   std::vector<uint8_t> active;
-  std::vector<int32_t> type;          // index into Params::types
-  std::vector<uint8_t> is_rv;         // robot vehicle (may still be driven by the driver model)
-  std::vector<int32_t> serial;        // k in the vehicle name "<type name>_<k>"
-  std::vector<int32_t> route;         // index into Network::routes
-  std::vector<int32_t> route_pos;     // index of the current lane within the route
-  std::vector<int32_t> lane;          // current lane (= route lane at route_pos), -1 if inactive
-  std::vector<double> pos_m;          // front bumper, distance from the lane start
+  std::vector<int32_t> type;       // index into Params::types
+  std::vector<uint8_t> is_rv;      // robot vehicle (may still be driven by the driver model)
+  std::vector<int32_t> serial;     // k in the vehicle name "<type name>_<k>"
+  std::vector<int32_t> route;      // index into Network::routes
+  std::vector<int32_t> route_pos;  // index of the current lane within the route
+  std::vector<int32_t> lane;       // current lane (= route lane at route_pos), -1 if inactive
+  std::vector<double> pos_m;       // front bumper, distance from the lane start
   std::vector<double> speed_mps;
-  std::vector<double> accel_mps2;     // realised acceleration of the last step
-  std::vector<double> odometer_m;     // distance driven since insertion
-  std::vector<double> speed_factor;   // multiplies the lane limit for the desired speed
-  std::vector<uint8_t> control;       // Control
-  std::vector<double> command;        // acceleration command (m/s^2) when control == kAccel
+  std::vector<double> accel_mps2;    // realised acceleration of the last step
+  std::vector<double> odometer_m;    // distance driven since insertion
+  std::vector<double> speed_factor;  // multiplies the lane limit for the desired speed
+  std::vector<uint8_t> control;      // Control
+  std::vector<double> command;       // acceleration command (m/s^2) when control == kAccel
   // Derived after every step (and by refresh): the vehicle ahead on the route and the
   // bumper-to-bumper gap to it; leader -1 and gap kNoGap when none within the lookahead.
   std::vector<int32_t> leader;
@@ -51,29 +51,29 @@ struct State {
   std::vector<double> speed_cap_mps;
 
   // --- scalars ---
-  uint64_t seed = 0;          // keys every random stream of this environment
-  int64_t step = 0;           // steps taken since the state was made
-  int64_t collisions = 0;     // cumulative (vehicle, step) pairs with a negative gap
+  uint64_t seed = 0;       // keys every random stream of this environment
+  int64_t step = 0;        // steps taken since the state was made
+  int64_t collisions = 0;  // cumulative (vehicle, step) pairs with a negative gap
   int32_t last_step_collisions = 0;
-  int64_t arrivals = 0;       // vehicles that reached the end of their route
-  int64_t inserted = 0;       // vehicles put into the network by inflows (not initial ones)
-  int64_t backlog = 0;        // vehicles due by their inflow but not inserted yet
+  int64_t arrivals = 0;  // vehicles that reached the end of their route
+  int64_t inserted = 0;  // vehicles put into the network by inflows (not initial ones)
+  int64_t backlog = 0;   // vehicles due by their inflow but not inserted yet
   int32_t num_active = 0;
   std::vector<int64_t> flow_inserted;  // (num_flows) vehicles each flow has inserted
 
   // --- lane index (derived): active vehicle ids grouped by lane, ascending position ---
   std::vector<int32_t> lane_order;  // (capacity), first num_indexed entries valid
   int32_t num_indexed = 0;
-  std::vector<int32_t> scratch;     // (capacity) work space of the index
-  std::vector<int32_t> lane_cursor; // (num_lanes) work space of the index
+  std::vector<int32_t> scratch;      // (capacity) work space of the index
+  std::vector<int32_t> lane_cursor;  // (num_lanes) work space of the index
   // Set when a vehicle entered, left or changed lane since the last index. Without that,
   // no vehicle can pass another within a lane (the safe speed forbids it), so the order
   // of the last index still holds and the rebuild is skipped.
   bool index_dirty = true;
   std::vector<int32_t> lane_start;  // (num_lanes + 1) bucket offsets into lane_order
-  std::vector<int32_t> pending;     // (capacity) ids inserted since the last index, first num_pending
+  std::vector<int32_t> pending;  // (capacity) ids inserted since the last index, first num_pending
   int32_t num_pending = 0;
-  std::vector<int32_t> next_serial; // (num_types) serial the next vehicle of each type gets
+  std::vector<int32_t> next_serial;       // (num_types) serial the next vehicle of each type gets
   std::vector<int64_t> lane_insert_step;  // (num_lanes) last step a vehicle was inserted there
 
   int32_t capacity() const { return static_cast<int32_t>(active.size()); }

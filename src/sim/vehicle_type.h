@@ -5,14 +5,15 @@
 namespace mtc::sim {
 
 // Intelligent Driver Model (Treiber, Hennecke, Helbing 2000), in FLOW's form:
-//   a = a_max [1 - (v/v0)^delta - (s*/s)^2],  s* = s0 + max(0, v T + v (v - v_lead) / (2 sqrt(a b)))
+//   a = a_max [1 - (v/v0)^delta - (s*/s)^2],  s* = s0 + max(0, v T + v (v - v_lead) / (2 sqrt(a
+//   b)))
 struct IdmParams {
-  double v0_mps = 30.0;       // desired speed
+  double v0_mps = 30.0;         // desired speed
   double time_headway_s = 1.0;  // T
-  double accel_mps2 = 1.0;    // a
-  double decel_mps2 = 1.5;    // b (comfortable deceleration)
-  double delta = 4.0;         // acceleration exponent
-  double min_gap_m = 2.0;     // s0
+  double accel_mps2 = 1.0;      // a
+  double decel_mps2 = 1.5;      // b (comfortable deceleration)
+  double delta = 4.0;           // acceleration exponent
+  double min_gap_m = 2.0;       // s0
 };
 
 struct VehicleType {
