@@ -89,7 +89,7 @@ void run_bench(const BenchOptions& o) {
       "case,iterations,ns_per_iteration,steps_per_s,vehicle_steps_per_s,repetitions_best_of,"
       "machine,git_rev,date\n";
   nlohmann::json j = {{"machine", machine}, {"git_rev", rev}, {"date", when}, {"cases", {}}};
-  for (const Row& r : o.json ? collector.rows : collector.rows) {
+  for (const Row& r : collector.rows) {
     csv +=
         fmt::format("{},{},{:.2f},{:.0f},{:.0f},{},{},{},{}\n", r.name, r.iterations, r.ns_per_iter,
                     r.steps_per_s, r.vehicle_steps_per_s, o.repetitions, machine, rev, when);

@@ -55,12 +55,7 @@ void run_simulate(const SimulateOptions& o) {
   sim::State s = sc.initial;
   env::EpisodeRecorder recorder(sc, steps);
   const std::vector<double> offsets = route0_offsets(sc.network);
-  const double road_length =
-      sc.loop_length_m > 0
-          ? sc.loop_length_m
-          : sc.network.route_offset(0, sc.network.routes[0].lanes.count - 1) +
-                sc.network.lanes[sc.network.route_lane(0, sc.network.routes[0].lanes.count - 1)]
-                    .length_m;
+  const double road_length = sc.loop_length_m > 0 ? sc.loop_length_m : sc.network.route_length_m(0);
   std::vector<io::TimeSpaceSample> ts;
   const bool is_tty = isatty(fileno(stderr));
 

@@ -30,8 +30,9 @@ Env::Env(EnvConfig config, uint64_t seed)
   const double longest_s = std::max({cfg_.outflow_window_s, cfg_.precise_outflow_window_s, 1.0});
   arrivals_.assign(static_cast<size_t>(std::ceil(longest_s / cfg_.dt_s)) + 2, 0);
   clipped_.assign(static_cast<size_t>(cfg_.slots), 0.0f);
-  reset(nullptr, nullptr);  // builds the first episode so sizes are known
-  episode_ = 0;             // ...and does not count it: the caller's reset starts episode 0
+  // Build episode 0's scenario (so sizes are known) without simulating its warm-up; the
+  // caller's reset() starts episode 0 for real.
+  start_episode(0);
 }
 
 Env::~Env() = default;
@@ -40,20 +41,19 @@ Env& Env::operator=(Env&&) noexcept = default;
 
 int32_t Env::image_channels() const { return cfg_.camera_fixed ? 1 : cfg_.slots; }
 
-void Env::reset(uint8_t* image, float* vec) {
-  const uint64_t episode_seed = mix(seed_ ^ mix(static_cast<uint64_t>(episode_)));
+void Env::start_episode(int64_t episode) {
+  const uint64_t episode_seed = mix(seed_ ^ mix(static_cast<uint64_t>(episode)));
   const sim::CounterRng rng(seed_);
   // Per-reset network size (ring L ~ U{low..high} m, figure eight r ~ U on a 0.1 m grid).
   double length = cfg_.ring_length_m, radius = cfg_.radius_m;
   if (cfg_.randomize_network) {
-    const double u = rng.uniform(sim::Stream::kScenario, static_cast<uint64_t>(episode_), 7);
+    const double u = rng.uniform(sim::Stream::kScenario, static_cast<uint64_t>(episode), 7);
     const int lo = cfg_.ring_length_range_m[0], hi = cfg_.ring_length_range_m[1];
     length = lo + std::min(hi - lo, static_cast<int>(u * (hi - lo + 1)));
     const int rlo = static_cast<int>(std::lround(cfg_.radius_range_m[0] * 10));
     const int rhi = static_cast<int>(std::lround(cfg_.radius_range_m[1] * 10));
     radius = (rlo + std::min(rhi - rlo, static_cast<int>(u * (rhi - rlo + 1)))) / 10.0;
   }
-  ++episode_;
   sc_ = std::make_unique<scenarios::Scenario>(
       scenarios::build_scenario(cfg_.env, scenario_overrides(cfg_, length, radius), episode_seed));
   scenarios::Scenario& sc = *sc_;
@@ -81,13 +81,18 @@ void Env::reset(uint8_t* image, float* vec) {
   }
   recorder_ = std::make_unique<EpisodeRecorder>(sc, sc.warmup_steps + sc.horizon_steps);
   std::fill(arrivals_.begin(), arrivals_.end(), s_.arrivals);
+  t_ = 0;
+}
+
+void Env::reset(uint8_t* image, float* vec) {
+  start_episode(episode_++);
+  const scenarios::Scenario& sc = *sc_;
   // Warm-up: every vehicle (RVs too) driven by its driver model; nothing is returned.
   for (int32_t k = 1; k <= sc.warmup_steps; ++k) {
     sim::step(sc.network, sc.params, s_);
     recorder_->add(s_, k);
     arrivals_[static_cast<size_t>(s_.step) % arrivals_.size()] = s_.arrivals;
   }
-  t_ = 0;
   slots_->update(s_);
   observe(image, vec);
 }
@@ -96,9 +101,9 @@ double Env::outflow_vph(double window_s) const {
   const auto w = std::min<int64_t>(static_cast<int64_t>(arrivals_.size()) - 1,
                                    std::max<int64_t>(1, std::llround(window_s / cfg_.dt_s)));
   const int64_t now = s_.step;
+  // Steps before the episode's start read the arrivals it started with (filled at reset).
   const int64_t then = std::max<int64_t>(0, now - w);
-  const int64_t base =
-      then >= sc_->initial.step ? arrivals_[static_cast<size_t>(then) % arrivals_.size()] : 0;
+  const int64_t base = arrivals_[static_cast<size_t>(then) % arrivals_.size()];
   return 3600.0 * static_cast<double>(s_.arrivals - base) / (static_cast<double>(w) * cfg_.dt_s);
 }
 

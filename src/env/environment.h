@@ -63,6 +63,8 @@ class Env {
 
  private:
   double outflow_vph(double window_s) const;
+  // Builds episode `episode`'s scenario, slots, renderer and recorder (no simulation).
+  void start_episode(int64_t episode);
 
   EnvConfig cfg_;
   uint64_t seed_;

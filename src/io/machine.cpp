@@ -1,6 +1,8 @@
 #include "io/machine.h"
 
 #include <cctype>
+#include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -30,13 +32,6 @@ std::string machine_name() {
   while (!slug.empty() && slug.back() == '-') slug.pop_back();
   return slug + "-" + std::to_string(std::thread::hardware_concurrency()) + "cpu";
 }
-
-}  // namespace mtc::io
-
-#include <cstdio>
-#include <ctime>
-
-namespace mtc::io {
 
 std::string git_revision() {
   std::FILE* p = popen("git rev-parse --short HEAD 2>/dev/null", "r");

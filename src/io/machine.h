@@ -7,9 +7,6 @@ namespace mtc::io {
 // used for bench/results/<machine>/: hostnames of containers change every boot.
 std::string machine_name();
 
-}  // namespace mtc::io
-
-namespace mtc::io {
 
 // `git rev-parse --short HEAD` of the working directory, or "unknown" outside a checkout.
 std::string git_revision();

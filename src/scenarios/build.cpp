@@ -1,5 +1,6 @@
 #include "scenarios/build.h"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -12,9 +13,25 @@
 namespace mtc::scenarios {
 namespace {
 
-void reject(bool present, std::string_view flag, std::string_view env) {
-  if (present) {
-    throw std::invalid_argument(std::string(flag) + " does not apply to " + std::string(env));
+// Each override belongs to the environments that have that parameter; a flag given for
+// another environment is an error naming the flag, not silently ignored.
+void reject_foreign_overrides(std::string_view env, const Overrides& o) {
+  struct Rule {
+    const char* flag;
+    bool given;
+    std::array<std::string_view, 2> envs;
+  };
+  const Rule rules[] = {
+      {"--length", o.ring_length_m.has_value(), {"ring", ""}},
+      {"--rv-warmup", o.rv_warmup.has_value(), {"ring", ""}},
+      {"--radius", o.radius_m.has_value(), {"figure_eight", ""}},
+      {"--inflow", o.inflow_vph.has_value(), {"merge", "bottleneck"}},
+      {"--ramp-inflow", o.ramp_inflow_vph.has_value(), {"merge", ""}},
+  };
+  for (const Rule& r : rules) {
+    if (r.given && r.envs[0] != env && r.envs[1] != env) {
+      throw std::invalid_argument(std::string(r.flag) + " does not apply to " + std::string(env));
+    }
   }
 }
 
@@ -22,10 +39,8 @@ void reject(bool present, std::string_view flag, std::string_view env) {
 
 Scenario build_scenario(std::string_view env, const Overrides& o, uint64_t seed) {
   require_environment(env);
+  reject_foreign_overrides(env, o);
   if (env == "ring") {
-    reject(o.radius_m.has_value(), "--radius", env);
-    reject(o.inflow_vph.has_value(), "--inflow", env);
-    reject(o.ramp_inflow_vph.has_value(), "--ramp-inflow", env);
     RingDef d;
     if (o.ring_length_m) d.length_m = *o.ring_length_m;
     if (o.hv_noise) d.hv_noise = *o.hv_noise;
@@ -33,21 +48,14 @@ Scenario build_scenario(std::string_view env, const Overrides& o, uint64_t seed)
     if (o.all_hv) d.rv_warmup = RvWarmup::kHuman;  // the RV drives as an HV throughout
     return build_ring(d, seed);
   }
-  reject(o.ring_length_m.has_value(), "--length", env);
-  reject(o.rv_warmup.has_value(), "--rv-warmup", env);
   if (env == "figure_eight") {
-    reject(o.inflow_vph.has_value(), "--inflow", env);
-    reject(o.ramp_inflow_vph.has_value(), "--ramp-inflow", env);
     FigureEightDef d;
     if (o.radius_m) d.radius_m = *o.radius_m;
     if (o.hv_noise) d.hv_noise = *o.hv_noise;
     d.all_hv = o.all_hv;
     return build_figure_eight(d, seed);
   }
-  reject(o.radius_m.has_value(), "--radius", env);
   if (env == "intersection") {
-    reject(o.inflow_vph.has_value(), "--inflow", env);
-    reject(o.ramp_inflow_vph.has_value(), "--ramp-inflow", env);
     IntersectionDef d;
     if (o.hv_noise) d.hv_noise = *o.hv_noise;
     d.all_hv = o.all_hv;
@@ -61,7 +69,6 @@ Scenario build_scenario(std::string_view env, const Overrides& o, uint64_t seed)
     d.all_hv = o.all_hv;
     return build_merge(d, seed);
   }
-  reject(o.ramp_inflow_vph.has_value(), "--ramp-inflow", env);
   BottleneckDef d;
   if (o.inflow_vph) d.inflow_vph = *o.inflow_vph;
   if (o.hv_noise) d.hv_noise = *o.hv_noise;

@@ -15,7 +15,8 @@ namespace mtc::scenarios {
 struct LaneGroup {
   std::string name;
   std::vector<int32_t> lanes;
-  std::vector<int32_t> segments;  // optional, per lane: how many equal segments it is split into
+  std::vector<int32_t> segments =
+      {};  // optional, per lane: how many equal segments it is split into
 };
 
 struct Scenario {

@@ -30,12 +30,15 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
       max_speed = std::min(max_speed, std::max(0.0, s.command[id]));
     }
 
+    const bool driven = s.control[id] != static_cast<uint8_t>(Control::kAccel);
+    // The driver's desired speed (floored: a speed cap of 0 must not divide by zero).
+    const double v0 =
+        std::max(vt.v0_from_lane ? max_speed : std::min(vt.idm.v0_mps, max_speed), 1e-3);
     double a = 0.0;
-    if (s.control[id] == static_cast<uint8_t>(Control::kAccel)) {
+    if (!driven) {
       a = s.command[id];
     } else {
-      const double v0 = vt.v0_from_lane ? max_speed : std::min(vt.idm.v0_mps, max_speed);
-      a = idm_accel(vt.idm, std::max(v0, 1e-3), v, v_lead, s.gap_m[id], leader >= 0);
+      a = idm_accel(vt.idm, v0, v, v_lead, s.gap_m[id], leader >= 0);
       if (vt.noise_sigma > 0.0) {
         if (id / 4 != noise_block) {
           noise_block = id / 4;
@@ -49,10 +52,7 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
     // driver model brakes for it like for a stopped leader, and the safe speed caps everyone.
     const double stop = s.stop_dist_m[id];
     const bool has_stop = stop < kNoGap;
-    if (has_stop && s.control[id] != static_cast<uint8_t>(Control::kAccel)) {
-      const double v0 = vt.v0_from_lane ? max_speed : std::min(vt.idm.v0_mps, max_speed);
-      a = std::min(a, idm_accel(vt.idm, std::max(v0, 1e-3), v, 0.0, stop, true));
-    }
+    if (has_stop && driven) a = std::min(a, idm_accel(vt.idm, v0, v, 0.0, stop, true));
     double v_next = std::max(0.0, v + a * dt);  // Euler, as SUMO's default integration
     v_next = std::min(v_next, max_speed);
     if (leader >= 0) {

@@ -95,6 +95,11 @@ class Network {
   double route_offset(int32_t route, int32_t pos) const {
     return route_offsets_m[routes[route].lanes.begin + pos];
   }
+  // Driving length of a route's lanes, first to last (one lap for a looping route's lanes).
+  double route_length_m(int32_t route) const {
+    const Range r = routes[route].lanes;
+    return route_offsets_m[r.end() - 1] + lanes[route_lanes[r.end() - 1]].length_m;
+  }
   int32_t route_link(int32_t route, int32_t pos) const {
     return route_links[routes[route].lanes.begin + pos];
   }
