@@ -111,7 +111,7 @@ void run_baseline_cmd(const BaselineOptions& o) {
       {"rows", nlohmann::json::array()}};
   std::string csv =
       "env,grid,setting,x,seeds,paper_metric,metric_mean,metric_std,mean_speed_mean,"
-      "mean_speed_std,outflow_mean,outflow_std,collisions\n";
+      "mean_speed_std,outflow_mean,outflow_std,wave_onset_s_mean,wave_onset_s_std,collisions\n";
   std::string md = fmt::format(
       "| env | grid | setting | paper metric | mean speed (m/s) | outflow (veh/h) | stopped at end "
       "|\n"
@@ -129,6 +129,8 @@ void run_baseline_cmd(const BaselineOptions& o) {
                          {"mean_speed_std", r.mean_speed.std},
                          {"outflow_mean", r.outflow.mean},
                          {"outflow_std", r.outflow.std},
+                         {"wave_onset_s_mean", r.wave_onset_s.mean},
+                         {"wave_onset_s_std", r.wave_onset_s.std},
                          {"collisions", r.collisions},
                          {"max_backlog", r.max_backlog}};
     std::string stopped;
@@ -138,10 +140,11 @@ void run_baseline_cmd(const BaselineOptions& o) {
       stopped += fmt::format("{}{} {}", stopped.empty() ? "" : "; ", g, fmt_moments(m, 1));
     }
     j["rows"].push_back(jr);
-    csv += fmt::format("{},{},{},{:.3f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{}\n",
-                       r.env, r.grid, r.label, r.x, r.seeds, r.paper_metric, r.metric.mean,
-                       r.metric.std, r.mean_speed.mean, r.mean_speed.std, r.outflow.mean,
-                       r.outflow.std, r.collisions);
+    csv += fmt::format(
+        "{},{},{},{:.3f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.2f},{:.1f},{:.1f},{}\n", r.env,
+        r.grid, r.label, r.x, r.seeds, r.paper_metric, r.metric.mean, r.metric.std,
+        r.mean_speed.mean, r.mean_speed.std, r.outflow.mean, r.outflow.std, r.wave_onset_s.mean,
+        r.wave_onset_s.std, r.collisions);
     md += fmt::format("| {} | {} | {} | {} {} | {} | {} | {} |\n", r.env, r.grid, r.label,
                       r.paper_metric, fmt_moments(r.metric, r.paper_metric == "outflow" ? 1 : 3),
                       fmt_moments(r.mean_speed, 3), fmt_moments(r.outflow, 1),

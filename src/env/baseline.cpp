@@ -80,7 +80,7 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
   row.label = setting.label;
   row.x = setting.x;
   row.seeds = seeds;
-  std::vector<double> metric, speed, outflow;
+  std::vector<double> metric, speed, outflow, onset;
   std::vector<std::vector<double>> stopped;
   for (int32_t k = 0; k < seeds; ++k) {
     const scenarios::Scenario sc =
@@ -98,6 +98,7 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
     metric.push_back(m.paper_value(sc.paper_metric));
     speed.push_back(m.mean_speed_mps);
     outflow.push_back(m.outflow_vph);
+    onset.push_back(m.wave_onset_s);
     stopped.resize(m.stopped.size());
     for (size_t g = 0; g < m.stopped.size(); ++g) {
       stopped[g].push_back(m.stopped[g].second);
@@ -109,6 +110,7 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
   row.metric = moments(metric);
   row.mean_speed = moments(speed);
   row.outflow = moments(outflow);
+  row.wave_onset_s = moments(onset);
   for (size_t g = 0; g < row.stopped.size(); ++g) row.stopped[g].second = moments(stopped[g]);
   return row;
 }

@@ -28,6 +28,7 @@ struct BaselineRow {
   int32_t seeds = 0;
   std::string paper_metric;
   Moments metric, mean_speed, outflow;
+  Moments wave_onset_s;  // first near-standstill after all vehicles moved (-1: none)
   std::vector<std::pair<std::string, Moments>> stopped;  // per lane group
   int64_t collisions = 0;
   double max_backlog = 0.0;
