@@ -37,9 +37,10 @@ expect_error "--bogus" simulate ring --bogus
 if ! "$MTC" simulate ring --steps 1200 --seed 3 --out "$TMP/run" --json >"$TMP/out.json"; then
   echo "FAIL: simulate ring did not succeed"; fails=$((fails+1))
 else
-  for key in mean_speed_last_100s speed_std_last_100s min_speed_last_100s collisions steps_per_second; do
+  for key in mean_speed_last_100s speed_std_last_100s min_speed_last_100s collisions steps_per_second vehicle_steps_per_second; do
     if ! grep -q "\"$key\"" "$TMP/out.json"; then echo "FAIL: JSON lacks $key"; fails=$((fails+1)); fi
   done
+  if grep -q '"vehicle_steps_per_second": 0.0' "$TMP/out.json"; then echo "FAIL: vehicle_steps_per_second is 0"; fails=$((fails+1)); fi
   header=$(head -1 "$TMP/run/emission.csv")
   if [[ "$header" != "time,id,x,y,speed,headway,leader_id,edge_id,lane_number,relative_position" ]]; then
     echo "FAIL: emission header '$header'"; fails=$((fails+1))

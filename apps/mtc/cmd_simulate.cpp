@@ -60,11 +60,13 @@ void run_simulate(const SimulateOptions& o) {
   const bool is_tty = isatty(fileno(stderr));
 
   double sim_seconds = 0.0;
+  int64_t vehicle_steps = 0;
   if (emission) emission->write(sc.network, sc.params, s, 0.0);
   for (int64_t k = 1; k <= steps; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     sim::step(sc.network, sc.params, s);
     sim_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    vehicle_steps += s.num_active;
     const double t = static_cast<double>(k) * dt;
     if (emission) emission->write(sc.network, sc.params, s, t);
     recorder.add(s, k);
@@ -122,7 +124,8 @@ void run_simulate(const SimulateOptions& o) {
       {"backlog", m.backlog},
       {"vehicles_in_network", m.in_network},
       {"steps_per_second", steps_per_second},
-      {"vehicle_steps_per_second", 0.0},
+      {"vehicle_steps_per_second",
+       sim_seconds > 0.0 ? static_cast<double>(vehicle_steps) / sim_seconds : 0.0},
       {"state_hash", fmt::format("{:016x}", sim::hash(s))},
       {"outputs",
        {{"dir", out}, {"emission", emission ? emission_path : ""}, {"time_space_png", png}}},
