@@ -63,6 +63,9 @@ for env in figure_eight intersection merge bottleneck; do
   fi
   grep -q '"paper_metric_value"' "$TMP/$env.json" || { echo "FAIL: $env lacks paper_metric_value"; fails=$((fails+1)); }
   grep -q '"collisions": 0' "$TMP/$env.json" || { echo "FAIL: $env had collisions"; fails=$((fails+1)); }
+  if command -v gnuplot >/dev/null && [[ ! -s "$TMP/$env/time_space.png" ]]; then
+    echo "FAIL: $env time_space.png missing"; fails=$((fails+1))
+  fi
 done
 grep -q '"stopped_east_west_approaches"' "$TMP/intersection.json" || { echo "FAIL: intersection lacks its queue"; fails=$((fails+1)); }
 

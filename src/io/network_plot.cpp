@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "io/gnuplot.h"
 #include "io/output_dir.h"
 
 namespace mtc::io {
@@ -93,7 +94,7 @@ std::string write_network_plot(const std::string& dir, const std::string& stem,
       "plot '{stem}.dat' index 0 with filledcurves closed fc rgb 'black', \\\n"
       "     '' index 1 with filledcurves closed fc rgb '#00ffff', \\\n"
       "     '' index 2 with filledcurves closed fc rgb '#ff0000'\n",
-      fmt::arg("stem", stem), fmt::arg("title", full_title),
+      fmt::arg("stem", stem), fmt::arg("title", gnuplot_escape(full_title)),
       fmt::arg("ratio", stretch ? "set size ratio 0.2\nset terminal pngcairo size 2000,700 font "
                                   "'Sans,11'\nset output '" +
                                       stem + ".png'"

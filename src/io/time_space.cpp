@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/gnuplot.h"
 #include "io/output_dir.h"
 
 namespace mtc::io {
@@ -30,6 +31,7 @@ std::string write_time_space(const std::string& dir, const std::string& stem,
   }
   write_file_atomic(csv.string(), data);
 
+  const std::string title = gnuplot_escape(spec.title);
   const double cb_max = spec.max_speed_mps > 0.0 ? spec.max_speed_mps : std::max(1.0f, vmax);
   std::string script = fmt::format(
       "# Time-space diagram written by mtc; re-render with: gnuplot {gp}\n"
@@ -45,8 +47,7 @@ std::string write_time_space(const std::string& dir, const std::string& stem,
       "set palette defined (0 '#b2182b', 0.35 '#ef8a62', 0.6 '#fddb6d', 1 '#1a9850')\n"
       "set key off\n",
       fmt::arg("gp", gp.filename().string()), fmt::arg("png", png.filename().string()),
-      fmt::arg("title", spec.title), fmt::arg("len", spec.road_length_m),
-      fmt::arg("cbmax", cb_max));
+      fmt::arg("title", title), fmt::arg("len", spec.road_length_m), fmt::arg("cbmax", cb_max));
   if (spec.warmup_end_s >= 0.0) {
     script += fmt::format(
         "set arrow from {0:.1f}, graph 0 to {0:.1f}, graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
