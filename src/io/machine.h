@@ -7,7 +7,6 @@ namespace mtc::io {
 // used for bench/results/<machine>/: hostnames of containers change every boot.
 std::string machine_name();
 
-
 // `git rev-parse --short HEAD` of the working directory, or "unknown" outside a checkout.
 std::string git_revision();
 

@@ -11,12 +11,7 @@ sim::VehicleType sumo_idm_type(std::string name, double length_m, double noise_s
   t.name = std::move(name);
   t.length_m = length_m;
   t.width_m = 1.8;
-  t.idm = {.v0_mps = 30.0,
-           .time_headway_s = 1.0,
-           .accel_mps2 = 2.6,
-           .decel_mps2 = 4.5,
-           .delta = 4.0,
-           .min_gap_m = 2.5};
+  t.idm = kSumoDefaultIdm;
   t.noise_sigma = noise_sigma;
   t.safe_decel_mps2 = 4.5;
   t.max_speed_mps = 30.0;

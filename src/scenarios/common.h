@@ -10,6 +10,15 @@
 
 namespace mtc::scenarios {
 
+// The IDM parameters SUMO's vTypes get from FLOW's SumoCarFollowingParams defaults
+// (accel 2.6, decel 4.5, tau 1, minGap 2.5, IDM exponent 4).
+inline constexpr sim::IdmParams kSumoDefaultIdm{.v0_mps = 30.0,
+                                                .time_headway_s = 1.0,
+                                                .accel_mps2 = 2.6,
+                                                .decel_mps2 = 4.5,
+                                                .delta = 4.0,
+                                                .min_gap_m = 2.5};
+
 // SUMO's IDM with FLOW's SumoCarFollowingParams defaults (accel 2.6, decel 4.5, tau 1,
 // minGap 2.5, maxSpeed 30, speedDev 0.1): the HVs of intersection, merge and bottleneck.
 // The desired speed follows the lane limit times the vehicle's speed factor.

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/common.h"
+
 namespace mtc::scenarios {
 
 sim::VehicleType ring_human_type(double noise_sigma) {
@@ -29,12 +31,7 @@ sim::VehicleType ring_robot_type(double noise_sigma, RvWarmup warmup) {
   t.name = "rl";
   if (warmup == RvWarmup::kReferenceSumoIdm) {
     // FLOW leaves the RV to SUMO's car following: IDM with SumoCarFollowingParams defaults.
-    t.idm = {.v0_mps = 30.0,
-             .time_headway_s = 1.0,
-             .accel_mps2 = 2.6,
-             .decel_mps2 = 4.5,
-             .delta = 4.0,
-             .min_gap_m = 2.5};
+    t.idm = kSumoDefaultIdm;
     t.noise_sigma = 0.0;
   }
   return t;
