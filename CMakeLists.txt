@@ -29,6 +29,9 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(CGIF REQUIRED IMPORTED_TARGET cgif)
+# libtorch (Debian's libtorch-dev) for the trainer; its dense layers run on OpenBLAS
+# (libopenblas0-openmp), its convolutions on oneDNN.
+find_package(Torch REQUIRED)
 
 add_subdirectory(src/sim)
 add_subdirectory(src/scenarios)

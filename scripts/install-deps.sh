@@ -8,6 +8,9 @@ PACKAGES=(
   g++ cmake ninja-build pkg-config git
   # libraries (see ../shared/spec/DEPENDENCIES.md for why each)
   libcli11-dev libfmt-dev nlohmann-json3-dev libstb-dev libyaml-cpp-dev libcgif-dev
+  # the trainer: libtorch, with OpenBLAS (OpenMP) under its dense layers instead of the
+  # reference BLAS
+  libtorch-dev libopenblas0-openmp
   # tests and micro-benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # figures: gnuplot renders the CSV + script pairs mtc writes

@@ -1,4 +1,4 @@
 # The mtc command line: one file per subcommand, no logic worth testing.
-add_executable(mtc main.cpp cmd_simulate.cpp cmd_bench.cpp cmd_envs.cpp scenario_flags.cpp cmd_baseline.cpp cmd_render.cpp)
-target_link_libraries(mtc PRIVATE mtc_env mtc_io mtc_bench_cases CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+add_executable(mtc main.cpp cmd_simulate.cpp cmd_bench.cpp cmd_envs.cpp scenario_flags.cpp cmd_baseline.cpp cmd_render.cpp cmd_train.cpp)
+target_link_libraries(mtc PRIVATE mtc_env mtc_io mtc_rl mtc_bench_cases mtc_bench_train CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 set_target_properties(mtc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

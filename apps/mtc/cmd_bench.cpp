@@ -16,6 +16,7 @@
 #include "io/output_dir.h"
 #include "render_cases.h"
 #include "sim_cases.h"
+#include "train_cases.h"
 
 namespace mtc::app {
 namespace {
@@ -26,6 +27,7 @@ struct BenchOptions {
   std::string filter = ".*";
   double min_time_s = 1.0;
   int repetitions = 3;
+  bool train = false;  // the trainer's cases (train.csv) instead of the simulator's
 };
 
 struct Row {
@@ -34,6 +36,7 @@ struct Row {
   double ns_per_iter;
   double steps_per_s;
   double vehicle_steps_per_s;
+  double samples_per_s = 0.0;
 };
 
 // Collects google-benchmark's runs instead of printing its console table.
@@ -52,6 +55,9 @@ class Collector : public benchmark::BenchmarkReporter {
       if (auto it = r.counters.find("vehicle_steps_per_s"); it != r.counters.end()) {
         row.vehicle_steps_per_s = it->second.value;
       }
+      if (auto it = r.counters.find("samples_per_s"); it != r.counters.end()) {
+        row.samples_per_s = it->second.value;
+      }
       auto same =
           std::find_if(rows.begin(), rows.end(), [&](const Row& x) { return x.name == row.name; });
       if (same == rows.end()) {
@@ -64,14 +70,43 @@ class Collector : public benchmark::BenchmarkReporter {
   std::vector<Row> rows;
 };
 
+// train.csv: samples/s of each update variant and its speed-up over the libtorch baseline
+// with the same channels, measured in this process.
+void write_train_results(const std::vector<Row>& rows, const std::string& dir,
+                         const BenchOptions& o, const std::string& machine, const std::string& rev,
+                         const std::string& when) {
+  std::string csv =
+      "case,iterations,ms_per_iteration,samples_per_s,speedup_vs_libtorch_fp32,"
+      "repetitions_best_of,machine,git_rev,date\n";
+  for (const Row& r : rows) {
+    const std::string channels = r.name.substr(r.name.rfind('/'));
+    double base = 0.0;
+    for (const Row& b : rows) {
+      if (b.name == "ppo_update/libtorch_fp32" + channels) base = b.samples_per_s;
+    }
+    const double speedup = base > 0 ? r.samples_per_s / base : 0.0;
+    csv += fmt::format("{},{},{:.2f},{:.0f},{:.2f},{},{},{},{}\n", r.name, r.iterations,
+                       r.ns_per_iter / 1e6, r.samples_per_s, speedup, o.repetitions, machine, rev,
+                       when);
+    fmt::print("{:<32} {:>10.0f} samples/s  x{:.2f}\n", r.name, r.samples_per_s, speedup);
+  }
+  const std::string path = (std::filesystem::path(dir) / "train.csv").string();
+  io::write_file_atomic(path, csv);
+  fmt::print("wrote {}\n", path);
+}
+
 void run_bench(const BenchOptions& o) {
   const std::string machine = io::machine_name();
   const std::string dir = (std::filesystem::path(o.results_dir) / machine).string();
   io::ensure_writable_dir(dir);
 
-  bench::register_sim_cases();
-  bench::register_render_cases();
-  bench::register_env_cases();
+  if (o.train) {
+    bench::register_train_cases();
+  } else {
+    bench::register_sim_cases();
+    bench::register_render_cases();
+    bench::register_env_cases();
+  }
   std::vector<std::string> args_store = {
       "mtc-bench", fmt::format("--benchmark_min_time={}", o.min_time_s),
       "--benchmark_filter=" + o.filter, fmt::format("--benchmark_repetitions={}", o.repetitions)};
@@ -85,6 +120,10 @@ void run_bench(const BenchOptions& o) {
 
   const std::string rev = io::git_revision();
   const std::string when = io::utc_timestamp();
+  if (o.train) {
+    write_train_results(collector.rows, dir, o, machine, rev, when);
+    return;
+  }
   std::string csv =
       "case,iterations,ns_per_iteration,steps_per_s,vehicle_steps_per_s,repetitions_best_of,"
       "machine,git_rev,date\n";
@@ -147,6 +186,8 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::Range(0.01, 600.0));
   cmd->add_option("--repetitions", o->repetitions, "Runs per case; the fastest is kept")
       ->check(CLI::Range(1, 100));
+  cmd->add_flag("--train", o->train,
+                "PPO update throughput (samples/s, minibatch 128, 2 threads) into train.csv");
   cmd->callback([o] { run_bench(*o); });
 }
 

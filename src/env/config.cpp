@@ -152,7 +152,7 @@ void check(const EnvConfig& c) {
   }
 }
 
-EnvConfig load_config(const std::string& path, const std::string& expected_env) {
+std::string read_env_name(const std::string& path, const std::string& expected_env) {
   // The environment decides which keys exist, so read the top-level 'env:' line first.
   std::ifstream in(path);
   if (!in) throw io::ConfigError("cannot read config file '" + path + "'");
@@ -170,6 +170,11 @@ EnvConfig load_config(const std::string& path, const std::string& expected_env) 
   if (!expected_env.empty() && env != expected_env) {
     throw io::ConfigError("config '" + path + "' is for " + env + ", not " + expected_env);
   }
+  return env;
+}
+
+EnvConfig load_config(const std::string& path, const std::string& expected_env) {
+  const std::string env = read_env_name(path, expected_env);
   EnvConfig c;
   try {
     c = default_config(env);
@@ -184,24 +189,8 @@ EnvConfig load_config(const std::string& path, const std::string& expected_env) 
 
 void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values) {
   for (const std::string& kv : key_values) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw io::ConfigError("--set '" + kv + "': expected key=value");
-    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    // Build a nested YAML mapping for the dotted key.
-    std::string yaml, indent;
-    size_t start = 0;
-    for (;;) {
-      const auto dot = key.find('.', start);
-      if (dot == std::string::npos) {
-        yaml += indent + key.substr(start) + ": " + value + "\n";
-        break;
-      }
-      yaml += indent + key.substr(start, dot - start) + ":\n";
-      indent += "  ";
-      start = dot + 1;
-    }
-    if (key == "env") throw io::ConfigError("--set cannot change the environment");
-    io::load_yaml_string(yaml, "--set " + kv, config_schema(c));
+    if (kv.rfind("env=", 0) == 0) throw io::ConfigError("--set cannot change the environment");
+    io::apply_key_value(kv, config_schema(c));
   }
   check(c);
 }

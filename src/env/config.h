@@ -67,6 +67,8 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c);
 // Throws io::ConfigError with file:line:col on any problem, std::invalid_argument for
 // inconsistent values (e.g. an image observation with a zero camera radius).
 EnvConfig load_config(const std::string& path, const std::string& expected_env = "");
+// The file's top-level `env:` value (checked against expected_env when one is given).
+std::string read_env_name(const std::string& path, const std::string& expected_env = "");
 // Applies "key=value" overrides (the CLI's --set) on top of c.
 void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values);
 void check(const EnvConfig& c);

@@ -52,6 +52,8 @@ class Env {
   // Metrics of the episode so far (the final ones once step returned done).
   EpisodeMetrics metrics() const;
   int64_t episodes_started() const { return episode_; }
+  // The episode the next reset() starts (episodes are numbered per env seed).
+  void set_next_episode(int64_t episode) { episode_ = episode; }
   int32_t rl_step() const { return t_; }
 
   const scenarios::Scenario& scenario() const { return *sc_; }

@@ -67,6 +67,11 @@ void VecEnv::do_env(int32_t i, int job) {
   }
 }
 
+void VecEnv::set_next_episode(int64_t episode) {
+  for (Env& e : envs_) e.set_next_episode(episode);
+  for (auto& f : finished_) f.clear();
+}
+
 void VecEnv::worker(int32_t index, int32_t n_threads) {
   uint64_t seen = 0;
   for (;;) {

@@ -48,6 +48,8 @@ class VecEnv {
   int32_t vector_dim() const { return envs_[0].vector_dim(); }
 
   void reset(const Batch& out);
+  // The episode every env's next reset() starts; finished-episode queues are cleared.
+  void set_next_episode(int64_t episode);
   // actions: [N, num_slots]
   void step(const float* actions, const Batch& out);
   // Episodes finished since the last call, in env order (deterministic).

@@ -249,4 +249,24 @@ std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string&
   return out;
 }
 
+void apply_key_value(const std::string& kv, const std::vector<ConfigField>& schema) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos) throw ConfigError("--set '" + kv + "': expected key=value");
+  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  // Build a nested YAML mapping for the dotted key, so the file loader checks it.
+  std::string yaml, indent;
+  size_t start = 0;
+  for (;;) {
+    const auto dot = key.find('.', start);
+    if (dot == std::string::npos) {
+      yaml += indent + key.substr(start) + ": " + value + "\n";
+      break;
+    }
+    yaml += indent + key.substr(start, dot - start) + ":\n";
+    indent += "  ";
+    start = dot + 1;
+  }
+  load_yaml_string(yaml, "--set " + kv, schema);
+}
+
 }  // namespace mtc::io

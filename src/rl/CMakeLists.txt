@@ -1,4 +1,9 @@
-# rl: the trainer. Its torch-free parts (advantages, KL control) build without libtorch;
-# the policies and PPO update on libtorch come with the trainer issue.
-add_library(mtc_rl advantage.cpp)
-target_link_libraries(mtc_rl PUBLIC mtc_options)
+# rl: the trainer. Torch-free parts (advantages, KL control, the config) are one library;
+# the networks, PPO, rollouts, checkpoints and the training loop build on libtorch.
+add_library(mtc_rl_core advantage.cpp train_config.cpp)
+target_link_libraries(mtc_rl_core PUBLIC mtc_options mtc_env mtc_io)
+
+add_library(mtc_rl networks.cpp ppo.cpp rollout.cpp checkpoint.cpp trainer.cpp)
+target_link_libraries(mtc_rl PUBLIC mtc_rl_core mtc_env mtc_io torch fmt::fmt nlohmann_json::nlohmann_json)
+# libtorch's headers dominate compile time: parse them once.
+target_precompile_headers(mtc_rl PRIVATE <torch/torch.h>)

@@ -43,6 +43,8 @@ enum class Stream : uint32_t {
   kDemand = 3,
   kScenario = 4,
   kZigguratTail = 5,  // extra words for the ziggurat's rare slow path (see normal4)
+  kPolicyAction = 6,  // the trainer's Gaussian action samples
+  kMinibatch = 7,     // the trainer's minibatch shuffles
 };
 
 // Tables of the 128-layer ziggurat (Marsaglia & Tsang, J. Stat. Software 5(8), 2000),

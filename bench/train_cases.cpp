@@ -1,0 +1,77 @@
+#include "train_cases.h"
+
+#include <benchmark/benchmark.h>
+#include <torch/torch.h>
+
+#include <string>
+
+#include "rl/ppo.h"
+
+namespace mtc::bench {
+namespace {
+
+// A batch of random frames and plausible PPO inputs: the update's cost does not depend on
+// the values, only on the shapes.
+rl::SampleBatch random_batch(int64_t channels, int64_t action_dim, int64_t n) {
+  rl::SampleBatch b;
+  b.resize(1, n, channels * 84 * 84, 0, action_dim);
+  uint32_t x = 12345;
+  for (auto& p : b.images) p = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+  for (int64_t i = 0; i < n; ++i) {
+    b.logp[i] = -1.0f;
+    b.values[i] = 0.0f;
+    b.advantages[i] = (i % 2) ? 1.0f : -1.0f;
+    b.value_targets[i] = 1.0f;
+    for (int64_t a = 0; a < action_dim; ++a) {
+      b.actions[i * action_dim + a] = 0.1f;
+      b.dist_inputs[i * 2 * action_dim + a] = 0.0f;
+      b.dist_inputs[i * 2 * action_dim + action_dim + a] = 0.0f;
+    }
+  }
+  return b;
+}
+
+// variant: "libtorch_fp32" = one shard, libtorch's own 2 intra-op threads (the baseline);
+// "sharded_fp32" / "sharded_bf16" = two single-threaded shards on 2 threads (mtc's update).
+void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
+  constexpr int64_t kBatch = 1024;
+  const int64_t action_dim = channels;  // ring 1 RV, merge 5 slots, bottleneck 15
+  rl::TrainConfig cfg;
+  cfg.sgd_iters = 1;
+  cfg.minibatch = 128;
+  const bool baseline = variant == "libtorch_fp32";
+  cfg.sgd_shards = baseline ? 1 : 2;
+  cfg.precision = variant == "sharded_bf16" ? "bf16" : "fp32";
+  rl::NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = channels;
+  rl::Ppo ppo(rl::make_actor_critic(spec, action_dim, 1), cfg, baseline ? 1 : 2);
+  const rl::SampleBatch b = random_batch(channels, action_dim, kBatch);
+  // The baseline's shard runs on this thread; let libtorch use both cores inside it. The
+  // sharded variants pin libtorch to one thread per shard themselves.
+  if (baseline) at::set_num_threads(2);
+  uint64_t key = 0;
+  for (auto _ : bs) {
+    if (baseline) at::set_num_threads(2);
+    ppo.update(b, key++);
+  }
+  at::set_num_threads(1);
+  bs.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(kBatch),
+                                                    benchmark::Counter::kIsIterationInvariantRate);
+}
+
+}  // namespace
+
+void register_train_cases() {
+  for (int64_t c : {1, 5, 15}) {
+    for (const char* v : {"libtorch_fp32", "sharded_fp32", "sharded_bf16"}) {
+      benchmark::RegisterBenchmark(
+          ("ppo_update/" + std::string(v) + "/c" + std::to_string(c)).c_str(),
+          [c, v](benchmark::State& s) { ppo_update(s, c, v); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  }
+}
+
+}  // namespace mtc::bench

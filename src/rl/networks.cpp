@@ -1,0 +1,92 @@
+#include "rl/networks.h"
+
+#include <cstring>
+
+namespace mtc::rl {
+namespace {
+
+// RLlib's normc initializer: Gaussian rows scaled to norm `std` (one row per output unit).
+void normc_(torch::Tensor w, double std) {
+  torch::NoGradGuard no_grad;
+  w.normal_(0.0, 1.0);
+  w.mul_(std / w.pow(2).sum(1, /*keepdim=*/true).sqrt());
+}
+
+}  // namespace
+
+NetImpl::NetImpl(const NetSpec& spec, int64_t outputs, double head_init_std) : spec_(spec) {
+  if (spec.model == "cnn") {
+    conv1_ = register_module(
+        "conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(spec.channels, 16, 8).stride(4)));
+    conv2_ =
+        register_module("conv2", torch::nn::Conv2d(torch::nn::Conv2dOptions(16, 32, 4).stride(2)));
+    fc_ = register_module("fc", torch::nn::Linear(32 * 11 * 11, 256));
+    head_ = register_module("head", torch::nn::Linear(256, outputs));
+    // The reference's convolutions (the 256x11x11 and 1x1 ones included): Xavier-uniform
+    // weights, zero biases.
+    for (auto* w : {&conv1_->weight, &conv2_->weight, &fc_->weight, &head_->weight}) {
+      torch::nn::init::xavier_uniform_(*w);
+    }
+    for (auto* b : {&conv1_->bias, &conv2_->bias, &fc_->bias, &head_->bias}) {
+      torch::nn::init::zeros_(*b);
+    }
+  } else if (spec.model == "mlp") {
+    fc_ = register_module("fc", torch::nn::Linear(spec.input_dim, spec.hidden));
+    fc2_ = register_module("fc2", torch::nn::Linear(spec.hidden, spec.hidden));
+    head_ = register_module("head", torch::nn::Linear(spec.hidden, outputs));
+    normc_(fc_->weight, 1.0);
+    normc_(fc2_->weight, 1.0);
+    normc_(head_->weight, head_init_std);
+    for (auto* b : {&fc_->bias, &fc2_->bias, &head_->bias}) torch::nn::init::zeros_(*b);
+  } else {
+    throw std::invalid_argument("unknown model '" + spec.model + "' (cnn or mlp)");
+  }
+}
+
+torch::Tensor NetImpl::forward(const torch::Tensor& x) {
+  if (spec_.model == "cnn") {
+    auto h = torch::relu(conv1_->forward(x));  // [N, 16, 21, 21]
+    // TensorFlow's "same" for 4x4/2 on 21: one row/column before, two after.
+    h = torch::constant_pad_nd(h, {1, 2, 1, 2});
+    h = torch::relu(conv2_->forward(h));  // [N, 32, 11, 11]
+    h = torch::relu(fc_->forward(h.flatten(1)));
+    return head_->forward(h);
+  }
+  auto h = torch::tanh(fc_->forward(x));
+  h = torch::tanh(fc2_->forward(h));
+  return head_->forward(h);
+}
+
+ActorCriticImpl::ActorCriticImpl(const NetSpec& spec, int64_t action_dim)
+    : spec_(spec), action_dim_(action_dim) {
+  pi_ = register_module("pi", Net(spec, 2 * action_dim, 0.01));
+  vf_ = register_module("vf", Net(spec, 1, 0.01));
+}
+
+std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::policy(const torch::Tensor& x) {
+  auto out = pi_->forward(x);
+  return {out.narrow(1, 0, action_dim_), out.narrow(1, action_dim_, action_dim_)};
+}
+
+torch::Tensor ActorCriticImpl::value(const torch::Tensor& x) { return vf_->forward(x).squeeze(1); }
+
+ActorCritic make_actor_critic(const NetSpec& spec, int64_t action_dim, uint64_t seed) {
+  torch::manual_seed(seed);
+  return ActorCritic(spec, action_dim);
+}
+
+void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, float* out) {
+  constexpr int64_t kSide = 84, kPad = 2;
+  const int64_t planes = n * channels;
+  std::memset(out, 0, sizeof(float) * planes * kPaddedSide * kPaddedSide);
+  for (int64_t p = 0; p < planes; ++p) {
+    const uint8_t* src = frames + p * kSide * kSide;
+    float* dst = out + p * kPaddedSide * kPaddedSide + kPad * kPaddedSide + kPad;
+    for (int64_t y = 0; y < kSide; ++y) {
+      for (int64_t x = 0; x < kSide; ++x)
+        dst[y * kPaddedSide + x] = src[y * kSide + x] * (1.0f / 255.0f);
+    }
+  }
+}
+
+}  // namespace mtc::rl

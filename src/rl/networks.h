@@ -1,0 +1,62 @@
+#pragma once
+// The policy and value networks. Image observations: the paper's CNN over K stacked 84x84
+// frames, conv 16x8x8/4 "same" -> conv 32x4x4/2 "same" -> 256 units over the 11x11 map
+// (the reference's 256x11x11 "valid" conv, written as the fully connected layer it is)
+// -> the output layer (the reference's 1x1 conv). Those last two are the paper's "two fully
+// connected layers". Precise and position observations: MLP 256-256 tanh. The value
+// function is a separate network of the same shape (vf_share_layers False).
+#include <torch/torch.h>
+
+#include <string>
+
+namespace mtc::rl {
+
+struct NetSpec {
+  std::string model = "mlp";  // cnn | mlp
+  int64_t channels = 1;       // cnn: stacked frames
+  int64_t input_dim = 0;      // mlp: observation size
+  int64_t hidden = 256;       // mlp width
+};
+
+// One trunk + linear head with `outputs` units.
+class NetImpl : public torch::nn::Module {
+ public:
+  NetImpl(const NetSpec& spec, int64_t outputs, double head_init_std);
+  // cnn: x is [N, C, 88, 88] floats in [0, 1], already zero-padded by 2 on every side
+  // (conv1's "same" padding, folded into the uint8 -> float conversion); mlp: [N, D].
+  torch::Tensor forward(const torch::Tensor& x);
+
+ private:
+  NetSpec spec_;
+  torch::nn::Conv2d conv1_{nullptr}, conv2_{nullptr};
+  torch::nn::Linear fc_{nullptr}, fc2_{nullptr}, head_{nullptr};
+};
+TORCH_MODULE(Net);
+
+// Policy (2A outputs: means then log-stds) and value (1 output) networks.
+class ActorCriticImpl : public torch::nn::Module {
+ public:
+  ActorCriticImpl(const NetSpec& spec, int64_t action_dim);
+  // Returns {mean [N, A], log_std [N, A]}.
+  std::pair<torch::Tensor, torch::Tensor> policy(const torch::Tensor& x);
+  torch::Tensor value(const torch::Tensor& x);  // [N]
+  int64_t action_dim() const { return action_dim_; }
+  const NetSpec& spec() const { return spec_; }
+
+ private:
+  NetSpec spec_;
+  int64_t action_dim_;
+  Net pi_{nullptr}, vf_{nullptr};
+};
+TORCH_MODULE(ActorCritic);
+
+// Initial weights are a pure function of the seed (torch's generator is seeded here).
+ActorCritic make_actor_critic(const NetSpec& spec, int64_t action_dim, uint64_t seed);
+
+// The pre-padded CNN input side (84 + 2 x 2).
+inline constexpr int64_t kPaddedSide = 88;
+
+// uint8 frames [N, C, 84, 84] -> floats [N, C, 88, 88] / 255 with a zero border of 2.
+void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, float* out);
+
+}  // namespace mtc::rl

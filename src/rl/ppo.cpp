@@ -1,0 +1,207 @@
+#include "rl/ppo.h"
+
+#include <algorithm>
+#include <numeric>
+#include <thread>
+
+#include "rl/advantage.h"
+#include "rl/gaussian.h"
+#include "sim/rng.h"
+
+namespace mtc::rl {
+
+std::vector<int64_t> permutation(int64_t n, uint64_t seed, uint64_t key, uint32_t pass) {
+  // Fisher-Yates with counter-based uniforms: no generator state to checkpoint.
+  std::vector<int64_t> p(static_cast<size_t>(n));
+  std::iota(p.begin(), p.end(), 0);
+  const sim::CounterRng rng(seed);
+  for (int64_t i = n - 1; i > 0; --i) {
+    const double u =
+        rng.uniform(sim::Stream::kMinibatch, key * 1024 + pass, static_cast<uint32_t>(i));
+    const auto j = std::min<int64_t>(i, static_cast<int64_t>(u * static_cast<double>(i + 1)));
+    std::swap(p[i], p[j]);
+  }
+  return p;
+}
+
+Ppo::Ppo(ActorCritic model, const TrainConfig& cfg, int threads)
+    : model_(std::move(model)),
+      cfg_(cfg),
+      threads_(std::max(1, threads)),
+      kl_(cfg.kl_coeff, cfg.kl_target) {
+  opt_ =
+      std::make_unique<torch::optim::Adam>(model_->parameters(), torch::optim::AdamOptions(cfg.lr));
+  for (int s = 0; s < std::max(1, cfg.sgd_shards); ++s) {
+    replicas_.push_back(ActorCritic(model_->spec(), model_->action_dim()));
+    // bf16: the replicas compute in bfloat16 (AVX512-BF16 doubles the dot-product rate);
+    // the master weights, their gradients and Adam stay fp32.
+    if (cfg.precision == "bf16") replicas_.back()->to(torch::kBFloat16);
+  }
+  scratch_.resize(replicas_.size());
+}
+
+void Ppo::compute_advantages(SampleBatch& b) const {
+  for (int64_t e = 0; e < b.envs; ++e) {
+    const size_t o = static_cast<size_t>(e * b.steps);
+    // next_values: the following sample's value inside the segment, the bootstrap at a cut.
+    std::vector<float> next(b.next_values.begin() + o, b.next_values.begin() + o + b.steps);
+    for (int64_t t = 0; t + 1 < b.steps; ++t) {
+      if (!b.cut[o + t]) next[t] = b.values[o + t + 1];
+    }
+    // A cut continues the episode: compute_gae bootstraps "truncated" steps from next_values.
+    GaeInput in{b.rewards.data() + o, b.values.data() + o, b.done.data() + o,
+                b.cut.data() + o,     next.data(),         static_cast<size_t>(b.steps)};
+    compute_gae(in, static_cast<float>(cfg_.gamma), static_cast<float>(cfg_.lambda),
+                b.advantages.data() + o, b.value_targets.data() + o);
+  }
+  standardize(b.advantages.data(), static_cast<size_t>(b.size()));
+}
+
+torch::Tensor Ppo::gather_obs(const SampleBatch& b, const int64_t* idx, int64_t n,
+                              std::vector<float>& obs_scratch_) {
+  if (b.image_bytes > 0) {
+    const int64_t channels = b.image_bytes / (84 * 84);
+    const int64_t per = channels * kPaddedSide * kPaddedSide;
+    obs_scratch_.resize(static_cast<size_t>(n * per));
+    for (int64_t i = 0; i < n; ++i) {
+      frames_to_input(b.images.data() + idx[i] * b.image_bytes, 1, channels,
+                      obs_scratch_.data() + i * per);
+    }
+    return torch::from_blob(obs_scratch_.data(), {n, channels, kPaddedSide, kPaddedSide},
+                            torch::kFloat32);
+  }
+  obs_scratch_.resize(static_cast<size_t>(n * b.vector_dim));
+  for (int64_t i = 0; i < n; ++i) {
+    std::copy_n(b.vectors.data() + idx[i] * b.vector_dim, b.vector_dim,
+                obs_scratch_.data() + i * b.vector_dim);
+  }
+  return torch::from_blob(obs_scratch_.data(), {n, b.vector_dim}, torch::kFloat32);
+}
+
+namespace {
+
+// Rows idx of a [size, width] float buffer as a tensor.
+torch::Tensor gather_rows(const std::vector<float>& src, int64_t width, const int64_t* idx,
+                          int64_t n) {
+  auto t = torch::empty({n, width}, torch::kFloat32);
+  float* dst = t.data_ptr<float>();
+  for (int64_t i = 0; i < n; ++i) std::copy_n(src.data() + idx[i] * width, width, dst + i * width);
+  return t;
+}
+
+}  // namespace
+
+Ppo::ShardSums Ppo::shard_grad(const SampleBatch& b, const int64_t* idx, int64_t n,
+                               int64_t minibatch, size_t r) {
+  ActorCritic& net = replicas_[r];
+  {
+    torch::NoGradGuard no_grad;
+    auto src = model_->parameters();
+    auto dst = net->parameters();
+    for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
+  }
+  for (auto& p : net->parameters()) p.mutable_grad() = torch::Tensor();
+  const int64_t a_dim = b.action_dim;
+  const double clip = cfg_.clip, vf_clip = cfg_.vf_clip;
+  const bool bf16 = cfg_.precision == "bf16";
+  auto obs = gather_obs(b, idx, n, scratch_[r]);
+  if (bf16) obs = obs.to(torch::kBFloat16);
+  auto actions = gather_rows(b.actions, a_dim, idx, n);
+  auto dist_old = gather_rows(b.dist_inputs, 2 * a_dim, idx, n);
+  auto logp_old = gather_rows(b.logp, 1, idx, n).squeeze(1);
+  auto vpred_old = gather_rows(b.values, 1, idx, n).squeeze(1);
+  auto adv = gather_rows(b.advantages, 1, idx, n).squeeze(1);
+  auto vtarg = gather_rows(b.value_targets, 1, idx, n).squeeze(1);
+
+  auto [mean_raw, log_std_raw] = net->policy(obs);
+  auto mean = mean_raw.to(torch::kFloat32), log_std = log_std_raw.to(torch::kFloat32);
+  auto logp = gaussian_logp(mean, log_std, actions);
+  auto ratio = torch::exp(logp - logp_old);
+  auto kl =
+      gaussian_kl(dist_old.narrow(1, 0, a_dim), dist_old.narrow(1, a_dim, a_dim), mean, log_std);
+  auto entropy = gaussian_entropy(log_std);
+  auto surrogate = torch::min(adv * ratio, adv * torch::clamp(ratio, 1.0 - clip, 1.0 + clip));
+  auto v = net->value(obs).to(torch::kFloat32);
+  auto vf1 = (v - vtarg).pow(2);
+  auto v_clipped = vpred_old + torch::clamp(v - vpred_old, -vf_clip, vf_clip);
+  auto vf_loss = torch::max(vf1, (v_clipped - vtarg).pow(2));
+  auto per_sample =
+      -surrogate + kl_.coeff() * kl + cfg_.vf_coeff * vf_loss - cfg_.entropy_coeff * entropy;
+  // Summed over the shard and divided by the minibatch: the shards' gradients add up to the
+  // gradient of the minibatch mean.
+  auto loss = per_sample.sum() / static_cast<double>(minibatch);
+  loss.backward();
+  ShardSums out;
+  out.total = per_sample.sum().item<double>();
+  out.policy = (-surrogate).sum().item<double>();
+  out.vf = vf_loss.sum().item<double>();
+  out.kl = kl.sum().item<double>();
+  out.entropy = entropy.sum().item<double>();
+  return out;
+}
+
+PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
+  PpoStats stats;
+  stats.kl_coeff = kl_.coeff();
+  const int64_t n = b.size(), mb = cfg_.minibatch;
+  const int64_t per_pass = n / mb;
+  const auto shards = static_cast<int64_t>(replicas_.size());
+  std::vector<ShardSums> sums(replicas_.size());
+  auto params = model_->parameters();
+  std::vector<std::vector<torch::Tensor>> replica_params;
+  for (auto& r : replicas_) replica_params.push_back(r->parameters());
+  for (int pass = 0; pass < cfg_.sgd_iters; ++pass) {
+    const std::vector<int64_t> perm =
+        permutation(n, static_cast<uint64_t>(cfg_.seed), shuffle_key, static_cast<uint32_t>(pass));
+    const bool last = pass + 1 == cfg_.sgd_iters;
+    for (int64_t m = 0; m < per_pass; ++m) {
+      const int64_t* idx = perm.data() + m * mb;
+      // Shard s holds samples [s mb / S, (s + 1) mb / S) of the minibatch.
+      auto run = [&](int64_t s) {
+        const int64_t lo = s * mb / shards, hi = (s + 1) * mb / shards;
+        sums[s] = shard_grad(b, idx + lo, hi - lo, mb, static_cast<size_t>(s));
+      };
+      const int64_t width = std::min<int64_t>(threads_, shards);
+      for (int64_t s0 = 0; s0 < shards; s0 += width) {
+        std::vector<std::thread> pool;
+        for (int64_t s = s0 + 1; s < std::min(shards, s0 + width); ++s) {
+          pool.emplace_back([&run, s] {
+            // OpenMP settings are per thread: libtorch, oneDNN and OpenBLAS run
+            // single-threaded here, as on the calling thread (the trainer pins it), so a
+            // shard's arithmetic never depends on the thread count.
+            at::set_num_threads(1);
+            run(s);
+          });
+        }
+        run(s0);
+        for (auto& t : pool) t.join();
+      }
+      {
+        torch::NoGradGuard no_grad;
+        for (size_t i = 0; i < params.size(); ++i) {
+          torch::Tensor g = replica_params[0][i].grad().to(torch::kFloat32, false, true);
+          for (int64_t s = 1; s < shards; ++s)
+            g.add_(replica_params[s][i].grad().to(torch::kFloat32));
+          params[i].mutable_grad() = g;
+        }
+      }
+      opt_->step();
+      if (last) {
+        for (const auto& x : sums) {
+          stats.total_loss += x.total, stats.policy_loss += x.policy, stats.vf_loss += x.vf;
+          stats.kl += x.kl, stats.entropy += x.entropy;
+        }
+        ++stats.minibatches;
+      }
+    }
+  }
+  if (stats.minibatches > 0) {
+    const double k = 1.0 / static_cast<double>(stats.minibatches * mb);
+    stats.total_loss *= k, stats.policy_loss *= k, stats.vf_loss *= k;
+    stats.kl *= k, stats.entropy *= k;
+  }
+  kl_.update(stats.kl);
+  return stats;
+}
+
+}  // namespace mtc::rl

@@ -1,0 +1,70 @@
+#pragma once
+// The PPO update as RLlib 1.5's torch policy computes it: clipped surrogate, adaptive KL
+// penalty, clipped value loss, entropy bonus; Adam; `sgd_iters` passes over the batch in
+// shuffled minibatches (a fresh permutation per pass; a last partial minibatch is dropped);
+// the KL coefficient adapts once per iteration from the last pass's mean KL.
+//
+// Determinism for any thread count: each minibatch is split into a fixed number of shards
+// (train.sgd_shards, part of the config), each shard's loss and gradient are computed by a
+// single-threaded libtorch on its own replica of the networks, and the gradients are summed
+// in shard order. Threads only decide which shards run at the same time.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <memory>
+
+#include "rl/kl_controller.h"
+#include "rl/networks.h"
+#include "rl/sample_batch.h"
+#include "rl/train_config.h"
+
+namespace mtc::rl {
+
+struct PpoStats {
+  double total_loss = 0.0, policy_loss = 0.0, vf_loss = 0.0;
+  double kl = 0.0;  // mean over the last pass's minibatches
+  double entropy = 0.0;
+  double kl_coeff = 0.0;  // the coefficient used during this update
+  int64_t minibatches = 0;
+};
+
+class Ppo {
+ public:
+  // threads: how many shards run at once (results do not depend on it).
+  Ppo(ActorCritic model, const TrainConfig& cfg, int threads = 1);
+
+  // GAE over each env's steps, then advantages standardised over the batch.
+  void compute_advantages(SampleBatch& b) const;
+  // sgd_iters passes; `shuffle_key` addresses the permutations (e.g. the iteration).
+  PpoStats update(const SampleBatch& b, uint64_t shuffle_key);
+
+  ActorCritic& model() { return model_; }
+  torch::optim::Adam& optimizer() { return *opt_; }
+  KlController& kl() { return kl_; }
+
+  // Converts samples idx[0..n) of b into the network input (uint8 frames -> padded floats)
+  // in `scratch`.
+  static torch::Tensor gather_obs(const SampleBatch& b, const int64_t* idx, int64_t n,
+                                  std::vector<float>& scratch);
+
+ private:
+  struct ShardSums {
+    double total = 0, policy = 0, vf = 0, kl = 0, entropy = 0;
+  };
+  // Loss and gradient of samples idx[0..n) on replica r, scaled by 1 / minibatch.
+  ShardSums shard_grad(const SampleBatch& b, const int64_t* idx, int64_t n, int64_t minibatch,
+                       size_t r);
+
+  ActorCritic model_;
+  TrainConfig cfg_;
+  int threads_;
+  std::unique_ptr<torch::optim::Adam> opt_;
+  KlController kl_;
+  std::vector<ActorCritic> replicas_;        // one per shard
+  std::vector<std::vector<float>> scratch_;  // one per shard
+};
+
+// A permutation of 0..n-1, a pure function of (seed, key, pass).
+std::vector<int64_t> permutation(int64_t n, uint64_t seed, uint64_t key, uint32_t pass);
+
+}  // namespace mtc::rl

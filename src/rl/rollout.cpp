@@ -1,0 +1,139 @@
+#include "rl/rollout.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "rl/gaussian.h"
+#include "sim/rng.h"
+
+namespace mtc::rl {
+
+Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double action_high,
+                 uint64_t seed)
+    : vec_(vec),
+      model_(std::move(model)),
+      low_(action_low),
+      high_(action_high),
+      seed_(seed),
+      n_(vec.size()),
+      a_dim_(vec.num_slots()) {
+  const auto n = static_cast<size_t>(n_);
+  if (vec.image_observation()) {
+    images_.resize(n * vec.image_bytes());
+    input_.resize(n * (vec.image_bytes() / (84 * 84)) * kPaddedSide * kPaddedSide);
+  } else {
+    vectors_.resize(n * vec.vector_dim());
+  }
+  rewards_.resize(n), terminated_.resize(n), truncated_.resize(n);
+  env_actions_.resize(n * a_dim_), raw_.resize(n * a_dim_), dist_.resize(n * 2 * a_dim_);
+  logp_.resize(n), values_.resize(n);
+  batch_.images = images_.empty() ? nullptr : images_.data();
+  batch_.vectors = vectors_.empty() ? nullptr : vectors_.data();
+  batch_.rewards = rewards_.data();
+  batch_.terminated = terminated_.data();
+  batch_.truncated = truncated_.data();
+}
+
+torch::Tensor Rollout::input() {
+  if (vec_.image_observation()) {
+    const int64_t c = vec_.image_bytes() / (84 * 84);
+    frames_to_input(images_.data(), n_, c, input_.data());
+    return torch::from_blob(input_.data(), {n_, c, kPaddedSide, kPaddedSide}, torch::kFloat32);
+  }
+  return torch::from_blob(vectors_.data(), {n_, vec_.vector_dim()}, torch::kFloat32);
+}
+
+void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, float* raw,
+                  float* dist, float* logp, float* values) {
+  torch::InferenceMode guard;
+  auto x = input();
+  auto [mean_t, log_std_t] = model_->policy(x);
+  mean_t = mean_t.contiguous(), log_std_t = log_std_t.contiguous();
+  const float* mean = mean_t.data_ptr<float>();
+  const float* log_std = log_std_t.data_ptr<float>();
+  const sim::CounterRng rng(seed_);
+  const double half_log_2pi = 0.5 * std::log(2.0 * M_PI);
+  for (int64_t i = 0; i < n_; ++i) {
+    double lp = 0.0;
+    for (int64_t a = 0; a < a_dim_; ++a) {
+      const int64_t k = i * a_dim_ + a;
+      double eps = 0.0;
+      if (!deterministic) {
+        eps = rng.normal(sim::Stream::kPolicyAction, noise_key, static_cast<uint32_t>(k));
+      }
+      const double sample = mean[k] + std::exp(static_cast<double>(log_std[k])) * eps;
+      lp += -0.5 * eps * eps - log_std[k] - half_log_2pi;
+      // RLlib's normalize_actions: [-1, 1] onto [low, high], then clipped to the box.
+      const double u = std::clamp(sample, -1.0, 1.0);
+      env_actions[k] = static_cast<float>(low_ + (u + 1.0) * 0.5 * (high_ - low_));
+      if (raw) raw[k] = static_cast<float>(sample);
+      if (dist) {
+        dist[i * 2 * a_dim_ + a] = mean[k];
+        dist[i * 2 * a_dim_ + a_dim_ + a] = log_std[k];
+      }
+    }
+    if (logp) logp[i] = static_cast<float>(lp);
+  }
+  if (values) {
+    auto v = model_->value(x).contiguous();
+    std::copy_n(v.data_ptr<float>(), n_, values);
+  }
+}
+
+void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, bool deterministic,
+                      SampleBatch& out, RolloutStats& stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.resize(n_, steps, vec_.image_observation() ? vec_.image_bytes() : 0,
+             vec_.image_observation() ? 0 : vec_.vector_dim(), a_dim_);
+  vec_.set_next_episode(first_episode);
+  vec_.reset(batch_);
+  stats.episodes.clear();
+  for (int64_t t = 0; t < steps; ++t) {
+    // Copy the observation each env acts on into its row of the batch.
+    for (int64_t i = 0; i < n_; ++i) {
+      const int64_t s = i * steps + t;
+      if (out.image_bytes > 0) {
+        std::copy_n(images_.data() + i * out.image_bytes, out.image_bytes,
+                    out.images.data() + s * out.image_bytes);
+      } else {
+        std::copy_n(vectors_.data() + i * out.vector_dim, out.vector_dim,
+                    out.vectors.data() + s * out.vector_dim);
+      }
+    }
+    act(iteration * static_cast<uint64_t>(steps) + static_cast<uint64_t>(t), deterministic,
+        env_actions_.data(), raw_.data(), dist_.data(), logp_.data(), values_.data());
+    vec_.step(env_actions_.data(), batch_);
+    for (int64_t i = 0; i < n_; ++i) {
+      const int64_t s = i * steps + t;
+      std::copy_n(raw_.data() + i * a_dim_, a_dim_, out.actions.data() + s * a_dim_);
+      std::copy_n(dist_.data() + i * 2 * a_dim_, 2 * a_dim_,
+                  out.dist_inputs.data() + s * 2 * a_dim_);
+      out.logp[s] = logp_[i];
+      out.values[s] = values_[i];
+      out.rewards[s] = rewards_[i];
+      // FLOW ends an episode at the horizon with done = True, so RLlib did not bootstrap
+      // there; a crash ends it too.
+      out.done[s] = terminated_[i] || truncated_[i];
+      out.cut[s] = 0;
+      out.next_values[s] = 0.0f;
+    }
+    for (auto& f : vec_.take_finished()) stats.episodes.push_back(std::move(f));
+  }
+  // The segment ends mid-episode wherever the last step did not end one: bootstrap there.
+  {
+    torch::InferenceMode guard;
+    auto v = model_->value(input()).contiguous();
+    for (int64_t i = 0; i < n_; ++i) {
+      const int64_t s = i * steps + steps - 1;
+      if (!out.done[s]) {
+        out.cut[s] = 1;
+        out.next_values[s] = v.data_ptr<float>()[i];
+      }
+    }
+  }
+  stats.env_steps = n_ * steps;
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace mtc::rl

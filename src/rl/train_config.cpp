@@ -1,0 +1,125 @@
+#include "rl/train_config.h"
+
+#include <stdexcept>
+
+namespace mtc::rl {
+
+void apply_profile(TrainConfig& t, const std::string& profile) {
+  const TrainConfig paper;
+  t.profile = profile;
+  if (profile == "paper") {
+    t.lr = paper.lr, t.sgd_iters = paper.sgd_iters, t.minibatch = paper.minibatch;
+    t.episodes_per_batch = paper.episodes_per_batch, t.envs = paper.envs;
+    t.kl_coeff = paper.kl_coeff, t.clip = paper.clip;
+  } else if (profile == "fast") {
+    // Two cores and minutes instead of a cluster and hours: fewer, larger steps. Chosen by
+    // the measurements in docs/training.md; everything else stays the paper's.
+    t.lr = 5e-4;
+    t.sgd_iters = 5;
+    t.minibatch = 256;
+    t.episodes_per_batch = 2;
+    t.envs = 2;
+  } else {
+    throw std::invalid_argument("unknown profile '" + profile + "' (paper or fast)");
+  }
+}
+
+std::vector<io::ConfigField> train_schema(TrainConfig& t) {
+  using T = io::ConfigField::Type;
+  std::vector<io::ConfigField> s;
+  auto add = [&](std::string key, T type, void* target, double lo, double hi, std::string help,
+                 std::vector<std::string> choices = {}) {
+    s.push_back({"train." + key, type, target, lo, hi, std::move(choices), std::move(help)});
+  };
+  add("profile", T::kChoice, &t.profile, 0, 0, "paper or fast (the values it set are below)",
+      {"paper", "fast"});
+  add("model", T::kChoice, &t.model, 0, 0, "auto (cnn for images, mlp otherwise), cnn or mlp",
+      {"auto", "cnn", "mlp"});
+  add("mlp_hidden", T::kInt, &t.mlp_hidden, 1, 65536, "width of the two tanh layers");
+  add("gamma", T::kDouble, &t.gamma, 0, 1, "discount");
+  add("lambda", T::kDouble, &t.lambda, 0, 1, "GAE lambda");
+  add("clip", T::kDouble, &t.clip, 0, 10, "PPO surrogate clip");
+  add("vf_clip", T::kDouble, &t.vf_clip, 0, 1e9, "value clip");
+  add("vf_coeff", T::kDouble, &t.vf_coeff, 0, 1e9, "value-loss coefficient");
+  add("entropy_coeff", T::kDouble, &t.entropy_coeff, -1e9, 1e9, "entropy bonus");
+  add("kl_coeff", T::kDouble, &t.kl_coeff, 0, 1e9, "initial adaptive-KL coefficient");
+  add("kl_target", T::kDouble, &t.kl_target, 0, 1e9, "KL target");
+  add("lr", T::kDouble, &t.lr, 0, 1, "Adam learning rate");
+  add("sgd_iters", T::kInt, &t.sgd_iters, 1, 1e6, "SGD passes over the batch per iteration");
+  add("minibatch", T::kInt, &t.minibatch, 1, 1e7, "SGD minibatch size");
+  add("precision", T::kChoice, &t.precision, 0, 0,
+      "fp32, or bf16 for the SGD passes (fp32 master weights and Adam; see docs/training.md)",
+      {"fp32", "bf16"});
+  add("sgd_shards", T::kInt, &t.sgd_shards, 1, 1024,
+      "minibatch gradient in this many parts, run in parallel; results depend on it, not on "
+      "--threads");
+  add("episodes_per_batch", T::kInt, &t.episodes_per_batch, 1, 1e6, "train batch = horizon x this");
+  add("envs", T::kInt, &t.envs, 1, 4096, "rollout environments");
+  add("iterations", T::kInt, &t.iterations, 1, 1e9, "training iterations");
+  add("seed", T::kInt, &t.seed, 0, 2147483647, "the run's seed (mtc train --seed)");
+  return s;
+}
+
+std::vector<io::ConfigField> run_schema(RunConfig& r) {
+  std::vector<io::ConfigField> s = env::config_schema(r.env);
+  for (auto& f : train_schema(r.train)) s.push_back(std::move(f));
+  return s;
+}
+
+void check(const RunConfig& r) {
+  env::check(r.env);
+  const std::string model = resolved_model(r);
+  if (model == "cnn" && r.env.observation != "image") {
+    throw std::invalid_argument("model 'cnn' needs image observations");
+  }
+  if (r.train.sgd_shards > r.train.minibatch) {
+    throw std::invalid_argument("train.sgd_shards is larger than train.minibatch");
+  }
+  if (r.train.minibatch > steps_per_env(r) * r.train.envs) {
+    throw std::invalid_argument("train.minibatch is larger than the train batch");
+  }
+}
+
+RunConfig load_run_config(const std::string& path, const std::string& expected_env) {
+  const std::string env = env::read_env_name(path, expected_env);
+  RunConfig r;
+  try {
+    r.env = env::default_config(env);
+  } catch (const std::invalid_argument& e) {
+    throw io::ConfigError(path + ": " + e.what());
+  }
+  // A profile named in the file sets its values first; explicit keys then win.
+  io::load_yaml(path, run_schema(r));
+  const std::string profile = r.train.profile;
+  RunConfig fresh;
+  fresh.env = env::default_config(env);
+  apply_profile(fresh.train, profile);
+  io::load_yaml(path, run_schema(fresh));
+  if (fresh.env.env != env) throw io::ConfigError(path + ": 'env' given twice");
+  check(fresh);
+  return fresh;
+}
+
+void apply_run_overrides(RunConfig& r, const std::vector<std::string>& key_values) {
+  for (const std::string& kv : key_values) {
+    if (kv.rfind("env=", 0) == 0) throw io::ConfigError("--set cannot change the environment");
+    io::apply_key_value(kv, run_schema(r));
+  }
+  check(r);
+}
+
+std::string to_yaml(RunConfig r) {
+  return io::dump_yaml(run_schema(r), "# mtc run config (resolved): environment and trainer\n");
+}
+
+std::string resolved_model(const RunConfig& r) {
+  if (r.train.model != "auto") return r.train.model;
+  return r.env.observation == "image" ? "cnn" : "mlp";
+}
+
+int64_t steps_per_env(const RunConfig& r) {
+  const int64_t total = static_cast<int64_t>(r.env.horizon_steps) * r.train.episodes_per_batch;
+  return (total + r.train.envs - 1) / r.train.envs;
+}
+
+}  // namespace mtc::rl

@@ -1,0 +1,68 @@
+#pragma once
+// The trainer's configuration: PPO as RLlib 1.5 ran it for the reference (paper profile),
+// or a documented faster profile for small machines. A run's config is the environment's
+// config plus a `train:` section; both are saved resolved into the run folder.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "env/config.h"
+#include "io/config.h"
+
+namespace mtc::rl {
+
+struct TrainConfig {
+  std::string profile = "paper";  // paper | fast (see apply_profile)
+  std::string model = "auto";     // auto (cnn for images, mlp otherwise) | cnn | mlp
+  int mlp_hidden = 256;           // MLP 256-256 tanh (the reference's fcnet_hiddens)
+
+  // PPO (RLlib 1.5 defaults and the reference's train.py)
+  double gamma = 0.999;
+  double lambda = 0.97;
+  double clip = 0.3;      // surrogate clip
+  double vf_clip = 10.0;  // value clip
+  double vf_coeff = 1.0;  // value-loss coefficient
+  double entropy_coeff = 0.0;
+  double kl_coeff = 0.2;  // initial adaptive-KL coefficient
+  double kl_target = 0.02;
+  double lr = 5e-5;    // Adam, no schedule
+  int sgd_iters = 10;  // passes over the batch per iteration
+  int minibatch = 128;
+  std::string precision =
+      "fp32";          // fp32 | bf16: the SGD shards compute in bfloat16 (fp32 master weights)
+  int sgd_shards = 2;  // each minibatch's gradient as this many fixed parts (see ppo.h)
+  int episodes_per_batch = 10;  // train batch = horizon x this
+  int envs = 10;                // rollout environments (each runs batch/envs steps)
+  int iterations = 200;         // the reference stopped at 200 training iterations
+  int seed = 0;
+};
+
+// Overwrites the PPO values that a profile sets. paper: the reference's values above.
+// fast: see docs/training.md (a larger learning rate and smaller batches for two cores).
+void apply_profile(TrainConfig& t, const std::string& profile);
+
+// The keys of the `train:` section, bound to t's fields.
+std::vector<io::ConfigField> train_schema(TrainConfig& t);
+
+struct RunConfig {
+  env::EnvConfig env;
+  TrainConfig train;
+};
+
+// The environment's and the trainer's keys in one schema (for files and --set).
+std::vector<io::ConfigField> run_schema(RunConfig& r);
+
+// default config of the file's environment, then the file (env keys and `train:` keys).
+// Throws io::ConfigError with file:line:col on problems.
+RunConfig load_run_config(const std::string& path, const std::string& expected_env = "");
+// --set key=value for env or train keys.
+void apply_run_overrides(RunConfig& r, const std::vector<std::string>& key_values);
+std::string to_yaml(RunConfig r);
+void check(const RunConfig& r);
+
+// The model a run uses ("cnn" or "mlp") once "auto" is resolved.
+std::string resolved_model(const RunConfig& r);
+// Steps each rollout env runs per iteration: ceil(horizon x episodes_per_batch / envs).
+int64_t steps_per_env(const RunConfig& r);
+
+}  // namespace mtc::rl
