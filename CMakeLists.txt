@@ -36,6 +36,26 @@ add_subdirectory(src/render)
 add_subdirectory(src/env)
 add_subdirectory(src/io)
 add_subdirectory(src/rl)
+
+# Optional SUMO backend (libsumo + netconvert, Debian package `sumo`). Without SUMO the
+# rest of mtc builds unchanged and the `--engine sumo` paths report that it is missing.
+find_library(MTC_SUMOCPP_LIBRARY sumocpp)
+find_path(MTC_SUMO_INCLUDE_DIR libsumo/libsumo.h)
+find_program(MTC_NETCONVERT netconvert)
+find_path(MTC_SUMO_HOME data/typemap PATHS /usr/share/sumo /usr/local/share/sumo $ENV{SUMO_HOME}
+          NO_DEFAULT_PATH)
+if(MTC_SUMOCPP_LIBRARY AND MTC_SUMO_INCLUDE_DIR AND MTC_NETCONVERT)
+  set(MTC_HAVE_SUMO ON)
+  if(NOT MTC_SUMO_HOME)
+    set(MTC_SUMO_HOME "/usr/share/sumo")
+  endif()
+  message(STATUS "SUMO backend: ${MTC_SUMOCPP_LIBRARY}, ${MTC_NETCONVERT}")
+  add_subdirectory(src/backends/sumo)
+else()
+  set(MTC_HAVE_SUMO OFF)
+  message(STATUS "SUMO backend skipped: libsumocpp, libsumo/libsumo.h or netconvert not found "
+                 "(install the Debian package 'sumo' to enable --engine sumo)")
+endif()
 add_subdirectory(bench)  # `mtc bench` runs the same google-benchmark cases
 add_subdirectory(apps/mtc)
 

@@ -1,4 +1,9 @@
 # The mtc command line: one file per subcommand, no logic worth testing.
-add_executable(mtc main.cpp cmd_simulate.cpp cmd_bench.cpp cmd_envs.cpp scenario_flags.cpp cmd_baseline.cpp cmd_render.cpp)
+add_executable(mtc main.cpp cmd_simulate.cpp cmd_bench.cpp cmd_envs.cpp scenario_flags.cpp cmd_baseline.cpp cmd_render.cpp
+                   engine_flag.cpp)
 target_link_libraries(mtc PRIVATE mtc_env mtc_io mtc_bench_cases CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+if(MTC_HAVE_SUMO)
+  target_link_libraries(mtc PRIVATE mtc_sumo)
+  target_compile_definitions(mtc PRIVATE MTC_HAVE_SUMO=1)
+endif()
 set_target_properties(mtc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "engine_flag.h"
 #include "env/baseline.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
@@ -30,6 +31,7 @@ struct BaselineOptions {
   int32_t threads = 1;
   std::string out = "out/baseline";
   bool json = false;
+  std::string engine = "native";
 };
 
 struct Job {
@@ -89,9 +91,13 @@ void run_baseline_cmd(const BaselineOptions& o) {
   std::atomic<size_t> next{0}, done{0};
   std::mutex print_mutex;
   const bool tty = isatty(fileno(stderr));
+  // libsumo runs one simulation per process: the SUMO engine runs the settings one by one.
+  const std::unique_ptr<env::Engine> engine = make_engine(o.engine);
+  const int32_t threads = o.engine == "sumo" ? 1 : std::max(1, o.threads);
   auto worker = [&] {
     for (size_t k; (k = next++) < jobs.size();) {
-      rows[k] = env::run_baseline(jobs[k].env, jobs[k].grid, jobs[k].setting, o.seeds, o.seed_base);
+      rows[k] = env::run_baseline(jobs[k].env, jobs[k].grid, jobs[k].setting, o.seeds, o.seed_base,
+                                  o.engine == "sumo" ? engine.get() : nullptr);
       const size_t n = ++done;
       std::lock_guard<std::mutex> lock(print_mutex);
       fmt::print(stderr, "{}baseline {}/{}: {} {} {}{}", tty ? "\r\033[K" : "", n, jobs.size(),
@@ -99,13 +105,14 @@ void run_baseline_cmd(const BaselineOptions& o) {
     }
   };
   std::vector<std::thread> pool;
-  for (int32_t t = 0; t < std::max(1, o.threads); ++t) pool.emplace_back(worker);
+  for (int32_t t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (tty) fmt::print(stderr, "\r\033[K");
 
   nlohmann::json j = {
       {"seeds", o.seeds},
       {"seed_base", o.seed_base},
+      {"engine", o.engine},
       {"hv_noise", o.noise->count() ? nlohmann::json(o.hv_noise) : nlohmann::json("default")},
       {"git_rev", io::git_revision()},
       {"rows", nlohmann::json::array()}};
@@ -181,6 +188,7 @@ void add_baseline_command(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_option("--out", o->out, "Output folder (default out/baseline)");
   cmd->add_flag("--json", o->json, "Print the results as JSON");
+  add_engine_flag(cmd, o->engine);
   cmd->callback([o] { run_baseline_cmd(*o); });
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "engine_flag.h"
 #include "env/episode_metrics.h"
 #include "io/emission.h"
 #include "io/output_dir.h"
@@ -30,6 +31,7 @@ struct SimulateOptions {
   std::string out;
   bool json = false;
   bool no_emission = false;
+  std::string engine = "native";
 };
 
 // Distance along route 0 of every lane on it (-1 elsewhere): the time-space axis.
@@ -53,6 +55,8 @@ void run_simulate(const SimulateOptions& o) {
   const double dt = sc.params.dt_s;
   const int64_t sample_every = std::max<int64_t>(1, std::llround(0.2 / dt));
   sim::State s = sc.initial;
+  const std::unique_ptr<env::Engine> engine = make_engine(o.engine);
+  engine->reset(sc, s);
   env::EpisodeRecorder recorder(sc, steps);
   const std::vector<double> offsets = route0_offsets(sc.network);
   const double road_length = sc.loop_length_m > 0 ? sc.loop_length_m : sc.network.route_length_m(0);
@@ -64,7 +68,7 @@ void run_simulate(const SimulateOptions& o) {
   if (emission) emission->write(sc.network, sc.params, s, 0.0);
   for (int64_t k = 1; k <= steps; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    sim::step(sc.network, sc.params, s);
+    engine->step(sc, s);
     sim_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     vehicle_steps += s.num_active;
     const double t = static_cast<double>(k) * dt;
@@ -104,6 +108,7 @@ void run_simulate(const SimulateOptions& o) {
   const auto w = static_cast<int>(std::lround(m.speed_window_s));
   nlohmann::json j = {
       {"env", o.env},
+      {"engine", o.engine},
       {"steps", steps},
       {"dt_s", dt},
       {"seed", o.seed},
@@ -140,10 +145,10 @@ void run_simulate(const SimulateOptions& o) {
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print(
-        "{} {} steps: mean speed {:.3f} m/s over the last {:.0f} s, outflow {:.0f} veh/h; "
+        "{}{} {} steps: mean speed {:.3f} m/s over the last {:.0f} s, outflow {:.0f} veh/h; "
         "collisions {}; {:.0f} steps/s\n",
-        o.env, steps, m.mean_speed_mps, m.speed_window_s, m.outflow_vph, m.collisions,
-        steps_per_second);
+        o.env, o.engine == "native" ? "" : " (" + o.engine + ")", steps, m.mean_speed_mps,
+        m.speed_window_s, m.outflow_vph, m.collisions, steps_per_second);
     fmt::print("wrote {}/ (summary.json{}{})\n", out, emission ? ", emission.csv" : "",
                png.empty() ? ", time_space.csv/.gp" : ", time_space.png");
   }
@@ -162,6 +167,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder (default out/simulate-<env>)");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->add_flag("--no-emission", o->no_emission, "Skip the emission CSV");
+  add_engine_flag(cmd, o->engine);
   cmd->callback([o] { run_simulate(*o); });
 }
 

@@ -73,7 +73,10 @@ std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
 }
 
 BaselineRow run_baseline(std::string_view env, const std::string& grid,
-                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed) {
+                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed,
+                         Engine* engine) {
+  NativeEngine native;
+  Engine& eng = engine ? *engine : native;
   BaselineRow row;
   row.env = std::string(env);
   row.grid = grid;
@@ -87,10 +90,11 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
         scenarios::build_scenario(env, setting.overrides, base_seed + static_cast<uint64_t>(k));
     row.paper_metric = sc.paper_metric;
     sim::State s = sc.initial;
+    eng.reset(sc, s);
     const int64_t steps = sc.warmup_steps + sc.horizon_steps;
     EpisodeRecorder rec(sc, steps);
     for (int64_t t = 1; t <= steps; ++t) {
-      sim::step(sc.network, sc.params, s);
+      eng.step(sc, s);
       rec.add(s, t);
       row.max_backlog = std::max(row.max_backlog, static_cast<double>(s.backlog));
     }

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "env/engine.h"
 #include "env/episode_metrics.h"
 #include "scenarios/build.h"
 
@@ -40,9 +41,11 @@ struct BaselineRow {
 std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
     std::string_view env, const scenarios::Overrides& common);
 
-// Runs seeds base_seed .. base_seed + seeds - 1 of one setting (pure: any thread may call).
+// Runs seeds base_seed .. base_seed + seeds - 1 of one setting (pure: any thread may call)
+// on `engine` (null: the native engine; a SUMO engine is one per process, one thread).
 BaselineRow run_baseline(std::string_view env, const std::string& grid,
-                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed);
+                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed,
+                         Engine* engine = nullptr);
 
 Moments moments(const std::vector<double>& v);
 

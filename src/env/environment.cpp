@@ -87,9 +87,11 @@ void Env::start_episode(int64_t episode) {
 void Env::reset(uint8_t* image, float* vec) {
   start_episode(episode_++);
   const scenarios::Scenario& sc = *sc_;
+  engine_->reset(sc, s_);
+  std::fill(arrivals_.begin(), arrivals_.end(), s_.arrivals);
   // Warm-up: every vehicle (RVs too) driven by its driver model; nothing is returned.
   for (int32_t k = 1; k <= sc.warmup_steps; ++k) {
-    sim::step(sc.network, sc.params, s_);
+    engine_->step(sc, s_);
     recorder_->add(s_, k);
     arrivals_[static_cast<size_t>(s_.step) % arrivals_.size()] = s_.arrivals;
   }
@@ -131,7 +133,7 @@ StepResult Env::step(const float* actions, uint8_t* image, float* vec) {
         static_cast<uint8_t>(speed_cap ? sim::Control::kSpeedCap : sim::Control::kAccel);
     s_.command[id] = clipped_[k];
   }
-  sim::step(sc.network, sc.params, s_);
+  engine_->step(sc, s_);
   ++t_;
   recorder_->add(s_, sc.warmup_steps + t_);
   arrivals_[static_cast<size_t>(s_.step) % arrivals_.size()] = s_.arrivals;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "env/config.h"
+#include "env/engine.h"
 #include "env/episode_metrics.h"
 #include "env/precise_obs.h"
 #include "env/reward.h"
@@ -54,6 +55,11 @@ class Env {
   int64_t episodes_started() const { return episode_; }
   int32_t rl_step() const { return t_; }
 
+  // The engine that steps the simulation (native unless replaced, e.g. by SUMO); takes
+  // effect at the next reset.
+  void set_engine(std::unique_ptr<Engine> engine) { engine_ = std::move(engine); }
+  const Engine& engine() const { return *engine_; }
+
   const scenarios::Scenario& scenario() const { return *sc_; }
   const sim::State& state() const { return s_; }
   const RvSlots& slots() const { return *slots_; }
@@ -70,6 +76,7 @@ class Env {
   uint64_t seed_;
   int64_t episode_ = 0;
   int32_t t_ = 0;  // RL steps taken in this episode
+  std::unique_ptr<Engine> engine_ = make_native_engine();
   std::unique_ptr<scenarios::Scenario> sc_;
   sim::State s_;
   std::unique_ptr<RvSlots> slots_;
