@@ -9,5 +9,6 @@ void add_bench_command(CLI::App& app);
 void add_envs_command(CLI::App& app);
 void add_baseline_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_validate_command(CLI::App& app);
 
 }  // namespace mtc::app

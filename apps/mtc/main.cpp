@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   mtc::app::add_envs_command(app);
   mtc::app::add_baseline_command(app);
   mtc::app::add_render_command(app);
+  mtc::app::add_validate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

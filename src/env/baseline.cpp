@@ -83,7 +83,7 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
   row.label = setting.label;
   row.x = setting.x;
   row.seeds = seeds;
-  std::vector<double> metric, speed, outflow, onset;
+  std::vector<double> metric, speed, outflow, onset, spread, min_speed;
   std::vector<std::vector<double>> stopped;
   for (int32_t k = 0; k < seeds; ++k) {
     const scenarios::Scenario sc =
@@ -103,6 +103,8 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
     speed.push_back(m.mean_speed_mps);
     outflow.push_back(m.outflow_vph);
     onset.push_back(m.wave_onset_s);
+    spread.push_back(m.speed_std_mps);
+    min_speed.push_back(m.min_speed_mps);
     stopped.resize(m.stopped.size());
     for (size_t g = 0; g < m.stopped.size(); ++g) {
       stopped[g].push_back(m.stopped[g].second);
@@ -115,6 +117,8 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
   row.mean_speed = moments(speed);
   row.outflow = moments(outflow);
   row.wave_onset_s = moments(onset);
+  row.speed_spread_mps = moments(spread);
+  row.min_speed_mps = moments(min_speed);
   for (size_t g = 0; g < row.stopped.size(); ++g) row.stopped[g].second = moments(stopped[g]);
   return row;
 }

@@ -29,7 +29,9 @@ struct BaselineRow {
   int32_t seeds = 0;
   std::string paper_metric;
   Moments metric, mean_speed, outflow;
-  Moments wave_onset_s;  // first near-standstill after all vehicles moved (-1: none)
+  Moments wave_onset_s;      // first near-standstill after all vehicles moved (-1: none)
+  Moments speed_spread_mps;  // std of all (vehicle, step) speeds in the speed window
+  Moments min_speed_mps;     // slowest speed in the speed window
   std::vector<std::pair<std::string, Moments>> stopped;  // per lane group
   int64_t collisions = 0;
   double max_backlog = 0.0;
