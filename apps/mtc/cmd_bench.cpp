@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -11,10 +12,13 @@
 #include <vector>
 
 #include "commands.h"
+#include "engine_flag.h"
 #include "env_cases.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
 #include "render_cases.h"
+#include "scenarios/build.h"
+#include "scenarios/registry.h"
 #include "sim_cases.h"
 
 namespace mtc::app {
@@ -26,7 +30,69 @@ struct BenchOptions {
   std::string filter = ".*";
   double min_time_s = 1.0;
   int repetitions = 3;
+  std::string engine = "native";
 };
+
+// Steps per second of `engine` over whole all-HV episodes of `sc` (warm-up + horizon),
+// repeated until min_time_s has passed; resets are not timed. Best of `repetitions`.
+double engine_steps_per_s(env::Engine& engine, const scenarios::Scenario& sc, double min_time_s,
+                          int repetitions) {
+  double best = 0.0;
+  const int64_t steps = sc.warmup_steps + sc.horizon_steps;
+  for (int rep = 0; rep < repetitions; ++rep) {
+    double timed = 0.0;
+    int64_t done = 0;
+    while (timed < min_time_s) {
+      sim::State s = sc.initial;
+      engine.reset(sc, s);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int64_t k = 0; k < steps; ++k) engine.step(sc, s);
+      timed += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      done += steps;
+    }
+    best = std::max(best, static_cast<double>(done) / timed);
+  }
+  return best;
+}
+
+// `mtc bench --engine both`: native vs SUMO on every environment, in this process.
+void run_engine_bench(const BenchOptions& o) {
+  const std::string machine = io::machine_name();
+  const std::string dir = (std::filesystem::path(o.results_dir) / machine).string();
+  io::ensure_writable_dir(dir);
+  const std::unique_ptr<env::Engine> native = make_engine("native");
+  const std::unique_ptr<env::Engine> sumo = make_engine("sumo");
+  const std::string rev = io::git_revision();
+  const std::string when = io::utc_timestamp();
+  std::string csv =
+      "env,steps_per_episode,native_steps_per_s,sumo_steps_per_s,ratio,repetitions_best_of,"
+      "machine,git_rev,date\n";
+  nlohmann::json j = {{"machine", machine}, {"git_rev", rev}, {"date", when}, {"envs", {}}};
+  for (const auto& e : scenarios::environments()) {
+    if (!e.implemented) continue;
+    scenarios::Overrides ov;
+    ov.all_hv = true;
+    const scenarios::Scenario sc = scenarios::build_scenario(e.name, ov, 1);
+    const double n = engine_steps_per_s(*native, sc, o.min_time_s, o.repetitions);
+    const double s = engine_steps_per_s(*sumo, sc, o.min_time_s, o.repetitions);
+    const int64_t steps = sc.warmup_steps + sc.horizon_steps;
+    csv += fmt::format("{},{},{:.0f},{:.0f},{:.1f},{},{},{},{}\n", e.name, steps, n, s, n / s,
+                       o.repetitions, machine, rev, when);
+    j["envs"].push_back(
+        {{"env", e.name}, {"native_steps_per_s", n}, {"sumo_steps_per_s", s}, {"ratio", n / s}});
+    if (!o.json) {
+      fmt::print("{:<13} native {:>10.0f} steps/s   SUMO {:>8.0f} steps/s   ratio {:>6.1f}\n",
+                 e.name, n, s, n / s);
+    }
+  }
+  const std::string path = (std::filesystem::path(dir) / "engines.csv").string();
+  io::write_file_atomic(path, csv);
+  if (o.json) {
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("wrote {}\n", path);
+  }
+}
 
 struct Row {
   std::string name;
@@ -65,6 +131,10 @@ class Collector : public benchmark::BenchmarkReporter {
 };
 
 void run_bench(const BenchOptions& o) {
+  if (o.engine == "both") {
+    run_engine_bench(o);
+    return;
+  }
   const std::string machine = io::machine_name();
   const std::string dir = (std::filesystem::path(o.results_dir) / machine).string();
   io::ensure_writable_dir(dir);
@@ -147,6 +217,10 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::Range(0.01, 600.0));
   cmd->add_option("--repetitions", o->repetitions, "Runs per case; the fastest is kept")
       ->check(CLI::Range(1, 100));
+  cmd->add_option("--engine", o->engine,
+                  "native: the google-benchmark cases; both: native vs SUMO steps/s per "
+                  "environment (whole all-HV episodes) into <machine>/engines.csv")
+      ->check(CLI::IsMember({"native", "both"}));
   cmd->callback([o] { run_bench(*o); });
 }
 

@@ -32,6 +32,7 @@ struct SimulateOptions {
   bool json = false;
   bool no_emission = false;
   std::string engine = "native";
+  std::string sumo_dir;
 };
 
 // Distance along route 0 of every lane on it (-1 elsewhere): the time-space axis.
@@ -55,7 +56,7 @@ void run_simulate(const SimulateOptions& o) {
   const double dt = sc.params.dt_s;
   const int64_t sample_every = std::max<int64_t>(1, std::llround(0.2 / dt));
   sim::State s = sc.initial;
-  const std::unique_ptr<env::Engine> engine = make_engine(o.engine);
+  const std::unique_ptr<env::Engine> engine = make_engine(o.engine, o.sumo_dir);
   engine->reset(sc, s);
   env::EpisodeRecorder recorder(sc, steps);
   const std::vector<double> offsets = route0_offsets(sc.network);
@@ -168,6 +169,8 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->add_flag("--no-emission", o->no_emission, "Skip the emission CSV");
   add_engine_flag(cmd, o->engine);
+  cmd->add_option("--sumo-dir", o->sumo_dir,
+                  "Keep the SUMO inputs (plain XML, .net.xml, routes) in this folder");
   cmd->callback([o] { run_simulate(*o); });
 }
 

@@ -31,6 +31,12 @@ constexpr double kMinSpeedCapMps = 0.01;
 
 bool is_internal(const std::string& edge) { return !edge.empty() && edge[0] == ':'; }
 
+// netconvert writes lengths with 2 decimals: a vehicle placed at the very end of an mtc
+// lane must not land beyond SUMO's rounded length (SUMO would warn and move it).
+double depart_pos(double pos_m, double lane_length_m) {
+  return std::min(pos_m, std::floor(lane_length_m * 100.0) / 100.0);
+}
+
 }  // namespace
 
 struct SumoEngine::Impl {
@@ -375,7 +381,8 @@ void SumoEngine::reset(const scenarios::Scenario& sc, sim::State& s) {
     const int32_t edge = route_edge_index(sc.network, s.route[id], s.route_pos[id]);
     libsumo::Vehicle::add(name, m.dem.route_ids[s.route[id]][edge], m.dem.type_ids[s.type[id]],
                           "now", std::to_string(sc.network.lanes[s.lane[id]].lane_number),
-                          num(s.pos_m[id]), num(s.speed_mps[id]));
+                          num(depart_pos(s.pos_m[id], sc.network.lanes[s.lane[id]].length_m)),
+                          num(s.speed_mps[id]));
     sim::VehicleSpec spec;
     spec.type = s.type[id];
     spec.is_rv = s.is_rv[id];
