@@ -24,3 +24,17 @@ gtest_discover_tests(mtc_tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: error lines, exit codes, files written.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtc>)
+
+# The SUMO backend, run for real (only when it was built). Each test starts its own
+# process (gtest_discover_tests), as libsumo allows one simulation per process.
+if(MTC_HAVE_SUMO)
+  add_executable(mtc_sumo_tests sumo_test.cpp)
+  target_link_libraries(mtc_sumo_tests PRIVATE mtc_sumo GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(mtc_sumo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sumo)
+  # Agreement checks the native model does not meet yet: labelled, and left out of the
+  # release test preset (CMakePresets.json: "sumo-agreement" runs them).
+  add_executable(mtc_sumo_agreement_tests sumo_agreement_test.cpp)
+  target_link_libraries(mtc_sumo_agreement_tests PRIVATE mtc_sumo GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(mtc_sumo_agreement_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS sumo_agreement)
+endif()

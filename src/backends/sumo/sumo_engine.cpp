@@ -340,6 +340,9 @@ SumoEngine::~SumoEngine() {
 const SumoCounters& SumoEngine::episode_counters() const { return impl_->counters; }
 const std::string& SumoEngine::net_file() const { return impl_->net_path; }
 const std::string& SumoEngine::run_dir() const { return impl_->dir.path(); }
+double SumoEngine::max_lane_length_difference_m() const {
+  return impl_->lanes.max_length_difference_m();
+}
 
 void SumoEngine::reset(const scenarios::Scenario& sc, sim::State& s) {
   Impl& m = *impl_;

@@ -46,6 +46,8 @@ class SumoEngine final : public env::Engine {
   const SumoCounters& episode_counters() const;
   const std::string& net_file() const;  // the .net.xml of the current episode
   const std::string& run_dir() const;
+  // Largest |SUMO - mtc| lane length (internal lane chains included) of the loaded network.
+  double max_lane_length_difference_m() const;
 
  private:
   struct Impl;
