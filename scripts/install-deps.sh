@@ -12,6 +12,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # figures: gnuplot renders the CSV + script pairs mtc writes
   gnuplot-nox fonts-dejavu-core
+  # the optional SUMO backend (--engine sumo, mtc validate): libsumo, netconvert, data
+  sumo
 )
 
 missing=()
