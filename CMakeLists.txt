@@ -39,18 +39,22 @@ add_subdirectory(src/rl)
 
 # Optional SUMO backend (libsumo + netconvert, Debian package `sumo`). Without SUMO the
 # rest of mtc builds unchanged and the `--engine sumo` paths report that it is missing.
+option(MTC_WITH_SUMO "Build the SUMO backend if SUMO is installed" ON)
 find_library(MTC_SUMOCPP_LIBRARY sumocpp)
 find_path(MTC_SUMO_INCLUDE_DIR libsumo/libsumo.h)
 find_program(MTC_NETCONVERT netconvert)
 find_path(MTC_SUMO_HOME data/typemap PATHS /usr/share/sumo /usr/local/share/sumo $ENV{SUMO_HOME}
           NO_DEFAULT_PATH)
-if(MTC_SUMOCPP_LIBRARY AND MTC_SUMO_INCLUDE_DIR AND MTC_NETCONVERT)
+if(MTC_WITH_SUMO AND MTC_SUMOCPP_LIBRARY AND MTC_SUMO_INCLUDE_DIR AND MTC_NETCONVERT)
   set(MTC_HAVE_SUMO ON)
   if(NOT MTC_SUMO_HOME)
     set(MTC_SUMO_HOME "/usr/share/sumo")
   endif()
   message(STATUS "SUMO backend: ${MTC_SUMOCPP_LIBRARY}, ${MTC_NETCONVERT}")
   add_subdirectory(src/backends/sumo)
+elseif(NOT MTC_WITH_SUMO)
+  set(MTC_HAVE_SUMO OFF)
+  message(STATUS "SUMO backend skipped: MTC_WITH_SUMO is OFF")
 else()
   set(MTC_HAVE_SUMO OFF)
   message(STATUS "SUMO backend skipped: libsumocpp, libsumo/libsumo.h or netconvert not found "
