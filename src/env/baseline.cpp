@@ -73,24 +73,28 @@ std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
 }
 
 BaselineRow run_baseline(std::string_view env, const std::string& grid,
-                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed) {
+                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed,
+                         Engine* engine) {
+  NativeEngine native;
+  Engine& eng = engine ? *engine : native;
   BaselineRow row;
   row.env = std::string(env);
   row.grid = grid;
   row.label = setting.label;
   row.x = setting.x;
   row.seeds = seeds;
-  std::vector<double> metric, speed, outflow, onset;
+  std::vector<double> metric, speed, outflow, onset, spread, min_speed;
   std::vector<std::vector<double>> stopped;
   for (int32_t k = 0; k < seeds; ++k) {
     const scenarios::Scenario sc =
         scenarios::build_scenario(env, setting.overrides, base_seed + static_cast<uint64_t>(k));
     row.paper_metric = sc.paper_metric;
     sim::State s = sc.initial;
+    eng.reset(sc, s);
     const int64_t steps = sc.warmup_steps + sc.horizon_steps;
     EpisodeRecorder rec(sc, steps);
     for (int64_t t = 1; t <= steps; ++t) {
-      sim::step(sc.network, sc.params, s);
+      eng.step(sc, s);
       rec.add(s, t);
       row.max_backlog = std::max(row.max_backlog, static_cast<double>(s.backlog));
     }
@@ -99,6 +103,8 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
     speed.push_back(m.mean_speed_mps);
     outflow.push_back(m.outflow_vph);
     onset.push_back(m.wave_onset_s);
+    spread.push_back(m.speed_std_mps);
+    min_speed.push_back(m.min_speed_mps);
     stopped.resize(m.stopped.size());
     for (size_t g = 0; g < m.stopped.size(); ++g) {
       stopped[g].push_back(m.stopped[g].second);
@@ -111,6 +117,8 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
   row.mean_speed = moments(speed);
   row.outflow = moments(outflow);
   row.wave_onset_s = moments(onset);
+  row.speed_spread_mps = moments(spread);
+  row.min_speed_mps = moments(min_speed);
   for (size_t g = 0; g < row.stopped.size(); ++g) row.stopped[g].second = moments(stopped[g]);
   return row;
 }

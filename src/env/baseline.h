@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "env/engine.h"
 #include "env/episode_metrics.h"
 #include "scenarios/build.h"
 
@@ -28,7 +29,9 @@ struct BaselineRow {
   int32_t seeds = 0;
   std::string paper_metric;
   Moments metric, mean_speed, outflow;
-  Moments wave_onset_s;  // first near-standstill after all vehicles moved (-1: none)
+  Moments wave_onset_s;      // first near-standstill after all vehicles moved (-1: none)
+  Moments speed_spread_mps;  // std of all (vehicle, step) speeds in the speed window
+  Moments min_speed_mps;     // slowest speed in the speed window
   std::vector<std::pair<std::string, Moments>> stopped;  // per lane group
   int64_t collisions = 0;
   double max_backlog = 0.0;
@@ -40,9 +43,11 @@ struct BaselineRow {
 std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
     std::string_view env, const scenarios::Overrides& common);
 
-// Runs seeds base_seed .. base_seed + seeds - 1 of one setting (pure: any thread may call).
+// Runs seeds base_seed .. base_seed + seeds - 1 of one setting (pure: any thread may call)
+// on `engine` (null: the native engine; a SUMO engine is one per process, one thread).
 BaselineRow run_baseline(std::string_view env, const std::string& grid,
-                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed);
+                         const BaselineSetting& setting, int32_t seeds, uint64_t base_seed,
+                         Engine* engine = nullptr);
 
 Moments moments(const std::vector<double>& v);
 
