@@ -22,6 +22,12 @@ target_compile_definitions(mtc_tests PRIVATE MTC_TEST_DATA_DIR="${CMAKE_CURRENT_
                                            MTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mtc_tests DISCOVERY_TIMEOUT 60)
 
+# The trainer's libtorch parts: a separate binary so the other tests build without torch.
+add_executable(mtc_rl_tests rl_test.cpp)
+target_link_libraries(mtc_rl_tests PRIVATE mtc_rl GTest::gtest GTest::gtest_main)
+target_precompile_headers(mtc_rl_tests PRIVATE <torch/torch.h>)
+gtest_discover_tests(mtc_rl_tests DISCOVERY_TIMEOUT 60)
+
 # The command line as a user meets it: error lines, exit codes, files written.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtc>)
 

@@ -83,6 +83,36 @@ expect_error "is for ring, not merge" render merge --frames 1 --config "$TMP/bad
 expect_error "unknown key 'reward.speed_wieght'" render ring --frames 1 --set reward.speed_wieght=1 --out "$TMP/f4"
 "$MTC" envs | grep -q "configs/bottleneck.yaml" || { echo "FAIL: envs does not list config files"; fails=$((fails+1)); }
 
+# Training: errors, run-folder files, and SIGKILL half-way + --resume ending with exactly the
+# weights of an uninterrupted run (and of a run on another thread count).
+TINY=(--obs precise --profile fast --set sim.horizon_steps=60 --set sim.warmup_steps=20 --set train.minibatch=32 --quiet)
+expect_error "unknown key 'train.gama' \(did you mean 'train.gamma'\?\)" train ring "${TINY[@]}" --set train.gama=1 --out "$TMP/t0"
+expect_error "needs image observations" train ring "${TINY[@]}" --set train.model=cnn --out "$TMP/t0"
+expect_error "not a run folder" train ring --resume --out "$TMP/file" --quiet
+digest() { sed -n 's/.*"weights_digest": "\([0-9a-f]*\)".*/\1/p' "$1/summary.json"; }
+if "$MTC" train ring "${TINY[@]}" --iterations 3 --seed 4 --out "$TMP/full" >/dev/null; then
+  for f in config.yaml progress.csv checkpoint.pt summary.json; do
+    [[ -s "$TMP/full/$f" ]] || { echo "FAIL: train did not write $f"; fails=$((fails+1)); }
+  done
+  ls "$TMP/full"/events.out.tfevents.* >/dev/null 2>&1 || { echo "FAIL: no TensorBoard event file"; fails=$((fails+1)); }
+  [[ $(wc -l <"$TMP/full/progress.csv") -eq 4 ]] || { echo "FAIL: progress.csv should hold a header and 3 rows"; fails=$((fails+1)); }
+  expect_error "already holds a run" train ring "${TINY[@]}" --iterations 3 --seed 4 --out "$TMP/full"
+  ( MTC_TEST_KILL_AT_ITERATION=2 "$MTC" train ring "${TINY[@]}" --iterations 3 --seed 4 --out "$TMP/killed" >/dev/null 2>&1 ) 2>/dev/null
+  [[ ! -e "$TMP/killed/summary.json" ]] || { echo "FAIL: the killed run finished"; fails=$((fails+1)); }
+  "$MTC" train ring --resume --iterations 3 --out "$TMP/killed" --quiet >/dev/null
+  "$MTC" train ring "${TINY[@]}" --iterations 3 --seed 4 --threads 2 --out "$TMP/threads2" >/dev/null
+  "$MTC" train ring "${TINY[@]}" --iterations 3 --seed 5 --out "$TMP/seed5" >/dev/null
+  d_full=$(digest "$TMP/full"); d_killed=$(digest "$TMP/killed"); d_t2=$(digest "$TMP/threads2"); d_s5=$(digest "$TMP/seed5")
+  [[ -n "$d_full" && "$d_full" == "$d_killed" ]] || { echo "FAIL: killed+resumed weights $d_killed != uninterrupted $d_full"; fails=$((fails+1)); }
+  [[ "$d_full" == "$d_t2" ]] || { echo "FAIL: 2 threads gave weights $d_t2 != $d_full"; fails=$((fails+1)); }
+  [[ "$d_full" != "$d_s5" ]] || { echo "FAIL: another seed gave the same weights"; fails=$((fails+1)); }
+  cmp -s "$TMP/full/progress.csv" "$TMP/killed/progress.csv" 2>/dev/null
+  [[ $(cut -d, -f1-11 "$TMP/full/progress.csv") == $(cut -d, -f1-11 "$TMP/killed/progress.csv") ]] || { echo "FAIL: resumed progress.csv differs"; fails=$((fails+1)); }
+  echo "ok: train kill/resume, threads and seeds (weights $d_full)"
+else
+  echo "FAIL: train ring did not succeed"; fails=$((fails+1))
+fi
+
 # Same seed, same result; another seed, another result.
 h1=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/a" --json | grep state_hash)
 h2=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/b" --json | grep state_hash)

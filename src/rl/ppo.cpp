@@ -31,6 +31,7 @@ Ppo::Ppo(ActorCritic model, const TrainConfig& cfg, int threads)
       kl_(cfg.kl_coeff, cfg.kl_target) {
   opt_ =
       std::make_unique<torch::optim::Adam>(model_->parameters(), torch::optim::AdamOptions(cfg.lr));
+  // (0 = auto is resolved by the trainer; a direct caller gets one shard.)
   for (int s = 0; s < std::max(1, cfg.sgd_shards); ++s) {
     replicas_.push_back(ActorCritic(model_->spec(), model_->action_dim()));
     // bf16: the replicas compute in bfloat16 (AVX512-BF16 doubles the dot-product rate);

@@ -50,9 +50,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("precision", T::kChoice, &t.precision, 0, 0,
       "fp32, or bf16 for the SGD passes (fp32 master weights and Adam; see docs/training.md)",
       {"fp32", "bf16"});
-  add("sgd_shards", T::kInt, &t.sgd_shards, 1, 1024,
-      "minibatch gradient in this many parts, run in parallel; results depend on it, not on "
-      "--threads");
+  add("sgd_shards", T::kInt, &t.sgd_shards, 0, 1024,
+      "minibatch gradient in this many parts, run in parallel (0: 2 for cnn, 1 for mlp); "
+      "results depend on it, not on --threads");
   add("episodes_per_batch", T::kInt, &t.episodes_per_batch, 1, 1e6, "train batch = horizon x this");
   add("envs", T::kInt, &t.envs, 1, 4096, "rollout environments");
   add("iterations", T::kInt, &t.iterations, 1, 1e9, "training iterations");
@@ -72,7 +72,7 @@ void check(const RunConfig& r) {
   if (model == "cnn" && r.env.observation != "image") {
     throw std::invalid_argument("model 'cnn' needs image observations");
   }
-  if (r.train.sgd_shards > r.train.minibatch) {
+  if (resolved_shards(r) > r.train.minibatch) {
     throw std::invalid_argument("train.sgd_shards is larger than train.minibatch");
   }
   if (r.train.minibatch > steps_per_env(r) * r.train.envs) {
@@ -115,6 +115,11 @@ std::string to_yaml(RunConfig r) {
 std::string resolved_model(const RunConfig& r) {
   if (r.train.model != "auto") return r.train.model;
   return r.env.observation == "image" ? "cnn" : "mlp";
+}
+
+int resolved_shards(const RunConfig& r) {
+  if (r.train.sgd_shards > 0) return r.train.sgd_shards;
+  return resolved_model(r) == "cnn" ? 2 : 1;
 }
 
 int64_t steps_per_env(const RunConfig& r) {

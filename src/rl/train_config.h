@@ -30,7 +30,9 @@ struct TrainConfig {
   int minibatch = 128;
   std::string precision =
       "fp32";          // fp32 | bf16: the SGD shards compute in bfloat16 (fp32 master weights)
-  int sgd_shards = 2;  // each minibatch's gradient as this many fixed parts (see ppo.h)
+  // Each minibatch's gradient as this many fixed parts (see ppo.h); 0 = auto: 2 for the CNN
+  // (two cores' worth of work), 1 for the MLP (too small to split).
+  int sgd_shards = 0;
   int episodes_per_batch = 10;  // train batch = horizon x this
   int envs = 10;                // rollout environments (each runs batch/envs steps)
   int iterations = 200;         // the reference stopped at 200 training iterations
@@ -62,6 +64,8 @@ void check(const RunConfig& r);
 
 // The model a run uses ("cnn" or "mlp") once "auto" is resolved.
 std::string resolved_model(const RunConfig& r);
+// train.sgd_shards once "auto" (0) is resolved.
+int resolved_shards(const RunConfig& r);
 // Steps each rollout env runs per iteration: ceil(horizon x episodes_per_batch / envs).
 int64_t steps_per_env(const RunConfig& r);
 

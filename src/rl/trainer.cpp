@@ -97,6 +97,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
         "' already holds a run: pass --resume to continue it, or choose another --out");
   }
   check(cfg);
+  cfg.train.sgd_shards = resolved_shards(cfg);  // saved resolved: the run does not depend on "auto"
   io::ensure_writable_dir(opt.out);
   io::write_file_atomic(config_path, to_yaml(cfg));
 

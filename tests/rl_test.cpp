@@ -1,0 +1,187 @@
+// The trainer's torch parts: the Gaussian's formulas, the CNN input, PPO learning a toy
+// task, checkpoint round trips, and the update's independence of the thread count.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "rl/checkpoint.h"
+#include "rl/gaussian.h"
+#include "rl/networks.h"
+#include "rl/ppo.h"
+#include "sim/rng.h"
+
+namespace mtc::rl {
+namespace {
+
+TEST(Gaussian, LogProbEntropyAndKlMatchTheClosedForms) {
+  auto mean = torch::tensor({{0.5f, -1.0f}});
+  auto log_std = torch::tensor({{std::log(2.0f), 0.0f}});
+  auto x = torch::tensor({{1.5f, -1.0f}});
+  // log N(1.5; 0.5, 2) + log N(-1; -1, 1)
+  const double expect = (-0.5 * 0.25 - std::log(2.0) - 0.5 * std::log(2 * M_PI)) +
+                        (-0.5 * std::log(2 * M_PI));
+  EXPECT_NEAR(gaussian_logp(mean, log_std, x).item<double>(), expect, 1e-6);
+  EXPECT_NEAR(gaussian_entropy(log_std).item<double>(),
+              std::log(2.0) + 1.0 + std::log(2 * M_PI), 1e-6);
+  EXPECT_NEAR(gaussian_kl(mean, log_std, mean, log_std).item<double>(), 0.0, 1e-7);
+  // KL(N(0,1) || N(1,1)) = 1/2 per dimension.
+  auto z = torch::zeros({1, 1});
+  EXPECT_NEAR(gaussian_kl(z, z, z + 1, z).item<double>(), 0.5, 1e-6);
+}
+
+TEST(Networks, CnnInputIsPaddedByTwoAndScaled) {
+  std::vector<uint8_t> frame(84 * 84, 0);
+  frame[0] = 255;              // top-left pixel
+  frame[83 * 84 + 83] = 51;    // bottom-right pixel
+  std::vector<float> out(kPaddedSide * kPaddedSide, -1.0f);
+  frames_to_input(frame.data(), 1, 1, out.data());
+  EXPECT_EQ(out[0], 0.0f);                                 // border
+  EXPECT_EQ(out[2 * kPaddedSide + 2], 1.0f);               // pixel (0, 0)
+  EXPECT_FLOAT_EQ(out[85 * kPaddedSide + 85], 0.2f);       // pixel (83, 83)
+  EXPECT_EQ(out[87 * kPaddedSide + 87], 0.0f);
+}
+
+TEST(Networks, CnnShapesFollowThePaper) {
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 5;
+  ActorCritic ac = make_actor_critic(spec, 5, 0);
+  auto x = torch::zeros({3, 5, kPaddedSide, kPaddedSide});
+  auto [mean, log_std] = ac->policy(x);
+  EXPECT_EQ(mean.sizes(), (std::vector<int64_t>{3, 5}));
+  EXPECT_EQ(log_std.sizes(), (std::vector<int64_t>{3, 5}));
+  EXPECT_EQ(ac->value(x).sizes(), (std::vector<int64_t>{3}));
+  // conv1 16x5x8x8, conv2 32x16x4x4, 256 units over 32x11x11, head 256 -> 10.
+  int64_t n = 0;
+  for (const auto& p : ac->parameters()) n += p.numel();
+  const int64_t per_net_trunk = (16 * 5 * 64 + 16) + (32 * 16 * 16 + 32) + (3872 * 256 + 256);
+  EXPECT_EQ(n, 2 * per_net_trunk + (256 * 10 + 10) + (256 * 1 + 1));
+}
+
+// A one-step continuous control toy: observe x ~ U(-1, 1), act a, reward -(a - x)^2.
+// The optimal policy's mean is a = x; a fresh policy (mean ~ 0, std 1) earns about -1.33.
+struct Toy {
+  SampleBatch batch;
+  double mean_reward = 0.0;
+};
+
+Toy collect_toy(ActorCritic& model, int64_t n, uint64_t key) {
+  Toy toy;
+  toy.batch.resize(1, n, 0, 1, 1);
+  const sim::CounterRng rng(99);
+  SampleBatch& b = toy.batch;
+  for (int64_t i = 0; i < n; ++i) {
+    b.vectors[i] = static_cast<float>(2.0 * rng.uniform(sim::Stream::kScenario, key, i) - 1.0);
+  }
+  torch::NoGradGuard no_grad;
+  auto x = torch::from_blob(b.vectors.data(), {n, 1}, torch::kFloat32);
+  auto [mean_t, log_std_t] = model->policy(x);
+  auto mean_c = mean_t.contiguous(), log_std_c = log_std_t.contiguous();
+  auto v_c = model->value(x).contiguous();
+  const float* mean = mean_c.data_ptr<float>();
+  const float* log_std = log_std_c.data_ptr<float>();
+  const float* v = v_c.data_ptr<float>();
+  for (int64_t i = 0; i < n; ++i) {
+    const double m = mean[i], ls = log_std[i];
+    const double eps = rng.normal(sim::Stream::kPolicyAction, key, i);
+    const double a = m + std::exp(ls) * eps;
+    b.actions[i] = static_cast<float>(a);
+    b.dist_inputs[2 * i] = static_cast<float>(m);
+    b.dist_inputs[2 * i + 1] = static_cast<float>(ls);
+    b.logp[i] = static_cast<float>(-0.5 * eps * eps - ls - 0.5 * std::log(2 * M_PI));
+    b.values[i] = v[i];
+    b.rewards[i] = static_cast<float>(-(a - b.vectors[i]) * (a - b.vectors[i]));
+    b.done[i] = 1;
+    toy.mean_reward += b.rewards[i] / static_cast<double>(n);
+  }
+  return toy;
+}
+
+TrainConfig toy_config() {
+  TrainConfig c;
+  c.lr = 3e-3;
+  c.sgd_iters = 4;
+  c.minibatch = 64;
+  c.sgd_shards = 2;
+  return c;
+}
+
+TEST(Ppo, SolvesAContinuousToyInSeconds) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 32;
+  const TrainConfig cfg = toy_config();
+  Ppo ppo(make_actor_critic(spec, 1, 3), cfg, 2);
+  const double before = collect_toy(ppo.model(), 512, 1000).mean_reward;
+  double after = 0.0;
+  for (uint64_t it = 0; it < 60; ++it) {
+    Toy toy = collect_toy(ppo.model(), 512, it);
+    ppo.compute_advantages(toy.batch);
+    ppo.update(toy.batch, it);
+  }
+  after = collect_toy(ppo.model(), 512, 1000).mean_reward;
+  EXPECT_LT(before, -0.9);
+  // The mean reward rises by at least 0.7 (to better than -0.4) in 60 iterations.
+  EXPECT_GT(after, before + 0.7) << "before " << before << " after " << after;
+}
+
+TEST(Ppo, KlCoefficientAdaptsAfterEachUpdate) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 16;
+  TrainConfig cfg = toy_config();
+  cfg.lr = 1e-7;  // nearly no policy change: KL far below half the target
+  Ppo ppo(make_actor_critic(spec, 1, 3), cfg, 1);
+  Toy toy = collect_toy(ppo.model(), 256, 0);
+  ppo.compute_advantages(toy.batch);
+  const PpoStats s = ppo.update(toy.batch, 0);
+  EXPECT_LT(s.kl, 0.5 * cfg.kl_target);
+  EXPECT_DOUBLE_EQ(s.kl_coeff, 0.2);
+  EXPECT_DOUBLE_EQ(ppo.kl().coeff(), 0.1);
+}
+
+std::string train_toy(int threads, uint64_t seed, int iterations, const std::string& save = "",
+                      const std::string& load = "") {
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 16;
+  TrainConfig cfg = toy_config();
+  cfg.seed = static_cast<int>(seed);
+  Ppo ppo(make_actor_critic(spec, 1, seed), cfg, threads);
+  int start = 0;
+  if (!load.empty()) start = static_cast<int>(load_checkpoint(load, ppo).iteration);
+  for (int it = start; it < iterations; ++it) {
+    Toy toy = collect_toy(ppo.model(), 256, it);
+    ppo.compute_advantages(toy.batch);
+    ppo.update(toy.batch, it);
+    if (!save.empty() && it == 1) save_checkpoint(save, ppo, {it + 1, 0, 0.0});
+  }
+  return weights_digest(ppo.model());
+}
+
+TEST(Ppo, SameSeedSameWeightsForAnyThreadCountAnotherSeedOthers) {
+  at::set_num_threads(1);
+  const std::string one = train_toy(1, 7, 3);
+  EXPECT_EQ(one, train_toy(2, 7, 3));
+  EXPECT_EQ(one, train_toy(3, 7, 3));
+  EXPECT_NE(one, train_toy(1, 8, 3));
+}
+
+TEST(Checkpoint, RoundTripContinuesExactlyLikeAnUninterruptedRun) {
+  at::set_num_threads(1);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "mtc_rl_test_checkpoint.pt").string();
+  const std::string uninterrupted = train_toy(1, 11, 5, path);
+  // A new process's view: fresh networks and optimizer, state from the checkpoint.
+  EXPECT_EQ(train_toy(1, 11, 5, "", path), uninterrupted);
+  EXPECT_NE(train_toy(1, 11, 2), uninterrupted);
+  std::filesystem::remove(path);
+  EXPECT_THROW(train_toy(1, 11, 5, "", path), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace mtc::rl
