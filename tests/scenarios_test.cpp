@@ -258,7 +258,7 @@ TEST(Collisions, NoneInAMillionBottleneckVehicleSteps) {
     scenarios::Overrides o;
     o.inflow_vph = f;
     o.all_hv = true;
-    n += run_all_hv("bottleneck", o, 3, [&](const Scenario&, const sim::State& s) {
+    n += run_all_hv("bottleneck", o, 4, [&](const Scenario&, const sim::State& s) {
       ASSERT_EQ(s.last_step_collisions, 0) << f << " step " << s.step;
     });
   }

@@ -27,6 +27,37 @@ inline double idm_accel(const IdmParams& p, double v0_mps, double v_mps, double 
   return p.accel_mps2 * (1.0 - free_term - interaction);
 }
 
+// SUMO's IDM speed update, re-derived from its documented behaviour (MSCFModel_IDM): the
+// step is split into n sub-steps; each adds the IDM acceleration for dt/n and then shrinks
+// the gap by the distance closed on the leader (held at constant speed) in that sub-step.
+// with_min_gap = false is SUMO's stop speed: a stop line is approached without s0.
+// Without a leader it is the free-road update.
+inline int sumo_idm_substeps(double dt_s) {
+  return std::max(1, static_cast<int>(dt_s / 0.25 + 0.5));
+}
+inline double sumo_idm_speed(const IdmParams& p, double v0_mps, double v_mps, double v_lead_mps,
+                             double gap_m, bool has_leader, bool with_min_gap, double dt_s,
+                             int substeps) {
+  const double h = dt_s / substeps;
+  const double inv_2sqrt_ab = 1.0 / (2.0 * std::sqrt(p.accel_mps2 * p.decel_mps2));
+  double v = v_mps, gap = gap_m;
+  for (int i = 0; i < substeps; ++i) {
+    const double ratio = v / v0_mps;
+    const double free_term =
+        p.delta == 4.0 ? (ratio * ratio) * (ratio * ratio) : std::pow(ratio, p.delta);
+    double interaction = 0.0;
+    if (has_leader) {
+      double s_star = std::max(0.0, v * p.time_headway_s + v * (v - v_lead_mps) * inv_2sqrt_ab);
+      if (with_min_gap) s_star += p.min_gap_m;
+      gap = std::max(gap, 1e-6);
+      interaction = (s_star / gap) * (s_star / gap);
+    }
+    v = std::max(0.0, v + p.accel_mps2 * (1.0 - free_term - interaction) * h);
+    gap -= std::max(0.0, (v - v_lead_mps) * h);
+  }
+  return v;
+}
+
 // The largest speed v for the coming step such that the follower can still stop behind
 // its leader if, from the next step on, both brake at their safe decelerations under the
 // Euler update (x' = x + v' dt). Derivation (docs/dynamics.md): with braking b per step,

@@ -142,31 +142,43 @@ bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m, co
 
 // Zipper anticipation (the idea of SUMO's zipper model, re-derived): a foe still on its
 // approach does not have to be followed at full distance yet, only once it reaches the
-// merge. The ego plans the acceleration that opens the desired gap by then and blends it
+// merge. The ego plans the acceleration that opens the secure gap by then and blends it
 // with plain following by its own time to the merge (w = t/10 s), never braking harder for
-// the foe than comfortable far away or than an emergency stop close by.
+// the foe than comfortable far away or than an emergency stop close by. As in SUMO, both
+// vehicles' end speeds are extrapolated by accelerating to their top speeds (the ego's is
+// not capped by the foe's), times are rounded up to whole steps (at least 1 s), and the
+// gaps are net of the minimum gap.
 double zipper_cap(const Ctx& c, int32_t id, double to_point_m, int32_t foe, double foe_to_point_m) {
   const double dt = c.params.dt_s;
   const VehicleType& t = c.params.types[c.s.type[id]];
   const VehicleType& ft = c.params.types[c.s.type[foe]];
   const double v = c.s.speed_mps[id], u = c.s.speed_mps[foe];
   const double vmax = c.max_speed(id), umax = c.max_speed(foe);
-  const double gap = to_point_m - foe_to_point_m - ft.length_m;
-  // Foe: average speed and time to the merge point, accelerating towards its top speed.
+  const double bumper_gap = to_point_m - foe_to_point_m - ft.length_m;
+  const double gap = bumper_gap - t.idm.min_gap_m;
+  auto whole_steps = [dt](double x) { return std::max(1.0, std::ceil(x / dt) * dt); };
   const double u_end = std::min(umax, std::sqrt(u * u + 2.0 * ft.idm.accel_mps2 * foe_to_point_m));
   const double u_avg = 0.5 * (u + u_end);
-  const double t_f = std::max(1.0, foe_to_point_m / std::max(1e-6, u_avg));
-  const double v_end =
-      std::min({vmax, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_point_m), u_end});
+  const double t_f = whole_steps(foe_to_point_m / std::max(1e-6, u_avg));
+  const double v_end = std::min(vmax, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_point_m));
   const double v_avg = 0.5 * (v + v_end);
-  const double t_e = std::max(1.0, to_point_m / std::max(1e-6, v_avg));
-  const double safe_gap = t.idm.min_gap_m + v_end * t.idm.time_headway_s;
+  const double t_e = whole_steps(to_point_m / std::max(1e-6, v_avg));
+  // IDM's secure gap at the end speeds (the minimum gap is already out of `gap`).
+  const double safe_gap = std::max(
+      0.0, v_end * t.idm.time_headway_s +
+               v_end * (v_end - u_end) / (2.0 * std::sqrt(t.idm.accel_mps2 * t.idm.decel_mps2)));
   // gap + u_avg t_f - (v_avg t_f + a t_f^2 / 2) = safe_gap at the foe's arrival.
   const double delta = gap + t_f * u_avg - safe_gap - v_avg * t_f;
   const double v_plan = v + 2.0 * delta / (t_f * t_f) * dt;
   const double v0 = t.v0_from_lane ? vmax : t.idm.v0_mps;
-  double v_follow = std::max(0.0, v + idm_accel(t.idm, v0, v, u, gap, true) * dt);
-  v_follow = std::min(v_follow, safe_speed(gap, u, t.safe_decel_mps2, ft.safe_decel_mps2, dt));
+  double v_follow = 0.0;
+  if (t.sumo_idm) {
+    v_follow = sumo_idm_speed(t.idm, v0, v, u, bumper_gap, true, true, dt, sumo_idm_substeps(dt));
+  } else {
+    v_follow = std::max(0.0, v + idm_accel(t.idm, v0, v, u, bumper_gap, true) * dt);
+    v_follow =
+        std::min(v_follow, safe_speed(bumper_gap, u, t.safe_decel_mps2, ft.safe_decel_mps2, dt));
+  }
   const double w = std::min(1.0, t_e / 10.0);
   constexpr double kEmergencyDecel = 9.0;
   const double max_decel = w * t.idm.decel_mps2 + (1.0 - w) * kEmergencyDecel;
@@ -180,13 +192,16 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
                   const Conflict& cf) {
   const Link& foe_link = c.net.links[cf.other_link];
   const bool zipper = link.rule == LinkRule::kZipper && foe_link.rule == LinkRule::kZipper;
+  // A zipper's range counts from the junction entry (SUMO's zipper look-ahead), a
+  // priority merge's from the merge point.
   const double range = zipper ? c.params.zipper_range_m : c.params.junction_lookahead_m;
-  if (to_point_m > range) return;
+  if (to_point_m - (zipper ? cf.distance_m : 0.0) > range) return;
+  const double foe_range = range + (zipper ? cf.other_distance_m : 0.0);
   const double inside_m = cf.other_distance_m;  // foes closer than this are in the junction
   int32_t hard = -1, soft = -1;
   double hard_d = -1.0, soft_d = -1.0;
   for_each_approaching_foe(
-      c, cf.other_link, cf.other_distance_m, range, zipper, [&](int32_t foe, double d) {
+      c, cf.other_link, cf.other_distance_m, foe_range, zipper, [&](int32_t foe, double d) {
         const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
         if (!ahead) return false;
         if (d <= inside_m) {
@@ -199,6 +214,16 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
   if (hard >= 0) {
     const double gap = to_point_m - hard_d - c.length(hard);
     if (gap < c.s.gap_m[id]) {
+      // The route leader it replaces still bounds the speed (its safe speed becomes a cap):
+      // a moving merge foe must not let the ego creep into a standing vehicle ahead.
+      const int32_t old = c.s.leader[id];
+      if (old >= 0) {
+        c.s.speed_cap_mps[id] =
+            std::min(c.s.speed_cap_mps[id],
+                     safe_speed(c.s.gap_m[id], c.s.speed_mps[old],
+                                c.params.types[c.s.type[id]].safe_decel_mps2,
+                                c.params.types[c.s.type[old]].safe_decel_mps2, c.params.dt_s));
+      }
       c.s.leader[id] = hard;
       c.s.gap_m[id] = gap;
     }

@@ -13,6 +13,7 @@ namespace mtc::sim::detail {
 void choose_speeds(const Network& net, const Params& params, State& s) {
   const double dt = params.dt_s;
   const double sqrt_dt = std::sqrt(dt);
+  const int substeps = sumo_idm_substeps(dt);
   const CounterRng rng(s.seed);
   // Noise of vehicle id at this step is word id % 4 of block (step, id / 4): a pure
   // function of (seed, step, id), drawn once per block of four vehicles.
@@ -34,26 +35,50 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
     // The driver's desired speed (floored: a speed cap of 0 must not divide by zero).
     const double v0 =
         std::max(vt.v0_from_lane ? max_speed : std::min(vt.idm.v0_mps, max_speed), 1e-3);
-    double a = 0.0;
-    if (!driven) {
-      a = s.command[id];
-    } else {
-      a = idm_accel(vt.idm, v0, v, v_lead, s.gap_m[id], leader >= 0);
-      if (vt.noise_sigma > 0.0) {
-        if (id / 4 != noise_block) {
-          noise_block = id / 4;
-          rng.normal4(Stream::kDriverNoise, static_cast<uint64_t>(s.step),
-                      static_cast<uint32_t>(noise_block), noise);
-        }
-        a += sqrt_dt * vt.noise_sigma * noise[id % 4];
-      }
-    }
     // A stop point ahead (stop line, occupied crossing) acts as a standing obstacle: the
     // driver model brakes for it like for a stopped leader, and the safe speed caps everyone.
     const double stop = s.stop_dist_m[id];
     const bool has_stop = stop < kNoGap;
-    if (has_stop && driven) a = std::min(a, idm_accel(vt.idm, v0, v, 0.0, stop, true));
-    double v_next = std::max(0.0, v + a * dt);  // Euler, as SUMO's default integration
+    double v_next = 0.0;
+    auto noise_of = [&]() {
+      if (id / 4 != noise_block) {
+        noise_block = id / 4;
+        rng.normal4(Stream::kDriverNoise, static_cast<uint64_t>(s.step),
+                    static_cast<uint32_t>(noise_block), noise);
+      }
+      return sqrt_dt * vt.noise_sigma * noise[id % 4];
+    };
+    if (driven && vt.sumo_idm) {
+      // SUMO's IDM: sub-stepped speed update; its stop speed ignores the minimum gap and
+      // falls back to the plain safe stopping speed when the IDM would not start moving.
+      v_next = sumo_idm_speed(vt.idm, v0, v, v_lead, s.gap_m[id], leader >= 0, true, dt, substeps);
+      if (vt.noise_sigma > 0.0) v_next += noise_of() * dt;
+      if (has_stop) {
+        double v_stop = 0.0;
+        if (stop >= 0.01) {
+          v_stop = sumo_idm_speed(vt.idm, v0, v, 0.0, stop, true, false, dt, substeps);
+          if (v < 1e-6 && v_stop < 1e-6) {
+            v_stop = safe_speed(stop, 0.0, vt.safe_decel_mps2, vt.safe_decel_mps2, dt);
+          }
+        }
+        v_next = std::min(v_next, v_stop);
+      }
+      // The driver brakes at most by its safe deceleration (SUMO's IDM bound, here without
+      // SUMO's emergency margin): followers' safe speeds assume no harder braking ahead.
+      // Only the safe-speed caps below may brake harder.
+      v_next = std::max(v_next, v - vt.safe_decel_mps2 * dt);
+    } else {
+      double a = 0.0;
+      if (!driven) {
+        a = s.command[id];
+      } else {
+        a = idm_accel(vt.idm, v0, v, v_lead, s.gap_m[id], leader >= 0);
+        if (vt.noise_sigma > 0.0) a += noise_of();
+      }
+      if (has_stop && driven) a = std::min(a, idm_accel(vt.idm, v0, v, 0.0, stop, true));
+      v_next = v + a * dt;  // Euler, as SUMO's default integration
+    }
+    v_next = std::max(0.0, v_next);
     v_next = std::min(v_next, max_speed);
     if (leader >= 0) {
       const double lead_decel = params.types[s.type[leader]].safe_decel_mps2;

@@ -32,6 +32,10 @@ struct VehicleType {
   double speed_factor_dev = 0.0;
   // IDM v0 follows the lane limit x speed factor (SUMO-driven types) instead of idm.v0_mps.
   bool v0_from_lane = false;
+  // SUMO's IDM (MSCFModel_IDM) instead of FLOW's: the speed is integrated in sub-steps of
+  // at most ~0.25 s (2 at dt = 0.5, 1 at dt = 0.1) with the gap shrinking in between, and
+  // stops (stop lines, blocked crossings) are approached without the minimum gap.
+  bool sumo_idm = false;
   // Yields at minor links (SUMO speed-mode bit 3). Occupied crossings are avoided regardless.
   bool yields = true;
 };
