@@ -39,20 +39,28 @@ inline double sumo_idm_speed(const IdmParams& p, double v0_mps, double v_mps, do
                              double gap_m, bool has_leader, bool with_min_gap, double dt_s,
                              int substeps) {
   const double h = dt_s / substeps;
-  const double inv_2sqrt_ab = 1.0 / (2.0 * std::sqrt(p.accel_mps2 * p.decel_mps2));
-  double v = v_mps, gap = gap_m;
-  for (int i = 0; i < substeps; ++i) {
-    const double ratio = v / v0_mps;
-    const double free_term =
-        p.delta == 4.0 ? (ratio * ratio) * (ratio * ratio) : std::pow(ratio, p.delta);
-    double interaction = 0.0;
-    if (has_leader) {
-      double s_star = std::max(0.0, v * p.time_headway_s + v * (v - v_lead_mps) * inv_2sqrt_ab);
-      if (with_min_gap) s_star += p.min_gap_m;
-      gap = std::max(gap, 1e-6);
-      interaction = (s_star / gap) * (s_star / gap);
+  const double inv_v0 = 1.0 / v0_mps;
+  const double ah = p.accel_mps2 * h;
+  const bool delta4 = p.delta == 4.0;
+  double v = v_mps;
+  if (!has_leader) {
+    for (int i = 0; i < substeps; ++i) {
+      const double r = v * inv_v0;
+      const double free_term = delta4 ? (r * r) * (r * r) : std::pow(r, p.delta);
+      v = std::max(0.0, v + ah * (1.0 - free_term));
     }
-    v = std::max(0.0, v + p.accel_mps2 * (1.0 - free_term - interaction) * h);
+    return v;
+  }
+  const double inv_2sqrt_ab = 0.5 / std::sqrt(p.accel_mps2 * p.decel_mps2);
+  const double s0 = with_min_gap ? p.min_gap_m : 0.0;
+  double gap = gap_m;
+  for (int i = 0; i < substeps; ++i) {
+    const double r = v * inv_v0;
+    const double free_term = delta4 ? (r * r) * (r * r) : std::pow(r, p.delta);
+    const double s_star =
+        s0 + std::max(0.0, v * p.time_headway_s + v * (v - v_lead_mps) * inv_2sqrt_ab);
+    const double q = s_star / std::max(gap, 1e-6);
+    v = std::max(0.0, v + ah * (1.0 - free_term - q * q));
     gap -= std::max(0.0, (v - v_lead_mps) * h);
   }
   return v;

@@ -55,11 +55,23 @@ struct Ctx {
 // internal lane before the point, on its approach lane and upstream up to `range_m`.
 // Lanes are visited rear to front (distances decreasing); fn returns true to skip the rest
 // of the current lane, which makes "closest foe ahead of me" searches stop early.
+// Foes farther than max_d_m from the point are skipped (found by bisection, not visited).
 template <class Fn>
 void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, double range_m,
-                              bool include_upstream, Fn&& fn) {
+                              bool include_upstream, Fn&& fn, double max_d_m = kNoGap) {
   const Link& fl = c.net.links[foe_link];
-  for (int32_t k = c.lane_begin(fl.to_lane); k < c.lane_end(fl.to_lane); ++k) {
+  // First index of a lane whose vehicles have d = to_point_m + len - pos <= max_d_m.
+  auto first_within = [&](int32_t lane, double front_at_point_m) {
+    const int32_t b = c.lane_begin(lane), e = c.lane_end(lane);
+    if (max_d_m >= kNoGap) return b;
+    const double min_pos = front_at_point_m - max_d_m;
+    const int32_t* order = c.s.lane_order.data();
+    return static_cast<int32_t>(
+        std::lower_bound(order + b, order + e, min_pos,
+                         [&](int32_t id, double x) { return c.s.pos_m[id] < x; }) -
+        order);
+  };
+  for (int32_t k = first_within(fl.to_lane, point_m); k < c.lane_end(fl.to_lane); ++k) {
     const int32_t id = c.s.lane_order[k];
     const double d = point_m - c.s.pos_m[id];
     if (d <= 0.0) break;  // this one and those ahead of it have passed the point
@@ -77,7 +89,7 @@ void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, do
   while (top > 0) {
     const Item it = stack[--top];
     const double len = c.net.lanes[it.lane].length_m;
-    for (int32_t k = c.lane_begin(it.lane); k < c.lane_end(it.lane); ++k) {
+    for (int32_t k = first_within(it.lane, it.to_point_m + len); k < c.lane_end(it.lane); ++k) {
       const int32_t id = c.s.lane_order[k];
       const double d = it.to_point_m + len - c.s.pos_m[id];
       if (d <= range_m && fn(id, d)) break;
@@ -201,7 +213,8 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
   int32_t hard = -1, soft = -1;
   double hard_d = -1.0, soft_d = -1.0;
   for_each_approaching_foe(
-      c, cf.other_link, cf.other_distance_m, foe_range, zipper, [&](int32_t foe, double d) {
+      c, cf.other_link, cf.other_distance_m, foe_range, zipper,
+      [&](int32_t foe, double d) {
         const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
         if (!ahead) return false;
         if (d <= inside_m) {
@@ -210,7 +223,8 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
           soft_d = d, soft = foe;
         }
         return true;  // the rest of this lane is further ahead: not the closest
-      });
+      },
+      to_point_m);
   if (hard >= 0) {
     const double gap = to_point_m - hard_d - c.length(hard);
     if (gap < c.s.gap_m[id]) {
