@@ -10,6 +10,7 @@ add_executable(mtc_tests
   speed_stats_test.cpp
   registry_test.cpp
   scenarios_test.cpp
+  fidelity_test.cpp
   raster_test.cpp
   render_test.cpp
   config_test.cpp

@@ -19,6 +19,7 @@ sim::VehicleType sumo_idm_type(std::string name, double length_m, double noise_s
   t.speed_factor_dev = 0.1;
   t.v0_from_lane = true;
   t.sumo_idm = true;
+  t.impatience = 0.5;
   return t;
 }
 

@@ -28,15 +28,18 @@ Scenario build_merge(const MergeDef& def, uint64_t seed) {
   const int32_t j_top = b.add_lane(":top_0", 0, kShortJunctionM, v,
                                    {top_node, {top_node.x + 0.07, top_node.y - 0.07}}, true);
   const int32_t top = b.add_lane("top", 0, 50, v, {top_node, {150 - 10 * c45, 10 * c45}});
-  const int32_t j_top_ramp = b.add_lane(
-      ":top_merge_1", 0, 23.3, v, {{150 - 10 * c45, 10 * c45}, {150, 1.5}, {162.25, 0}}, true);
+  // netconvert limits the ramps' curved internal lanes to 15.77 m/s.
+  const double v_curve = 15.77;
+  const int32_t j_top_ramp =
+      b.add_lane(":top_merge_1", 0, 23.3, v_curve,
+                 {{150 - 10 * c45, 10 * c45}, {150, 1.5}, {162.25, 0}}, true);
   const sim::Vec2 bot_start{350 - 150 * c45, -150 * c45}, bot_node{350 - 50 * c45, -50 * c45};
   const int32_t inflow_bot = b.add_lane("inflow_merge_bottom", 0, 100, v, {bot_start, bot_node});
   const int32_t j_bot = b.add_lane(":bottom_0", 0, kShortJunctionM, v,
                                    {bot_node, {bot_node.x + 0.07, bot_node.y + 0.07}}, true);
   const int32_t bottom = b.add_lane("bottom", 0, 50, v, {bot_node, {350 - 10 * c45, -10 * c45}});
   const int32_t j_center_ramp = b.add_lane(
-      ":center_1", 0, 23.3, v, {{350 - 10 * c45, -10 * c45}, {350, -1.5}, {362.25, 0}}, true);
+      ":center_1", 0, 23.3, v_curve, {{350 - 10 * c45, -10 * c45}, {350, -1.5}, {362.25, 0}}, true);
 
   b.connect(inflow_hw, j_left);
   b.connect(j_left, left);

@@ -152,6 +152,80 @@ bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m, co
   return ok;
 }
 
+// SUMO's acceptance test at a priority merge, re-derived from its junction model (MSLink's
+// blocked-by-foe rule): the yielding ego compares its [arrival, leave] times at the link
+// with each major foe's. Behind a foe it needs 1 s after the foe has left and must not
+// arrive faster than the foe leaves; ahead of a foe, the foe must arrive 1 s after the ego
+// has left and, braking, must be able to reach the merge no faster than the ego leaves it.
+// An impatient ego (impatience + waiting / 180 s) assumes the foe brakes by that fraction
+// of its deceleration from the ego's arrival on. Foes count once within SUMO's approach
+// registration range (one step plus braking distance, at least 25 m).
+bool sumo_merge_accepted(const Ctx& c, int32_t id, double d0, const Conflict& cf) {
+  const double dt = c.params.dt_s;
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const double v = c.s.speed_mps[id], vmax = c.max_speed(id);
+  const double a = t.idm.accel_mps2, b = t.idm.decel_mps2;
+  const double link_m = cf.distance_m;  // from the link to the merge point
+  const double d_in = std::max(0.0, d0);
+  const double v_arr = std::min(vmax, std::sqrt(v * v + 2.0 * a * d_in));
+  const double t_arr = travel_time(d_in, v, a, vmax);
+  const double v_leave = std::min(vmax, std::sqrt(v_arr * v_arr + 2.0 * a * link_m));
+  const double t_leave =
+      t_arr + (link_m + t.length_m) / std::max(0.5 * (v_arr + v_leave), kCrawlMps);
+  const double imp = std::min(1.0, t.impatience + c.s.waiting_s[id] / 180.0);
+  constexpr double kHeadwayS = 1.0;  // SUMO's look-ahead time at priority links
+  bool ok = true;
+  for_each_approaching_foe(
+      c, cf.other_link, cf.other_distance_m, c.params.junction_lookahead_m,
+      /*include_upstream=*/true, [&](int32_t foe, double d) {
+        const VehicleType& ft = c.params.types[c.s.type[foe]];
+        const double u = c.s.speed_mps[foe], umax = c.max_speed(foe);
+        const double fa = ft.idm.accel_mps2, fb = ft.idm.decel_mps2;
+        const double fd0 = d - cf.other_distance_m;  // to its link; <= 0 inside the junction
+        double f_arr = 0.0, f_leave = 0.0, u_leave = u, u_brake = u;
+        if (fd0 <= 0.0) {
+          f_leave = (d + ft.length_m) / std::max(u, kCrawlMps);
+        } else {
+          const double un = std::min(umax, u + fa * dt);
+          if (fd0 > std::max(25.0, un * dt + un * un / (2.0 * fb))) return false;  // unseen
+          const double u_arr = std::min(umax, std::sqrt(u * u + 2.0 * fa * fd0));
+          f_arr = travel_time(fd0, u, fa, umax);
+          u_leave = std::min(umax, std::sqrt(u_arr * u_arr + 2.0 * fa * cf.other_distance_m));
+          f_leave = f_arr + (cf.other_distance_m + ft.length_m) /
+                                std::max(0.5 * (u_arr + u_leave), kCrawlMps);
+          u_brake = std::sqrt(std::max(0.0, u * u - 2.0 * fb * fd0));
+        }
+        if (f_leave < t_arr) {  // the ego would follow this foe
+          if (t_arr - f_leave < kHeadwayS || u_leave * u_leave / fb <= v_arr * v_arr / b) {
+            ok = false;
+          }
+          return !ok;
+        }
+        double f_arr_eff = f_arr;
+        if (imp > 0.0 && fd0 > 0.0 && t_arr < f_arr) {
+          // The foe, at its average speed so far, brakes by imp * fb from the ego's arrival.
+          const double m = fb * imp;
+          const double vf = fd0 / (f_arr + dt);
+          const double rest = fd0 - vf * t_arr;
+          double f_arr_brake = f_arr + 30.0;  // it can stop: "arbitrarily late"
+          u_brake = 0.0;
+          if (vf * vf > 2.0 * m * rest) {
+            const double root = std::sqrt(vf * vf - 2.0 * m * rest);
+            f_arr_brake = t_arr + (vf - root) / m;
+            u_brake = root;
+          }
+          f_arr_eff = (1.0 - imp) * f_arr + imp * f_arr_brake;
+        }
+        if (f_arr_eff > t_leave + kHeadwayS) {  // the ego would lead this foe
+          if (v_leave * v_leave / b <= u_brake * u_brake / fb) ok = false;
+        } else {
+          ok = false;
+        }
+        return !ok;
+      });
+  return ok;
+}
+
 // Zipper anticipation (the idea of SUMO's zipper model, re-derived): a foe still on its
 // approach does not have to be followed at full distance yet, only once it reaches the
 // merge. The ego plans the acceleration that opens the secure gap by then and blends it
@@ -270,7 +344,9 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
     }
     if (cf.merge) {
       merge_leader(c, id, link, to_point, cf);
-      if (must_yield && !committed && !blind && !gap_accepted(c, id, to_point, 0.0, cf)) {
+      if (must_yield && !committed && !blind &&
+          !(t.sumo_idm ? sumo_merge_accepted(c, id, d0, cf)
+                       : gap_accepted(c, id, to_point, 0.0, cf))) {
         stop = std::min(stop, d0);
       }
       continue;

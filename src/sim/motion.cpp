@@ -103,6 +103,7 @@ void move(const Network& net, const Params& params, State& s) {
     s.speed_mps[id] = v_next;
     const double dx = v_next * dt;
     s.odometer_m[id] += dx;
+    s.waiting_s[id] = v_next < 0.1 ? s.waiting_s[id] + dt : 0.0;
     double pos = s.pos_m[id] + dx;
     int32_t lane = s.lane[id];
     int32_t route_pos = s.route_pos[id];

@@ -19,6 +19,7 @@ State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64
   s.speed_mps.assign(n, 0.0);
   s.accel_mps2.assign(n, 0.0);
   s.odometer_m.assign(n, 0.0);
+  s.waiting_s.assign(n, 0.0);
   s.speed_factor.assign(n, 1.0);
   s.control.assign(n, static_cast<uint8_t>(Control::kDriver));
   s.command.assign(n, 0.0);
@@ -57,6 +58,7 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
   s.speed_mps[id] = spec.speed_mps;
   s.accel_mps2[id] = 0.0;
   s.odometer_m[id] = 0.0;
+  s.waiting_s[id] = 0.0;
   s.speed_factor[id] = spec.speed_factor;
   s.control[id] = static_cast<uint8_t>(Control::kDriver);
   s.command[id] = 0.0;
@@ -108,6 +110,7 @@ uint64_t hash(const State& s) {
   f.vec(s.speed_mps);
   f.vec(s.accel_mps2);
   f.vec(s.odometer_m);
+  f.vec(s.waiting_s);
   f.vec(s.speed_factor);
   f.vec(s.control);
   f.vec(s.command);

@@ -36,6 +36,10 @@ struct VehicleType {
   // at most ~0.25 s (2 at dt = 0.5, 1 at dt = 0.1) with the gap shrinking in between, and
   // stops (stop lines, blocked crossings) are approached without the minimum gap.
   bool sumo_idm = false;
+  // SUMO's impatience at merges: a yielding vehicle assumes a major foe would brake by this
+  // fraction of its deceleration for it, growing by waiting time / 180 s up to 1 (SUMO's
+  // time-to-impatience). Used by the SUMO merge acceptance (sumo_idm types).
+  double impatience = 0.0;
   // Yields at minor links (SUMO speed-mode bit 3). Occupied crossings are avoided regardless.
   bool yields = true;
 };
