@@ -55,11 +55,23 @@ struct Ctx {
 // internal lane before the point, on its approach lane and upstream up to `range_m`.
 // Lanes are visited rear to front (distances decreasing); fn returns true to skip the rest
 // of the current lane, which makes "closest foe ahead of me" searches stop early.
+// Foes farther than max_d_m from the point are skipped (found by bisection, not visited).
 template <class Fn>
 void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, double range_m,
-                              bool include_upstream, Fn&& fn) {
+                              bool include_upstream, Fn&& fn, double max_d_m = kNoGap) {
   const Link& fl = c.net.links[foe_link];
-  for (int32_t k = c.lane_begin(fl.to_lane); k < c.lane_end(fl.to_lane); ++k) {
+  // First index of a lane whose vehicles have d = to_point_m + len - pos <= max_d_m.
+  auto first_within = [&](int32_t lane, double front_at_point_m) {
+    const int32_t b = c.lane_begin(lane), e = c.lane_end(lane);
+    if (max_d_m >= kNoGap) return b;
+    const double min_pos = front_at_point_m - max_d_m;
+    const int32_t* order = c.s.lane_order.data();
+    return static_cast<int32_t>(
+        std::lower_bound(order + b, order + e, min_pos,
+                         [&](int32_t id, double x) { return c.s.pos_m[id] < x; }) -
+        order);
+  };
+  for (int32_t k = first_within(fl.to_lane, point_m); k < c.lane_end(fl.to_lane); ++k) {
     const int32_t id = c.s.lane_order[k];
     const double d = point_m - c.s.pos_m[id];
     if (d <= 0.0) break;  // this one and those ahead of it have passed the point
@@ -77,7 +89,7 @@ void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, do
   while (top > 0) {
     const Item it = stack[--top];
     const double len = c.net.lanes[it.lane].length_m;
-    for (int32_t k = c.lane_begin(it.lane); k < c.lane_end(it.lane); ++k) {
+    for (int32_t k = first_within(it.lane, it.to_point_m + len); k < c.lane_end(it.lane); ++k) {
       const int32_t id = c.s.lane_order[k];
       const double d = it.to_point_m + len - c.s.pos_m[id];
       if (d <= range_m && fn(id, d)) break;
@@ -140,33 +152,119 @@ bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m, co
   return ok;
 }
 
+// SUMO's acceptance test at a priority merge, re-derived from its junction model (MSLink's
+// blocked-by-foe rule): the yielding ego compares its [arrival, leave] times at the link
+// with each major foe's. Behind a foe it needs 1 s after the foe has left and must not
+// arrive faster than the foe leaves; ahead of a foe, the foe must arrive 1 s after the ego
+// has left and, braking, must be able to reach the merge no faster than the ego leaves it.
+// An impatient ego (impatience + waiting / 180 s) assumes the foe brakes by that fraction
+// of its deceleration from the ego's arrival on. Foes count once within SUMO's approach
+// registration range (one step plus braking distance, at least 25 m).
+bool sumo_merge_accepted(const Ctx& c, int32_t id, double d0, const Conflict& cf) {
+  const double dt = c.params.dt_s;
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const double v = c.s.speed_mps[id], vmax = c.max_speed(id);
+  const double a = t.idm.accel_mps2, b = t.idm.decel_mps2;
+  const double link_m = cf.distance_m;  // from the link to the merge point
+  const double d_in = std::max(0.0, d0);
+  const double v_arr = std::min(vmax, std::sqrt(v * v + 2.0 * a * d_in));
+  const double t_arr = travel_time(d_in, v, a, vmax);
+  const double v_leave = std::min(vmax, std::sqrt(v_arr * v_arr + 2.0 * a * link_m));
+  const double t_leave =
+      t_arr + (link_m + t.length_m) / std::max(0.5 * (v_arr + v_leave), kCrawlMps);
+  const double imp = std::min(1.0, t.impatience + c.s.waiting_s[id] / 180.0);
+  constexpr double kHeadwayS = 1.0;  // SUMO's look-ahead time at priority links
+  bool ok = true;
+  for_each_approaching_foe(
+      c, cf.other_link, cf.other_distance_m, c.params.junction_lookahead_m,
+      /*include_upstream=*/true, [&](int32_t foe, double d) {
+        const VehicleType& ft = c.params.types[c.s.type[foe]];
+        const double u = c.s.speed_mps[foe], umax = c.max_speed(foe);
+        const double fa = ft.idm.accel_mps2, fb = ft.idm.decel_mps2;
+        const double fd0 = d - cf.other_distance_m;  // to its link; <= 0 inside the junction
+        double f_arr = 0.0, f_leave = 0.0, u_leave = u, u_brake = u;
+        if (fd0 <= 0.0) {
+          f_leave = (d + ft.length_m) / std::max(u, kCrawlMps);
+        } else {
+          const double un = std::min(umax, u + fa * dt);
+          if (fd0 > std::max(25.0, un * dt + un * un / (2.0 * fb))) return false;  // unseen
+          const double u_arr = std::min(umax, std::sqrt(u * u + 2.0 * fa * fd0));
+          f_arr = travel_time(fd0, u, fa, umax);
+          u_leave = std::min(umax, std::sqrt(u_arr * u_arr + 2.0 * fa * cf.other_distance_m));
+          f_leave = f_arr + (cf.other_distance_m + ft.length_m) /
+                                std::max(0.5 * (u_arr + u_leave), kCrawlMps);
+          u_brake = std::sqrt(std::max(0.0, u * u - 2.0 * fb * fd0));
+        }
+        if (f_leave < t_arr) {  // the ego would follow this foe
+          if (t_arr - f_leave < kHeadwayS || u_leave * u_leave / fb <= v_arr * v_arr / b) {
+            ok = false;
+          }
+          return !ok;
+        }
+        double f_arr_eff = f_arr;
+        if (imp > 0.0 && fd0 > 0.0 && t_arr < f_arr) {
+          // The foe, at its average speed so far, brakes by imp * fb from the ego's arrival.
+          const double m = fb * imp;
+          const double vf = fd0 / (f_arr + dt);
+          const double rest = fd0 - vf * t_arr;
+          double f_arr_brake = f_arr + 30.0;  // it can stop: "arbitrarily late"
+          u_brake = 0.0;
+          if (vf * vf > 2.0 * m * rest) {
+            const double root = std::sqrt(vf * vf - 2.0 * m * rest);
+            f_arr_brake = t_arr + (vf - root) / m;
+            u_brake = root;
+          }
+          f_arr_eff = (1.0 - imp) * f_arr + imp * f_arr_brake;
+        }
+        if (f_arr_eff > t_leave + kHeadwayS) {  // the ego would lead this foe
+          if (v_leave * v_leave / b <= u_brake * u_brake / fb) ok = false;
+        } else {
+          ok = false;
+        }
+        return !ok;
+      });
+  return ok;
+}
+
 // Zipper anticipation (the idea of SUMO's zipper model, re-derived): a foe still on its
 // approach does not have to be followed at full distance yet, only once it reaches the
-// merge. The ego plans the acceleration that opens the desired gap by then and blends it
+// merge. The ego plans the acceleration that opens the secure gap by then and blends it
 // with plain following by its own time to the merge (w = t/10 s), never braking harder for
-// the foe than comfortable far away or than an emergency stop close by.
+// the foe than comfortable far away or than an emergency stop close by. As in SUMO, both
+// vehicles' end speeds are extrapolated by accelerating to their top speeds (the ego's is
+// not capped by the foe's), times are rounded up to whole steps (at least 1 s), and the
+// gaps are net of the minimum gap.
 double zipper_cap(const Ctx& c, int32_t id, double to_point_m, int32_t foe, double foe_to_point_m) {
   const double dt = c.params.dt_s;
   const VehicleType& t = c.params.types[c.s.type[id]];
   const VehicleType& ft = c.params.types[c.s.type[foe]];
   const double v = c.s.speed_mps[id], u = c.s.speed_mps[foe];
   const double vmax = c.max_speed(id), umax = c.max_speed(foe);
-  const double gap = to_point_m - foe_to_point_m - ft.length_m;
-  // Foe: average speed and time to the merge point, accelerating towards its top speed.
+  const double bumper_gap = to_point_m - foe_to_point_m - ft.length_m;
+  const double gap = bumper_gap - t.idm.min_gap_m;
+  auto whole_steps = [dt](double x) { return std::max(1.0, std::ceil(x / dt) * dt); };
   const double u_end = std::min(umax, std::sqrt(u * u + 2.0 * ft.idm.accel_mps2 * foe_to_point_m));
   const double u_avg = 0.5 * (u + u_end);
-  const double t_f = std::max(1.0, foe_to_point_m / std::max(1e-6, u_avg));
-  const double v_end =
-      std::min({vmax, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_point_m), u_end});
+  const double t_f = whole_steps(foe_to_point_m / std::max(1e-6, u_avg));
+  const double v_end = std::min(vmax, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_point_m));
   const double v_avg = 0.5 * (v + v_end);
-  const double t_e = std::max(1.0, to_point_m / std::max(1e-6, v_avg));
-  const double safe_gap = t.idm.min_gap_m + v_end * t.idm.time_headway_s;
+  const double t_e = whole_steps(to_point_m / std::max(1e-6, v_avg));
+  // IDM's secure gap at the end speeds (the minimum gap is already out of `gap`).
+  const double safe_gap = std::max(
+      0.0, v_end * t.idm.time_headway_s +
+               v_end * (v_end - u_end) / (2.0 * std::sqrt(t.idm.accel_mps2 * t.idm.decel_mps2)));
   // gap + u_avg t_f - (v_avg t_f + a t_f^2 / 2) = safe_gap at the foe's arrival.
   const double delta = gap + t_f * u_avg - safe_gap - v_avg * t_f;
   const double v_plan = v + 2.0 * delta / (t_f * t_f) * dt;
   const double v0 = t.v0_from_lane ? vmax : t.idm.v0_mps;
-  double v_follow = std::max(0.0, v + idm_accel(t.idm, v0, v, u, gap, true) * dt);
-  v_follow = std::min(v_follow, safe_speed(gap, u, t.safe_decel_mps2, ft.safe_decel_mps2, dt));
+  double v_follow = 0.0;
+  if (t.sumo_idm) {
+    v_follow = sumo_idm_speed(t.idm, v0, v, u, bumper_gap, true, true, dt, sumo_idm_substeps(dt));
+  } else {
+    v_follow = std::max(0.0, v + idm_accel(t.idm, v0, v, u, bumper_gap, true) * dt);
+    v_follow =
+        std::min(v_follow, safe_speed(bumper_gap, u, t.safe_decel_mps2, ft.safe_decel_mps2, dt));
+  }
   const double w = std::min(1.0, t_e / 10.0);
   constexpr double kEmergencyDecel = 9.0;
   const double max_decel = w * t.idm.decel_mps2 + (1.0 - w) * kEmergencyDecel;
@@ -180,13 +278,17 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
                   const Conflict& cf) {
   const Link& foe_link = c.net.links[cf.other_link];
   const bool zipper = link.rule == LinkRule::kZipper && foe_link.rule == LinkRule::kZipper;
+  // A zipper's range counts from the junction entry (SUMO's zipper look-ahead), a
+  // priority merge's from the merge point.
   const double range = zipper ? c.params.zipper_range_m : c.params.junction_lookahead_m;
-  if (to_point_m > range) return;
+  if (to_point_m - (zipper ? cf.distance_m : 0.0) > range) return;
+  const double foe_range = range + (zipper ? cf.other_distance_m : 0.0);
   const double inside_m = cf.other_distance_m;  // foes closer than this are in the junction
   int32_t hard = -1, soft = -1;
   double hard_d = -1.0, soft_d = -1.0;
   for_each_approaching_foe(
-      c, cf.other_link, cf.other_distance_m, range, zipper, [&](int32_t foe, double d) {
+      c, cf.other_link, cf.other_distance_m, foe_range, zipper,
+      [&](int32_t foe, double d) {
         const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
         if (!ahead) return false;
         if (d <= inside_m) {
@@ -195,10 +297,21 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
           soft_d = d, soft = foe;
         }
         return true;  // the rest of this lane is further ahead: not the closest
-      });
+      },
+      to_point_m);
   if (hard >= 0) {
     const double gap = to_point_m - hard_d - c.length(hard);
     if (gap < c.s.gap_m[id]) {
+      // The route leader it replaces still bounds the speed (its safe speed becomes a cap):
+      // a moving merge foe must not let the ego creep into a standing vehicle ahead.
+      const int32_t old = c.s.leader[id];
+      if (old >= 0) {
+        c.s.speed_cap_mps[id] =
+            std::min(c.s.speed_cap_mps[id],
+                     safe_speed(c.s.gap_m[id], c.s.speed_mps[old],
+                                c.params.types[c.s.type[id]].safe_decel_mps2,
+                                c.params.types[c.s.type[old]].safe_decel_mps2, c.params.dt_s));
+      }
       c.s.leader[id] = hard;
       c.s.gap_m[id] = gap;
     }
@@ -231,7 +344,9 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
     }
     if (cf.merge) {
       merge_leader(c, id, link, to_point, cf);
-      if (must_yield && !committed && !blind && !gap_accepted(c, id, to_point, 0.0, cf)) {
+      if (must_yield && !committed && !blind &&
+          !(t.sumo_idm ? sumo_merge_accepted(c, id, d0, cf)
+                       : gap_accepted(c, id, to_point, 0.0, cf))) {
         stop = std::min(stop, d0);
       }
       continue;
