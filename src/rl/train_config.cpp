@@ -10,15 +10,16 @@ void apply_profile(TrainConfig& t, const std::string& profile) {
   if (profile == "paper") {
     t.lr = paper.lr, t.sgd_iters = paper.sgd_iters, t.minibatch = paper.minibatch;
     t.episodes_per_batch = paper.episodes_per_batch, t.envs = paper.envs;
-    t.kl_coeff = paper.kl_coeff, t.clip = paper.clip;
+    t.kl_coeff = paper.kl_coeff, t.clip = paper.clip, t.eval_every = paper.eval_every;
   } else if (profile == "fast") {
     // Two cores and minutes instead of a cluster and hours: fewer, larger steps. Chosen by
     // the measurements in docs/training.md; everything else stays the paper's.
     t.lr = 5e-4;
     t.sgd_iters = 5;
-    t.minibatch = 256;
-    t.episodes_per_batch = 2;
-    t.envs = 2;
+    t.minibatch = 512;
+    t.episodes_per_batch = 6;
+    t.envs = 6;
+    t.eval_every = 2;
   } else {
     throw std::invalid_argument("unknown profile '" + profile + "' (paper or fast)");
   }
@@ -56,6 +57,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("episodes_per_batch", T::kInt, &t.episodes_per_batch, 1, 1e6, "train batch = horizon x this");
   add("envs", T::kInt, &t.envs, 1, 4096, "rollout environments");
   add("iterations", T::kInt, &t.iterations, 1, 1e9, "training iterations");
+  add("eval_every", T::kInt, &t.eval_every, 0, 1e9,
+      "deterministic evaluation every N iterations (0: never)");
+  add("eval_envs", T::kInt, &t.eval_envs, 1, 4096, "episodes per evaluation");
   add("seed", T::kInt, &t.seed, 0, 2147483647, "the run's seed (mtc train --seed)");
   return s;
 }

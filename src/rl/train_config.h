@@ -29,13 +29,18 @@ struct TrainConfig {
   int sgd_iters = 10;  // passes over the batch per iteration
   int minibatch = 128;
   std::string precision =
-      "fp32";          // fp32 | bf16: the SGD shards compute in bfloat16 (fp32 master weights)
+      "fp32";  // fp32 | bf16: the SGD shards compute in bfloat16 (fp32 master weights)
   // Each minibatch's gradient as this many fixed parts (see ppo.h); 0 = auto: 2 for the CNN
   // (two cores' worth of work), 1 for the MLP (too small to split).
   int sgd_shards = 0;
   int episodes_per_batch = 10;  // train batch = horizon x this
   int envs = 10;                // rollout environments (each runs batch/envs steps)
-  int iterations = 200;         // the reference stopped at 200 training iterations
+  int iterations = 200;
+  // Every this many iterations, one episode per eval env with the policy's mean actions on
+  // the environment's evaluation setting (network randomisation off): progress.csv's
+  // eval_metric. 0 = never (the reference had no evaluation during training).
+  int eval_every = 0;
+  int eval_envs = 2;  // the reference stopped at 200 training iterations
   int seed = 0;
 };
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -27,18 +28,20 @@ namespace fs = std::filesystem;
 
 const char* progress_csv_header() {
   return "iteration,env_steps,episodes,episode_reward_mean,paper_metric_mean,kl,kl_coeff,entropy,"
-         "policy_loss,vf_loss,total_loss,rollout_s,update_s,samples_per_s,wall_s\n";
+         "policy_loss,vf_loss,total_loss,eval_metric_mean,rollout_s,update_s,samples_per_s,wall_"
+         "s\n";
 }
 
 namespace {
 
 std::string csv_row(const IterationLog& l) {
+  const std::string eval = std::isnan(l.eval_metric) ? "" : fmt::format("{:.6g}", l.eval_metric);
   return fmt::format(
-      "{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.3f},{:.3f},"
+      "{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.3f},{:.3f},"
       "{:.1f},{:.1f}\n",
       l.iteration, l.env_steps, l.episodes, l.reward_mean, l.metric_mean, l.kl, l.kl_coeff,
-      l.entropy, l.policy_loss, l.vf_loss, l.total_loss, l.rollout_s, l.update_s, l.samples_per_s,
-      l.wall_s);
+      l.entropy, l.policy_loss, l.vf_loss, l.total_loss, eval, l.rollout_s, l.update_s,
+      l.samples_per_s, l.wall_s);
 }
 
 // Keeps the header and the rows of iterations <= last (a killed run may have logged an
@@ -66,9 +69,11 @@ void print_progress(const IterationLog& l, int64_t total, double eta_s, bool tty
   const int width = 24;
   const int filled = static_cast<int>(width * l.iteration / std::max<int64_t>(total, 1));
   const std::string bar = std::string(filled, '=') + std::string(width - filled, ' ');
+  const std::string eval =
+      std::isnan(l.eval_metric) ? "" : fmt::format(" eval {:.4g}", l.eval_metric);
   const std::string text = fmt::format(
-      "it {}/{} {:.0f} samples/s reward {:.4g} metric {:.4g} kl {:.3g} ETA {}", l.iteration, total,
-      l.samples_per_s, l.reward_mean, l.metric_mean, l.kl, duration(eta_s));
+      "it {}/{} {:.0f} samples/s reward {:.4g} metric {:.4g}{} kl {:.3g} ETA {}", l.iteration,
+      total, l.samples_per_s, l.reward_mean, l.metric_mean, eval, l.kl, duration(eta_s));
   if (tty) {
     fmt::print(stderr, "\r\033[K[{}] {}", bar, text);
   } else {
@@ -118,6 +123,22 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
   Rollout rollout(vec, ppo.model(), cfg.env.action_range[0], cfg.env.action_range[1],
                   static_cast<uint64_t>(cfg.train.seed));
 
+  // Deterministic evaluation on the environment's evaluation setting, seeds apart from
+  // training's.
+  env::EnvConfig eval_env = cfg.env;
+  eval_env.randomize_network = false;
+  std::unique_ptr<env::VecEnv> eval_vec;
+  std::unique_ptr<Rollout> eval_rollout;
+  if (cfg.train.eval_every > 0) {
+    eval_vec =
+        std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
+                                      static_cast<uint64_t>(cfg.train.seed) + 1000003, opt.threads);
+    eval_rollout =
+        std::make_unique<Rollout>(*eval_vec, ppo.model(), cfg.env.action_range[0],
+                                  cfg.env.action_range[1], static_cast<uint64_t>(cfg.train.seed));
+  }
+  SampleBatch eval_batch;
+
   CheckpointMeta meta;
   if (opt.resume && fs::exists(ckpt_path)) {
     meta = load_checkpoint(ckpt_path, ppo);
@@ -142,6 +163,11 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
   SampleBatch batch;
   RolloutStats rstats;
   TrainResult result;
+  double best_eval = -INFINITY;
+  if (fs::exists(opt.out + "/best.json")) {
+    best_eval = nlohmann::json::parse(std::ifstream(opt.out + "/best.json"))
+                    .value("eval_metric_mean", -INFINITY);
+  }
   double session_s = 0.0;
   int64_t session_iters = 0;
   for (int64_t it = meta.iteration; it < cfg.train.iterations; ++it) {
@@ -167,6 +193,13 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
     l.metric_mean = l.episodes ? msum / static_cast<double>(l.episodes) : NAN;
     l.kl = ps.kl, l.kl_coeff = ps.kl_coeff, l.entropy = ps.entropy;
     l.policy_loss = ps.policy_loss, l.vf_loss = ps.vf_loss, l.total_loss = ps.total_loss;
+    if (eval_rollout && (it + 1) % cfg.train.eval_every == 0) {
+      RolloutStats es;
+      eval_rollout->collect(cfg.env.horizon_steps, 0, 0, true, eval_batch, es);
+      double sum = 0.0;
+      for (const auto& e : es.episodes) sum += e.metrics.paper_value(metric_name);
+      l.eval_metric = es.episodes.empty() ? NAN : sum / static_cast<double>(es.episodes.size());
+    }
     l.rollout_s = std::chrono::duration<double>(t1 - t0).count();
     l.update_s = std::chrono::duration<double>(t2 - t1).count();
     const double iter_s = l.rollout_s + l.update_s;
@@ -188,8 +221,25 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
                         {"vf_loss", static_cast<float>(l.vf_loss)},
                         {"total_loss", static_cast<float>(l.total_loss)},
                         {"samples_per_s", static_cast<float>(l.samples_per_s)}});
+    if (!std::isnan(l.eval_metric)) {
+      events.add_scalars(l.iteration, now_s(),
+                         {{"eval_metric_mean", static_cast<float>(l.eval_metric)}});
+    }
     events.flush();
     save_checkpoint(ckpt_path, ppo, meta);
+    // best.pt: the checkpoint with the highest deterministic evaluation so far (its
+    // iteration is in best.json), for evaluations that want the selected policy.
+    if (!std::isnan(l.eval_metric) && !(l.eval_metric <= best_eval)) {
+      best_eval = l.eval_metric;
+      fs::copy_file(ckpt_path, opt.out + "/best.pt.tmp", fs::copy_options::overwrite_existing);
+      fs::rename(opt.out + "/best.pt.tmp", opt.out + "/best.pt");
+      io::write_file_atomic(opt.out + "/best.json",
+                            nlohmann::json{{"iteration", l.iteration},
+                                           {"eval_metric_mean", l.eval_metric},
+                                           {"paper_metric", metric_name}}
+                                    .dump(2) +
+                                "\n");
+    }
 
     session_s += iter_s;
     ++session_iters;

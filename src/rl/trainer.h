@@ -4,6 +4,7 @@
 // checkpoint.pt (every iteration, atomically) and summary.json at the end. Iteration k's
 // rollout resets every env into episode k x episodes-per-env, so a resumed run repeats
 // exactly what an uninterrupted one does.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -24,6 +25,7 @@ struct IterationLog {
   double reward_mean = 0.0, metric_mean = 0.0;  // over episodes finished this iteration
   double kl = 0.0, kl_coeff = 0.0, entropy = 0.0;
   double policy_loss = 0.0, vf_loss = 0.0, total_loss = 0.0;
+  double eval_metric = NAN;  // deterministic evaluation (iterations divisible by eval_every)
   double rollout_s = 0.0, update_s = 0.0, samples_per_s = 0.0, wall_s = 0.0;
 };
 
