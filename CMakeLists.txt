@@ -39,6 +39,7 @@ add_subdirectory(src/render)
 add_subdirectory(src/env)
 add_subdirectory(src/io)
 add_subdirectory(src/rl)
+add_subdirectory(src/eval)
 
 # Optional SUMO backend (libsumo + netconvert, Debian package `sumo`). Without SUMO the
 # rest of mtc builds unchanged and the `--engine sumo` paths report that it is missing.

@@ -11,5 +11,8 @@ void add_baseline_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_reproduce_command(CLI::App& app);
 
 }  // namespace mtc::app

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   mtc::app::add_render_command(app);
   mtc::app::add_train_command(app);
   mtc::app::add_validate_command(app);
+  mtc::app::add_eval_command(app);
+  mtc::app::add_sweep_command(app);
+  mtc::app::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

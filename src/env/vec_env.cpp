@@ -18,6 +18,18 @@ VecEnv::VecEnv(const EnvConfig& config, int32_t num_envs, uint64_t seed, int32_t
   if (num_envs < 1) throw std::invalid_argument("VecEnv needs at least one environment");
   envs_.reserve(num_envs);
   for (int32_t i = 0; i < num_envs; ++i) envs_.emplace_back(config, env_seed(seed, i));
+  start_threads(threads);
+}
+
+VecEnv::VecEnv(const EnvConfig& config, const std::vector<uint64_t>& env_seeds, int32_t threads) {
+  if (env_seeds.empty()) throw std::invalid_argument("VecEnv needs at least one environment");
+  envs_.reserve(env_seeds.size());
+  for (uint64_t s : env_seeds) envs_.emplace_back(config, s);
+  start_threads(threads);
+}
+
+void VecEnv::start_threads(int32_t threads) {
+  const int32_t num_envs = size();
   returns_.assign(num_envs, 0.0);
   finished_.resize(num_envs);
   const int32_t n_threads = std::clamp(threads, 1, num_envs);

@@ -7,6 +7,7 @@
 // episode's metrics are queued for take_finished().
 #include <condition_variable>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -36,12 +37,18 @@ struct FinishedEpisode {
 class VecEnv {
  public:
   VecEnv(const EnvConfig& config, int32_t num_envs, uint64_t seed, int32_t threads);
+  // One env per seed, env i seeded with env_seeds[i] exactly (evaluation picks its seeds).
+  VecEnv(const EnvConfig& config, const std::vector<uint64_t>& env_seeds, int32_t threads);
   ~VecEnv();
   VecEnv(const VecEnv&) = delete;
   VecEnv& operator=(const VecEnv&) = delete;
 
   int32_t size() const { return static_cast<int32_t>(envs_.size()); }
   const Env& env(int32_t i) const { return envs_[i]; }
+  // Replaces env i's engine (takes effect at its next reset; see Env::set_engine).
+  void set_engine(int32_t i, std::unique_ptr<Engine> engine) {
+    envs_[i].set_engine(std::move(engine));
+  }
   int32_t num_slots() const { return envs_[0].num_slots(); }
   bool image_observation() const { return envs_[0].image_observation(); }
   int32_t image_bytes() const { return envs_[0].image_bytes(); }
@@ -56,6 +63,7 @@ class VecEnv {
   std::vector<FinishedEpisode> take_finished();
 
  private:
+  void start_threads(int32_t threads);
   void run_parallel(int job);  // job 0: reset, 1: step
   void worker(int32_t index, int32_t n_threads);
   void do_env(int32_t i, int job);

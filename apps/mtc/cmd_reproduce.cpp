@@ -1,0 +1,56 @@
+// `mtc reproduce`: the paper's results end to end (train, evaluate, sweep, baselines,
+// figures, REPORT.md). Resumable: rerun the same command to continue.
+#include <fmt/format.h>
+
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "eval/reproduce.h"
+
+namespace mtc::app {
+namespace {
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (size_t k = 0; k < v.size(); ++k) s += (k ? sep : "") + v[k];
+  return s;
+}
+
+void run_reproduce(eval::ReproduceOptions o) {
+  std::string cmd = fmt::format("mtc reproduce --budget {} --out {}", o.budget, o.out);
+  if (!o.envs.empty()) cmd += " --envs " + join(o.envs, ",");
+  cmd += fmt::format(" --threads {}", o.threads);
+  if (o.rollouts != 10) cmd += fmt::format(" --rollouts {}", o.rollouts);
+  if (o.iterations > 0) cmd += fmt::format(" --iterations {}", o.iterations);
+  for (const std::string& s : o.set) cmd += " --set " + s;
+  o.command = cmd;
+  eval::reproduce(o);
+}
+
+}  // namespace
+
+void add_reproduce_command(CLI::App& app) {
+  auto o = std::make_shared<eval::ReproduceOptions>();
+  auto* cmd = app.add_subcommand(
+      "reproduce",
+      "train, evaluate and sweep image and precise policies, write figures and REPORT.md");
+  cmd->add_option("--budget", o->budget, "quick (fast profile, sized for two cores) or paper")
+      ->check(CLI::IsMember({"quick", "paper"}));
+  cmd->add_option("--out", o->out, "results folder (default results)");
+  cmd->add_option("--envs", o->envs, "environments, comma separated (default all five)")
+      ->delimiter(',');
+  cmd->add_option("--threads", o->threads, "threads for envs and libtorch")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--rollouts", o->rollouts, "evaluation rollouts per setting (the paper: 10)")
+      ->check(CLI::Range(1, 100000));
+  // For smoke runs of the pipeline; not part of the paper's protocol.
+  cmd->add_option("--iterations", o->iterations, "training iterations of every run (smoke tests)")
+      ->group("");
+  cmd->add_option("--set", o->set, "config override for every run (smoke tests)")->group("");
+  cmd->callback([o] { run_reproduce(*o); });
+}
+
+}  // namespace mtc::app

@@ -1,0 +1,77 @@
+// `mtc sweep RUN`: the paper's evaluation grid for the run's environment, the policy and the
+// all-HV baseline at every setting (same protocol and seeds), into RUN/sweep.csv, sweep.json
+// and a figure (RUN/sweep.png).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "eval/evaluator.h"
+#include "eval/reproduce.h"
+#include "eval/results.h"
+#include "io/machine.h"
+#include "io/output_dir.h"
+
+namespace mtc::app {
+namespace {
+
+struct SweepFlags {
+  std::string run;
+  int32_t rollouts = 10, threads = 1;
+  uint64_t seed = 0;
+  bool stochastic = false;
+};
+
+void run_sweep_cmd(const SweepFlags& f) {
+  const rl::RunConfig cfg = eval::load_run(f.run);
+  const auto policy = eval::load_policy(f.run, cfg);
+  io::ensure_writable_dir(f.run);
+  eval::EvalOptions o;
+  o.rollouts = f.rollouts;
+  o.threads = f.threads;
+  o.seed = f.seed;
+  o.stochastic = f.stochastic;
+  const bool tty = isatty(fileno(stderr));
+  const auto rows = eval::run_sweep(cfg, *policy, o, [&](size_t k, size_t n, const std::string& l) {
+    fmt::print(stderr, "{}sweep {} {}/{}: {}{}", tty ? "\r\033[K" : "", cfg.env.env, k + 1, n, l,
+               tty ? "" : "\n");
+  });
+  if (tty) fmt::print(stderr, "\r\033[K");
+  nlohmann::json j = {{"run", f.run},
+                      {"env", cfg.env.env},
+                      {"observation", cfg.env.observation},
+                      {"protocol", {{"rollouts", f.rollouts}, {"stochastic", f.stochastic},
+                                    {"seed", f.seed}, {"engine", "native"}}},
+                      {"git_rev", io::git_revision()},
+                      {"rows", eval::sweep_json(rows)}};
+  const std::filesystem::path dir(f.run);
+  io::write_file_atomic((dir / "sweep.json").string(), j.dump(2) + "\n");
+  io::write_file_atomic((dir / "sweep.csv").string(), eval::sweep_csv(rows));
+  std::string warning;
+  const std::string png = eval::write_grid_figure(f.run, "sweep_figure", cfg.env.env,
+                                                  {{cfg.env.observation, rows}}, &warning);
+  if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
+  fmt::print("{}", eval::sweep_table(rows));
+  fmt::print("wrote {}/sweep.csv, sweep.json{}\n", f.run, png.empty() ? "" : ", sweep_figure.png");
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  auto f = std::make_shared<SweepFlags>();
+  auto* cmd = app.add_subcommand(
+      "sweep", "the paper's evaluation grid for a run, beside the all-HV baseline (RUN/sweep.csv)");
+  cmd->add_option("run", f->run, "run folder (from mtc train)")->required();
+  cmd->add_option("--rollouts", f->rollouts, "rollouts per setting (the paper: 10)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--threads", f->threads, "env threads (results do not depend on it)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--seed", f->seed, "evaluation seed");
+  cmd->add_flag("--stochastic", f->stochastic, "sample actions instead of the policy mean");
+  cmd->callback([f] { run_sweep_cmd(*f); });
+}
+
+}  // namespace mtc::app

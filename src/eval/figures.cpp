@@ -1,0 +1,122 @@
+#include "eval/figures.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "io/gnuplot.h"
+#include "io/output_dir.h"
+
+namespace mtc::eval {
+namespace fs = std::filesystem;
+namespace {
+
+std::string column_name(const std::string& s) {
+  std::string out;
+  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return out;
+}
+
+std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) : ""; }
+
+std::string header(const std::string& first, const std::vector<Series>& series) {
+  std::string h = first;
+  for (const Series& s : series) {
+    h += "," + column_name(s.name) + "_mean," + column_name(s.name) + "_std";
+  }
+  return h + "\n";
+}
+
+std::string finish(const std::string& dir, const std::string& stem, std::string* warning) {
+  if (render_gnuplot(dir, stem)) return (fs::path(dir) / (stem + ".png")).string();
+  if (warning) {
+    *warning = fmt::format("gnuplot could not render {}/{}.png (is gnuplot installed?)", dir, stem);
+  }
+  return "";
+}
+
+}  // namespace
+
+bool render_gnuplot(const std::string& dir, const std::string& stem) {
+  const std::string cmd = fmt::format("cd '{}' && gnuplot '{}.gp' 2>&1", dir, stem);
+  return std::system(cmd.c_str()) == 0 && fs::exists(fs::path(dir) / (stem + ".png"));
+}
+
+std::string write_line_figure(const std::string& dir, const std::string& stem,
+                              const std::string& title, const std::string& xlabel,
+                              const std::string& ylabel, const std::vector<double>& x,
+                              const std::vector<Series>& series, std::string* warning) {
+  std::string csv = header("x", series);
+  for (size_t i = 0; i < x.size(); ++i) {
+    csv += fmt::format("{:.4f}", x[i]);
+    for (const Series& s : series) {
+      csv += "," + cell(i < s.mean.size() ? s.mean[i] : NAN) + "," +
+             cell(i < s.std.size() ? s.std[i] : NAN);
+    }
+    csv += "\n";
+  }
+  io::write_file_atomic((fs::path(dir) / (stem + ".csv")).string(), csv);
+  std::string script = fmt::format(
+      "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
+      "set terminal pngcairo size 900,600 font 'Sans,12'\n"
+      "set output '{stem}.png'\n"
+      "set datafile separator ','\n"
+      "set title '{title}' noenhanced\n"
+      "set xlabel '{xl}' noenhanced\nset ylabel '{yl}' noenhanced\n"
+      "set grid\nset key top right\nset offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n"
+      "plot ",
+      fmt::arg("stem", stem), fmt::arg("title", io::gnuplot_escape(title)),
+      fmt::arg("xl", io::gnuplot_escape(xlabel)), fmt::arg("yl", io::gnuplot_escape(ylabel)));
+  for (size_t k = 0; k < series.size(); ++k) {
+    script += fmt::format(
+        "{}'{}.csv' every ::1 using 1:{}:{} with yerrorlines lw 2 {} title '{}' noenhanced",
+        k ? ", \\\n     " : "", stem, 2 + 2 * k, 3 + 2 * k, series[k].style,
+        io::gnuplot_escape(series[k].name));
+  }
+  script += "\n";
+  io::write_file_atomic((fs::path(dir) / (stem + ".gp")).string(), script);
+  return finish(dir, stem, warning);
+}
+
+std::string write_bar_figure(const std::string& dir, const std::string& stem,
+                             const std::string& title, const std::string& ylabel,
+                             const std::vector<std::string>& categories,
+                             const std::vector<Series>& series, std::string* warning,
+                             double ymin) {
+  std::string csv = header("category", series);
+  for (size_t i = 0; i < categories.size(); ++i) {
+    csv += categories[i];
+    for (const Series& s : series) {
+      csv += "," + cell(i < s.mean.size() ? s.mean[i] : NAN) + "," +
+             cell(i < s.std.size() ? s.std[i] : NAN);
+    }
+    csv += "\n";
+  }
+  io::write_file_atomic((fs::path(dir) / (stem + ".csv")).string(), csv);
+  std::string script = fmt::format(
+      "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
+      "set terminal pngcairo size 900,600 font 'Sans,12'\n"
+      "set output '{stem}.png'\n"
+      "set datafile separator ','\n"
+      "set title '{title}' noenhanced\n"
+      "set ylabel '{yl}' noenhanced\n"
+      "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
+      "set style fill solid 0.85 border -1\nset boxwidth 0.9\n"
+      "set grid ytics\nset key top left\nset yrange [{ymin}:*]\nset xtics noenhanced\n"
+      "plot ",
+      fmt::arg("stem", stem), fmt::arg("title", io::gnuplot_escape(title)),
+      fmt::arg("yl", io::gnuplot_escape(ylabel)), fmt::arg("ymin", ymin));
+  for (size_t k = 0; k < series.size(); ++k) {
+    script += fmt::format("{}'{}.csv' every ::1 using {}:{}{} {} title '{}' noenhanced",
+                          k ? ", \\\n     " : "", stem, 2 + 2 * k, 3 + 2 * k,
+                          k ? "" : ":xtic(1)", series[k].style,
+                          io::gnuplot_escape(series[k].name));
+  }
+  script += "\n";
+  io::write_file_atomic((fs::path(dir) / (stem + ".gp")).string(), script);
+  return finish(dir, stem, warning);
+}
+
+}  // namespace mtc::eval

@@ -1,0 +1,36 @@
+#pragma once
+// The paper's figures as gnuplot scripts + CSV data, rendered to PNG (like io/time_space):
+// line charts with error bars (mean speed vs density) and clustered bar charts (merge,
+// bottleneck). Each returns the PNG path, or "" with *warning set when gnuplot failed (the
+// CSV and script stay, to render later).
+#include <string>
+#include <vector>
+
+#include "env/baseline.h"
+
+namespace mtc::eval {
+
+struct Series {
+  std::string name;
+  std::vector<double> mean, std;  // one per x (NaN: no value)
+  std::string style;              // gnuplot line style, e.g. "lc rgb '#d62728' pt 7"
+};
+
+// <stem>.csv: x,<series>_mean,<series>_std,...; <stem>.gp; <stem>.png.
+std::string write_line_figure(const std::string& dir, const std::string& stem,
+                              const std::string& title, const std::string& xlabel,
+                              const std::string& ylabel, const std::vector<double>& x,
+                              const std::vector<Series>& series, std::string* warning);
+
+// Clustered bars, one cluster per category, one bar per series, error bars = std.
+// <stem>.csv: category,<series>_mean,<series>_std,...
+std::string write_bar_figure(const std::string& dir, const std::string& stem,
+                             const std::string& title, const std::string& ylabel,
+                             const std::vector<std::string>& categories,
+                             const std::vector<Series>& series, std::string* warning,
+                             double ymin = 0.0);
+
+// Runs `gnuplot <stem>.gp` in dir; true when <stem>.png exists afterwards.
+bool render_gnuplot(const std::string& dir, const std::string& stem);
+
+}  // namespace mtc::eval

@@ -1,0 +1,60 @@
+#include "eval/protocol.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace mtc::eval {
+
+double density_veh_per_km(int vehicles, double length_m) {
+  return length_m > 0.0 ? 1000.0 * vehicles / length_m : 0.0;
+}
+
+const std::vector<double>& paper_ring_densities() {
+  static const std::vector<double> d = {76, 80, 85, 90, 95, 100, 104.5};
+  return d;
+}
+
+std::vector<double> paper_ring_lengths_m() {
+  // The notebook's lengths for those densities (22 / L gives 75.9 ... 104.8 veh/km).
+  return {290, 275, 259, 244, 232, 220, 210};
+}
+
+uint64_t rollout_seed(uint64_t eval_seed, int32_t k) {
+  // SplitMix64 over (salt, seed, k).
+  uint64_t x = (eval_seed ^ 0x5EEDE7A1C0FFEEull) * 0x9E3779B97F4A7C15ull +
+               static_cast<uint64_t>(k) * 0xD1B54A32D192ED03ull + 1;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+std::vector<env::BaselineSetting> sweep_settings(std::string_view env) {
+  if (env == "ring") {
+    std::vector<env::BaselineSetting> out;
+    for (double l : paper_ring_lengths_m()) {
+      env::BaselineSetting s{fmt::format("L={:.0f}", l), density_veh_per_km(22, l), {}};
+      s.overrides.ring_length_m = l;
+      out.push_back(s);
+    }
+    return out;
+  }
+  for (auto& [grid, settings] : env::paper_grids(env, {})) {
+    if (grid == "eval") return settings;
+  }
+  return {};
+}
+
+env::EnvConfig at_setting(env::EnvConfig c, const env::BaselineSetting& s) {
+  c.randomize_network = false;
+  const scenarios::Overrides& o = s.overrides;
+  if (o.ring_length_m) c.ring_length_m = *o.ring_length_m;
+  if (o.radius_m) c.radius_m = *o.radius_m;
+  if (o.inflow_vph) c.inflow_vph = *o.inflow_vph;
+  if (o.ramp_inflow_vph) c.ramp_inflow_vph = *o.ramp_inflow_vph;
+  return c;
+}
+
+env::Moments across_rollouts(const std::vector<double>& values) { return env::moments(values); }
+
+}  // namespace mtc::eval

@@ -1,0 +1,38 @@
+#pragma once
+// The paper's evaluation protocol, torch-free: rollout seeds, densities, the grids the
+// sweeps run and how a grid setting is applied to a run's environment config.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "env/baseline.h"
+#include "env/config.h"
+
+namespace mtc::eval {
+
+// Density of `vehicles` on a loop of `length_m` metres, in veh/km (ring: 22 / L).
+double density_veh_per_km(int vehicles, double length_m);
+
+// The ring lengths of the paper's Fig. 3 densities [76, 80, 85, 90, 95, 100, 104.5] veh/km
+// (the authors' plotting notebook): L 290, 275, 259, 244, 232, 220, 210 m.
+const std::vector<double>& paper_ring_densities();
+std::vector<double> paper_ring_lengths_m();
+
+// The seed of evaluation rollout k: distinct per k, and disjoint in practice from the
+// training envs' seeds (a different derivation salt).
+uint64_t rollout_seed(uint64_t eval_seed, int32_t k);
+
+// The settings `mtc sweep` evaluates for env: the ring at the paper's seven densities, the
+// other environments' "eval" grid from env::paper_grids (figure eight r 18..32, the
+// intersection's single setting, the five merge pairs, bottleneck F 2300 / 2500).
+std::vector<env::BaselineSetting> sweep_settings(std::string_view env);
+
+// A run's env config at one setting: network randomisation off, the setting's network size
+// / inflows written into the config's evaluation fields.
+env::EnvConfig at_setting(env::EnvConfig c, const env::BaselineSetting& s);
+
+// Mean and population std (numpy's default, ddof 0) across rollouts.
+env::Moments across_rollouts(const std::vector<double>& values);
+
+}  // namespace mtc::eval

@@ -1,0 +1,153 @@
+#include "eval/results.h"
+
+#include <fmt/format.h>
+
+#include "eval/protocol.h"
+
+namespace mtc::eval {
+namespace {
+
+nlohmann::json moments_json(const env::Moments& m) { return {{"mean", m.mean}, {"std", m.std}}; }
+
+}  // namespace
+
+env::Moments east_west_queue(const EvalResult& r, bool* present) {
+  for (const auto& [g, m] : r.stopped) {
+    if (g == "east_west_approaches") {
+      if (present) *present = true;
+      return m;
+    }
+  }
+  if (present) *present = false;
+  return {-1.0, 0.0};
+}
+
+nlohmann::json to_json(const EvalResult& r) {
+  nlohmann::json j = {{"env", r.env},
+                      {"observation", r.observation},
+                      {"controller", r.all_hv ? "all_hv" : "policy"},
+                      {"stochastic", r.stochastic},
+                      {"paper_metric", r.paper_metric},
+                      {"metric_mean", r.metric.mean},
+                      {"metric_std", r.metric.std},
+                      {"mean_speed", moments_json(r.mean_speed)},
+                      {"outflow_vph", moments_json(r.outflow)},
+                      {"episode_return", moments_json(r.episode_return)},
+                      {"speed_window_s", r.speed_window_s},
+                      {"outflow_window_s", r.outflow_window_s},
+                      {"vehicles", r.vehicles},
+                      {"network_length_m", r.network_length_m},
+                      {"density_veh_per_km", r.density_veh_per_km},
+                      {"terminated", r.terminated},
+                      {"collisions", r.collisions}};
+  nlohmann::json stopped = nlohmann::json::object();
+  for (const auto& [g, m] : r.stopped) stopped[g] = moments_json(m);
+  j["stopped_at_end"] = stopped;
+  nlohmann::json rolls = nlohmann::json::array();
+  for (const RolloutResult& rr : r.rollouts) {
+    nlohmann::json jr = {{"seed", rr.seed},
+                         {"metric", rr.metric},
+                         {"mean_speed_mps", rr.mean_speed_mps},
+                         {"outflow_vph", rr.outflow_vph},
+                         {"episode_return", rr.episode_return},
+                         {"length", rr.length},
+                         {"terminated", rr.terminated},
+                         {"collisions", rr.collisions}};
+    for (const auto& [g, n] : rr.stopped) jr["stopped_" + g] = n;
+    rolls.push_back(jr);
+  }
+  j["rollouts"] = rolls;
+  return j;
+}
+
+std::string summary_line(const EvalResult& r) {
+  const bool outflow = r.paper_metric == "outflow";
+  std::string s = fmt::format(
+      "{} {}: {} {:.{}f} ± {:.{}f} {} ({} rollouts, {} over the last {:.0f} s)", r.env,
+      r.all_hv ? "all-HV" : r.observation, r.paper_metric, r.metric.mean, outflow ? 1 : 3,
+      r.metric.std, outflow ? 1 : 3, outflow ? "veh/h" : "m/s", r.rollouts.size(),
+      outflow ? "outflow" : "mean speed", outflow ? r.outflow_window_s : r.speed_window_s);
+  if (r.density_veh_per_km > 0) s += fmt::format(", density {:.1f} veh/km", r.density_veh_per_km);
+  bool q = false;
+  const env::Moments ew = east_west_queue(r, &q);
+  if (q) s += fmt::format(", E/W stopped at the end {:.1f} ± {:.1f}", ew.mean, ew.std);
+  if (r.terminated > 0) s += fmt::format(", {} rollouts ended early (crash)", r.terminated);
+  return s;
+}
+
+std::vector<SweepRow> run_sweep(const rl::RunConfig& run, const Policy& policy,
+                                const EvalOptions& o,
+                                const std::function<void(size_t, size_t, const std::string&)>&
+                                    progress) {
+  const std::vector<env::BaselineSetting> settings = sweep_settings(run.env.env);
+  std::vector<SweepRow> rows;
+  for (size_t k = 0; k < settings.size(); ++k) {
+    if (progress) progress(k, settings.size(), settings[k].label);
+    const env::EnvConfig c = at_setting(run.env, settings[k]);
+    EvalOptions plain = o;
+    plain.record_time_space = plain.record_final_frame = false;
+    SweepRow row{settings[k], evaluate(run, c, &policy, plain), evaluate(run, c, nullptr, plain)};
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string sweep_csv(const std::vector<SweepRow>& rows) {
+  std::string csv =
+      "env,observation,setting,x,density_veh_per_km,paper_metric,policy_mean,policy_std,hv_mean,"
+      "hv_std,gain_pct,policy_terminated,policy_ew_queue,hv_ew_queue\n";
+  for (const SweepRow& r : rows) {
+    bool q = false;
+    const env::Moments pq = east_west_queue(r.policy, &q), hq = east_west_queue(r.hv, nullptr);
+    const double gain =
+        r.hv.metric.mean != 0 ? 100.0 * (r.policy.metric.mean / r.hv.metric.mean - 1.0) : 0.0;
+    csv += fmt::format("{},{},{},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{},{},{}\n",
+                       r.policy.env, r.policy.observation, r.setting.label, r.setting.x,
+                       r.policy.density_veh_per_km, r.policy.paper_metric, r.policy.metric.mean,
+                       r.policy.metric.std, r.hv.metric.mean, r.hv.metric.std, gain,
+                       r.policy.terminated, q ? fmt::format("{:.2f}", pq.mean) : "",
+                       q ? fmt::format("{:.2f}", hq.mean) : "");
+  }
+  return csv;
+}
+
+nlohmann::json sweep_json(const std::vector<SweepRow>& rows) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const SweepRow& r : rows) {
+    a.push_back({{"setting", r.setting.label},
+                 {"x", r.setting.x},
+                 {"policy", to_json(r.policy)},
+                 {"all_hv", to_json(r.hv)}});
+  }
+  return a;
+}
+
+}  // namespace mtc::eval
+
+#include "io/network_plot.h"
+
+namespace mtc::eval {
+
+std::string write_time_space_figure(const std::string& dir, const std::string& stem,
+                                    const std::string& title, const EvalResult& r,
+                                    double warmup_end_s, std::string* warning) {
+  io::TimeSpaceSpec spec;
+  spec.title = title;
+  spec.road_length_m = r.time_space_road_m;
+  spec.warmup_end_s = warmup_end_s;
+  spec.max_speed_mps = 8.0;
+  return io::write_time_space(dir, stem, r.time_space, spec, warning);
+}
+
+std::string write_final_frame_figure(const std::string& dir, const std::string& stem,
+                                     const std::string& title, const EvalResult& r,
+                                     std::string* warning) {
+  if (!r.final_frame) {
+    if (warning) *warning = "no final frame was recorded (the rollout ended early)";
+    return "";
+  }
+  const FinalFrame& f = *r.final_frame;
+  return io::write_network_plot(dir, stem, title, f.network, f.params, f.state, warning);
+}
+
+}  // namespace mtc::eval
