@@ -90,5 +90,29 @@ h3=$("$MTC" simulate ring --steps 800 --seed 6 --no-emission --out "$TMP/c" --js
 [[ "$h1" == "$h2" ]] || { echo "FAIL: same seed gave $h1 vs $h2"; fails=$((fails+1)); }
 [[ "$h1" != "$h3" ]] || { echo "FAIL: different seeds gave the same hash"; fails=$((fails+1)); }
 
+# mtc eval / sweep: clear errors for bad run folders; a tiny run evaluates twice to the same
+# eval.json numbers and sweeps the ring's seven densities.
+expect_error "run folder '.*' does not exist" eval "$TMP/no-such-run"
+mkdir -p "$TMP/empty-run"
+expect_error "not a run folder" eval "$TMP/empty-run"
+if "$MTC" train ring --obs precise --profile fast --iterations 1 --set sim.horizon_steps=200 \
+     --set sim.warmup_steps=100 --out "$TMP/tiny" --quiet >/dev/null; then
+  cp "$TMP/tiny/config.yaml" "$TMP/empty-run/config.yaml"
+  expect_error "has no checkpoint.pt" eval "$TMP/empty-run"
+  "$MTC" eval "$TMP/tiny" --rollouts 3 --threads 2 >/dev/null 2>&1 && cp "$TMP/tiny/eval.json" "$TMP/e1.json"
+  "$MTC" eval "$TMP/tiny" --rollouts 3 --threads 1 >/dev/null 2>&1 && cp "$TMP/tiny/eval.json" "$TMP/e2.json"
+  if ! cmp -s "$TMP/e1.json" "$TMP/e2.json"; then echo "FAIL: eval.json differs between runs"; fails=$((fails+1)); fi
+  grep -q '"metric_mean"' "$TMP/e1.json" || { echo "FAIL: eval.json lacks metric_mean"; fails=$((fails+1)); }
+  if "$MTC" sweep "$TMP/tiny" --rollouts 1 >/dev/null 2>&1; then
+    rows=$(($(wc -l <"$TMP/tiny/sweep.csv") - 1))
+    [[ $rows -eq 7 ]] || { echo "FAIL: ring sweep has $rows rows"; fails=$((fails+1)); }
+  else
+    echo "FAIL: mtc sweep failed"; fails=$((fails+1))
+  fi
+  echo "ok: eval is deterministic, sweep wrote its rows"
+else
+  echo "FAIL: tiny training run failed"; fails=$((fails+1))
+fi
+
 if [[ $fails -ne 0 ]]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

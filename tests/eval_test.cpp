@@ -1,13 +1,12 @@
 // The evaluation protocol: metric windows, std across rollouts, densities, determinism,
 // and a tiny train -> eval -> sweep run end to end.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
-
-#include <unistd.h>
 
 #include "eval/evaluator.h"
 #include "eval/figures.h"
@@ -184,10 +183,10 @@ TEST(EvalDeterminism, SameRunSameFlagsSameNumbers) {
   const eval::EvalResult rec = eval::evaluate(c, at, policy.get(), o);
   EXPECT_EQ(eval::to_json(rec).dump(), a);
   ASSERT_FALSE(rec.time_space.empty());
-  EXPECT_DOUBLE_EQ(rec.time_space_road_m, at.ring_length_m);
+  EXPECT_NEAR(rec.time_space_road_m, at.ring_length_m, 0.5);  // + four 0.1 m junction lanes
   for (const auto& p : rec.time_space) {
     ASSERT_GE(p.position_m, 0.0f);
-    ASSERT_LT(p.position_m, at.ring_length_m);
+    ASSERT_LT(p.position_m, rec.time_space_road_m);
   }
   // Samples every 0.5 s through warm-up and horizon (30 s): 60 samples of 22 vehicles.
   EXPECT_EQ(rec.time_space.size(), 60u * 22u);
@@ -222,7 +221,9 @@ TEST(EvalEndToEnd, TrainOneIterationEvaluateAndSweep) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header, "x,all_HV_mean,all_HV_std,precise_mean,precise_std");
-  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) EXPECT_FALSE(png.empty()) << warning;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_FALSE(png.empty()) << warning;
+  }
 }
 
 }  // namespace

@@ -55,15 +55,12 @@ void run_eval(const EvalFlags& f) {
 
   nlohmann::json j = eval::to_json(r);
   j["run"] = f.run;
-  j["protocol"] = {{"rollouts", f.rollouts},   {"stochastic", f.stochastic},
-                   {"engine", f.engine},       {"seed", f.seed},
-                   {"randomize_network", false}, {"set", f.set}};
-  j["setting"] = {{"ring_length_m", cfg.env.ring_length_m},
-                  {"radius_m", cfg.env.radius_m},
-                  {"inflow_vph", cfg.env.inflow_vph},
-                  {"ramp_inflow_vph", cfg.env.ramp_inflow_vph},
-                  {"warmup_steps", cfg.env.warmup_steps},
-                  {"horizon_steps", cfg.env.horizon_steps}};
+  j["protocol"] = {{"rollouts", f.rollouts}, {"stochastic", f.stochastic}, {"engine", f.engine},
+                   {"seed", f.seed},         {"randomize_network", false}, {"set", f.set}};
+  j["setting"] = {
+      {"ring_length_m", cfg.env.ring_length_m}, {"radius_m", cfg.env.radius_m},
+      {"inflow_vph", cfg.env.inflow_vph},       {"ramp_inflow_vph", cfg.env.ramp_inflow_vph},
+      {"warmup_steps", cfg.env.warmup_steps},   {"horizon_steps", cfg.env.horizon_steps}};
   if (policy) {
     const eval::PolicyInfo info = eval::policy_info(*policy);
     j["checkpoint"] = {{"iteration", info.iteration},
@@ -73,15 +70,16 @@ void run_eval(const EvalFlags& f) {
   }
   j["git_rev"] = io::git_revision();
   const std::string suffix = f.all_hv ? "_all_hv" : "";
-  const std::string json_path = (std::filesystem::path(f.run) / ("eval" + suffix + ".json")).string();
+  const std::string json_path =
+      (std::filesystem::path(f.run) / ("eval" + suffix + ".json")).string();
   io::write_file_atomic(json_path, j.dump(2) + "\n");
 
   std::vector<std::string> written = {json_path};
   std::string warning;
   if (f.time_space) {
-    const std::string title = fmt::format(
-        "{} {}: time-space diagram of rollout 0 ({:.0f} m loop)", r.env,
-        f.all_hv ? "all-HV" : r.observation + " policy", r.time_space_road_m);
+    const std::string title =
+        fmt::format("{} {}: time-space diagram of rollout 0 ({:.0f} m loop)", r.env,
+                    f.all_hv ? "all-HV" : r.observation + " policy", r.time_space_road_m);
     const std::string png = eval::write_time_space_figure(
         f.run, "time_space" + suffix, title, r, cfg.env.warmup_steps * cfg.env.dt_s, &warning);
     written.push_back(png.empty() ? f.run + "/time_space" + suffix + ".csv" : png);
@@ -95,7 +93,8 @@ void run_eval(const EvalFlags& f) {
     }
     const std::string title = fmt::format("{} {}: rollout 0 at the end of the episode{}", r.env,
                                           f.all_hv ? "all-HV" : r.observation + " policy", queue);
-    const std::string png = eval::write_final_frame_figure(f.run, "final_frame" + suffix, title, r, &warning);
+    const std::string png =
+        eval::write_final_frame_figure(f.run, "final_frame" + suffix, title, r, &warning);
     if (!png.empty()) written.push_back(png);
   }
   if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
@@ -115,7 +114,8 @@ void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "eval", "evaluate a run's checkpoint with the paper's protocol (writes RUN/eval.json)");
   cmd->add_option("run", f->run, "run folder (from mtc train)")->required();
-  cmd->add_option("--rollouts", f->rollouts, "rollouts (the paper: 10)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--rollouts", f->rollouts, "rollouts (the paper: 10)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_flag("--stochastic", f->stochastic, "sample actions instead of the policy mean");
   add_engine_flag(cmd, f->engine);
   cmd->add_option("--set", f->set,

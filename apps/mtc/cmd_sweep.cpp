@@ -43,8 +43,11 @@ void run_sweep_cmd(const SweepFlags& f) {
   nlohmann::json j = {{"run", f.run},
                       {"env", cfg.env.env},
                       {"observation", cfg.env.observation},
-                      {"protocol", {{"rollouts", f.rollouts}, {"stochastic", f.stochastic},
-                                    {"seed", f.seed}, {"engine", "native"}}},
+                      {"protocol",
+                       {{"rollouts", f.rollouts},
+                        {"stochastic", f.stochastic},
+                        {"seed", f.seed},
+                        {"engine", "native"}}},
                       {"git_rev", io::git_revision()},
                       {"rows", eval::sweep_json(rows)}};
   const std::filesystem::path dir(f.run);

@@ -60,7 +60,7 @@ std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::
   return p;
 }
 
-EvalResult evaluate(const rl::RunConfig& run, const env::EnvConfig& c, const Policy* policy,
+EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const Policy* policy,
                     const EvalOptions& o) {
   if (o.rollouts < 1) throw std::invalid_argument("evaluation needs at least one rollout");
   at::set_num_threads(1);  // as in training: parallelism comes from the env threads
@@ -120,11 +120,13 @@ EvalResult evaluate(const rl::RunConfig& run, const env::EnvConfig& c, const Pol
       const scenarios::Scenario& sc = vec.env(0).scenario();
       r.paper_metric = sc.paper_metric;
       r.vehicles = vec.env(0).state().num_active;
-      r.network_length_m = sc.loop_length_m > 0   ? sc.loop_length_m
+      r.network_length_m = sc.loop_length_m > 0        ? sc.loop_length_m
                            : sc.network.routes.empty() ? 0.0
                                                        : sc.network.route_length_m(0);
-      r.density_veh_per_km =
-          sc.loop_length_m > 0 ? density_veh_per_km(r.vehicles, sc.loop_length_m) : 0.0;
+      // The paper's ring density is 22 / L of the nominal length (the lap is 0.4 m longer:
+      // four 0.1 m junction lanes); the figure eight's is 14 / lap.
+      const double lap = cfg.env == "ring" ? cfg.ring_length_m : sc.loop_length_m;
+      r.density_veh_per_km = lap > 0 ? density_veh_per_km(r.vehicles, lap) : 0.0;
     }
     std::vector<uint8_t> done(n, 0);
     int32_t remaining = n;

@@ -61,9 +61,9 @@ struct RolloutResult {
 struct EvalResult {
   std::string env, observation, paper_metric;
   bool all_hv = false, stochastic = false;
-  int32_t vehicles = 0;            // at the start of the RL period of rollout 0 (ring 22)
-  double network_length_m = 0.0;   // one lap (ring, figure eight), else route 0's length
-  double density_veh_per_km = 0.0; // vehicles / lap (ring, figure eight), else 0
+  int32_t vehicles = 0;             // at the start of the RL period of rollout 0 (ring 22)
+  double network_length_m = 0.0;    // one lap (ring, figure eight), else route 0's length
+  double density_veh_per_km = 0.0;  // vehicles / lap (ring, figure eight), else 0
   double speed_window_s = 0.0, outflow_window_s = 0.0;
   std::vector<RolloutResult> rollouts;
   env::Moments metric, mean_speed, outflow, episode_return;

@@ -15,7 +15,7 @@ namespace {
 
 std::string column_name(const std::string& s) {
   std::string out;
-  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  for (char c : s) out.push_back(std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
   return out;
 }
 
@@ -24,9 +24,10 @@ std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) 
 std::string header(const std::string& first, const std::vector<Series>& series) {
   std::string h = first;
   for (const Series& s : series) {
-    h += "," + column_name(s.name) + "_mean," + column_name(s.name) + "_std";
+    h += fmt::format(",{0}_mean,{0}_std", column_name(s.name));
   }
-  return h + "\n";
+  h += '\n';
+  return h;
 }
 
 std::string finish(const std::string& dir, const std::string& stem, std::string* warning) {
@@ -52,8 +53,8 @@ std::string write_line_figure(const std::string& dir, const std::string& stem,
   for (size_t i = 0; i < x.size(); ++i) {
     csv += fmt::format("{:.4f}", x[i]);
     for (const Series& s : series) {
-      csv += "," + cell(i < s.mean.size() ? s.mean[i] : NAN) + "," +
-             cell(i < s.std.size() ? s.std[i] : NAN);
+      csv += fmt::format(",{},{}", cell(i < s.mean.size() ? s.mean[i] : NAN),
+                         cell(i < s.std.size() ? s.std[i] : NAN));
     }
     csv += "\n";
   }
@@ -83,14 +84,13 @@ std::string write_line_figure(const std::string& dir, const std::string& stem,
 std::string write_bar_figure(const std::string& dir, const std::string& stem,
                              const std::string& title, const std::string& ylabel,
                              const std::vector<std::string>& categories,
-                             const std::vector<Series>& series, std::string* warning,
-                             double ymin) {
+                             const std::vector<Series>& series, std::string* warning, double ymin) {
   std::string csv = header("category", series);
   for (size_t i = 0; i < categories.size(); ++i) {
     csv += categories[i];
     for (const Series& s : series) {
-      csv += "," + cell(i < s.mean.size() ? s.mean[i] : NAN) + "," +
-             cell(i < s.std.size() ? s.std[i] : NAN);
+      csv += fmt::format(",{},{}", cell(i < s.mean.size() ? s.mean[i] : NAN),
+                         cell(i < s.std.size() ? s.std[i] : NAN));
     }
     csv += "\n";
   }
@@ -110,9 +110,8 @@ std::string write_bar_figure(const std::string& dir, const std::string& stem,
       fmt::arg("yl", io::gnuplot_escape(ylabel)), fmt::arg("ymin", ymin));
   for (size_t k = 0; k < series.size(); ++k) {
     script += fmt::format("{}'{}.csv' every ::1 using {}:{}{} {} title '{}' noenhanced",
-                          k ? ", \\\n     " : "", stem, 2 + 2 * k, 3 + 2 * k,
-                          k ? "" : ":xtic(1)", series[k].style,
-                          io::gnuplot_escape(series[k].name));
+                          k ? ", \\\n     " : "", stem, 2 + 2 * k, 3 + 2 * k, k ? "" : ":xtic(1)",
+                          series[k].style, io::gnuplot_escape(series[k].name));
   }
   script += "\n";
   io::write_file_atomic((fs::path(dir) / (stem + ".gp")).string(), script);

@@ -19,7 +19,8 @@ void RecordingEngine::reset(const scenarios::Scenario& sc, sim::State& s) {
   offsets_.assign(net.lanes.size(), -1.0);
   if (!net.routes.empty()) {
     const sim::Route& r = net.routes[0];
-    for (int32_t k = 0; k < r.lanes.count; ++k) offsets_[net.route_lane(0, k)] = net.route_offset(0, k);
+    for (int32_t k = 0; k < r.lanes.count; ++k)
+      offsets_[net.route_lane(0, k)] = net.route_offset(0, k);
     loop_ = sc.loop_length_m;
     road_length_m = loop_ > 0 ? loop_ : net.route_length_m(0);
   }
@@ -35,8 +36,8 @@ void RecordingEngine::step(const scenarios::Scenario& sc, sim::State& s) {
       if (!s.active[id] || offsets_[s.lane[id]] < 0) continue;
       double x = offsets_[s.lane[id]] + s.pos_m[id];
       if (loop_ > 0) x = std::fmod(x, loop_);
-      samples.push_back({t, static_cast<float>(x), static_cast<float>(s.speed_mps[id]), id,
-                         s.is_rv[id] != 0});
+      samples.push_back(
+          {t, static_cast<float>(x), static_cast<float>(s.speed_mps[id]), id, s.is_rv[id] != 0});
     }
   }
   if (step_ == total_steps_) final_frame = FinalFrame{sc.network, sc.params, s};

@@ -131,8 +131,8 @@ std::string write_grid_figure(const std::string& dir, const std::string& stem,
     const std::string title =
         env == "ring" ? "Ring: mean speed over the last 100 s vs density (Fig. 3 left)"
                       : "Figure eight: mean speed over the RL period vs density (Fig. 4 left)";
-    return write_line_figure(dir, stem, title, "density (veh/km)", "mean speed (m/s)",
-                             curves[0].x, series, warning);
+    return write_line_figure(dir, stem, title, "density (veh/km)", "mean speed (m/s)", curves[0].x,
+                             series, warning);
   }
   const std::vector<std::string>& cats = curves[0].labels;
   if (env == "bottleneck" || env == "intersection") {
@@ -152,17 +152,17 @@ std::string write_grid_figure(const std::string& dir, const std::string& stem,
                             "outflow (veh/h)", cats, series, warning, 1000.0);
   }
   if (env == "merge") {
-    return write_bar_figure(dir, stem, "Merge: mean speed over the rollout per inflow pair (Fig. 4 right)",
+    return write_bar_figure(dir, stem,
+                            "Merge: mean speed over the rollout per inflow pair (Fig. 4 right)",
                             "mean speed (m/s)", cats, series, warning);
   }
   return write_bar_figure(dir, stem, "Intersection: mean speed over the episode",
                           "mean speed (m/s)", cats, series, warning);
 }
 
-std::string write_grid_figure(const std::string& dir, const std::string& stem,
-                              const std::string& env,
-                              const std::vector<std::pair<std::string, std::vector<SweepRow>>>& runs,
-                              std::string* warning) {
+std::string write_grid_figure(
+    const std::string& dir, const std::string& stem, const std::string& env,
+    const std::vector<std::pair<std::string, std::vector<SweepRow>>>& runs, std::string* warning) {
   std::vector<GridCurve> curves;
   for (const auto& [name, rows] : runs) {
     auto [p, h] = curves_from_sweep(name, sweep_json(rows));
@@ -173,16 +173,16 @@ std::string write_grid_figure(const std::string& dir, const std::string& stem,
 }
 
 std::string sweep_table(const std::vector<SweepRow>& rows) {
-  std::string md = "| setting | density (veh/km) | policy | all-HV | policy vs all-HV |\n"
-                   "|---|---|---|---|---|\n";
+  std::string md =
+      "| setting | density (veh/km) | policy | all-HV | policy vs all-HV |\n"
+      "|---|---|---|---|---|\n";
   for (const SweepRow& r : rows) {
     const bool outflow = r.policy.paper_metric == "outflow";
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", r.setting.label,
-                      r.policy.density_veh_per_km > 0
-                          ? fmt::format("{:.1f}", r.policy.density_veh_per_km)
-                          : "—",
-                      fmt_m(r.policy.metric, outflow), fmt_m(r.hv.metric, outflow),
-                      pct(r.policy.metric.mean, r.hv.metric.mean));
+    md += fmt::format(
+        "| {} | {} | {} | {} | {} |\n", r.setting.label,
+        r.policy.density_veh_per_km > 0 ? fmt::format("{:.1f}", r.policy.density_veh_per_km) : "—",
+        fmt_m(r.policy.metric, outflow), fmt_m(r.hv.metric, outflow),
+        pct(r.policy.metric.mean, r.hv.metric.mean));
   }
   return md;
 }
@@ -233,8 +233,9 @@ void reproduce(const ReproduceOptions& o) {
       rl::RunConfig cfg = rl::load_run_config(env::default_config_path(e), e);
       rl::apply_profile(cfg.train, o.budget == "paper" ? "paper" : "fast");
       cfg.env.observation = obs;
-      cfg.train.iterations =
-          o.iterations > 0 ? o.iterations : o.budget == "paper" ? 200 : quick_iterations(e);
+      cfg.train.iterations = o.iterations > 0      ? o.iterations
+                             : o.budget == "paper" ? 200
+                                                   : quick_iterations(e);
       rl::apply_run_overrides(cfg, o.set);
       const auto summary = read_json(dir / "summary.json");
       const bool trained = summary && summary->value("iterations", 0) >= cfg.train.iterations;
@@ -267,17 +268,20 @@ void reproduce(const ReproduceOptions& o) {
         const EvalResult r = evaluate(run, at, policy.get(), eo);
         nlohmann::json j = to_json(r);
         j["run"] = dir.string();
-        j["protocol"] = {{"rollouts", o.rollouts}, {"stochastic", false}, {"engine", "native"},
-                         {"seed", 0}, {"randomize_network", false}};
+        j["protocol"] = {{"rollouts", o.rollouts},
+                         {"stochastic", false},
+                         {"engine", "native"},
+                         {"seed", 0},
+                         {"randomize_network", false}};
         j["git_rev"] = io::git_revision();
         io::write_file_atomic((dir / "eval.json").string(), j.dump(2) + "\n");
         fmt::print(stderr, "  {}\n", summary_line(r));
         std::string warning;
         if (ts) {
-          write_time_space_figure(figs.string(), ts_png.stem().string(),
-                                  fmt::format("Ring, {} policy (rollout 0, {:.0f} m)", obs,
-                                              r.time_space_road_m),
-                                  r, run.env.warmup_steps * run.env.dt_s, &warning);
+          write_time_space_figure(
+              figs.string(), ts_png.stem().string(),
+              fmt::format("Ring, {} policy (rollout 0, {:.0f} m)", obs, r.time_space_road_m), r,
+              run.env.warmup_steps * run.env.dt_s, &warning);
         }
         if (frame) {
           std::string q;
@@ -288,10 +292,10 @@ void reproduce(const ReproduceOptions& o) {
                                    "Intersection, image policy, end of the episode" + q, r,
                                    &warning);
         }
-        const auto rows = run_sweep(run, *policy, eval_options(o), [&](size_t k, size_t n,
-                                                                       const std::string& l) {
-          fmt::print(stderr, "  sweep {}/{}: {}\n", k + 1, n, l);
-        });
+        const auto rows =
+            run_sweep(run, *policy, eval_options(o), [&](size_t k, size_t n, const std::string& l) {
+              fmt::print(stderr, "  sweep {}/{}: {}\n", k + 1, n, l);
+            });
         nlohmann::json sj = {{"run", dir.string()},
                              {"env", e},
                              {"observation", obs},
@@ -323,9 +327,10 @@ void reproduce(const ReproduceOptions& o) {
       io::write_file_atomic((figs / (e + "_eval_all_hv.json")).string(), to_json(r).dump(2) + "\n");
       std::string warning;
       if (e == "ring") {
-        write_time_space_figure(figs.string(), "ring_time_space_all_hv",
-                                fmt::format("Ring, all HVs (rollout 0, {:.0f} m)", r.time_space_road_m),
-                                r, run.env.warmup_steps * run.env.dt_s, &warning);
+        write_time_space_figure(
+            figs.string(), "ring_time_space_all_hv",
+            fmt::format("Ring, all HVs (rollout 0, {:.0f} m)", r.time_space_road_m), r,
+            run.env.warmup_steps * run.env.dt_s, &warning);
       } else {
         std::string q;
         for (const auto& [g, n] : r.rollouts[0].stopped) {
@@ -351,14 +356,16 @@ void reproduce(const ReproduceOptions& o) {
       o.command, io::git_revision(), io::utc_timestamp(), io::machine_name(), o.budget,
       o.budget == "paper" ? "paper" : "fast",
       o.iterations > 0 ? fmt::format(", {} iterations per run", o.iterations) : "", o.rollouts);
-  md += "## Results beside the paper\n\n"
-        "Metric: ring mean speed over the last 100 s; figure eight, intersection and merge mean "
-        "speed over the RL period (m/s); bottleneck outflow over the last 500 s (veh/h). "
-        "All-HV rows use the same seeds and protocol as the policies.\n\n"
-        "| env | setting | all-HV | image | precise | position | image vs precise | image vs "
-        "all-HV | paper all-HV | paper image | paper precise | paper image vs precise |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::string runs_md = "| run | iterations | env steps | train time (s) | weights |\n|---|---|---|---|---|\n";
+  md +=
+      "## Results beside the paper\n\n"
+      "Metric: ring mean speed over the last 100 s; figure eight, intersection and merge mean "
+      "speed over the RL period (m/s); bottleneck outflow over the last 500 s (veh/h). "
+      "All-HV rows use the same seeds and protocol as the policies.\n\n"
+      "| env | setting | all-HV | image | precise | position | image vs precise | image vs "
+      "all-HV | paper all-HV | paper image | paper precise | paper image vs precise |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string runs_md =
+      "| run | iterations | env steps | train time (s) | weights |\n|---|---|---|---|---|\n";
   std::vector<std::string> goal_notes;
   for (const std::string& e : envs) {
     std::map<std::string, nlohmann::json> sweeps;
@@ -366,10 +373,10 @@ void reproduce(const ReproduceOptions& o) {
       const fs::path dir = runs / (e + "-" + obs);
       if (auto sj = read_json(dir / "sweep.json")) sweeps[obs] = sj->at("rows");
       if (auto s = read_json(dir / "summary.json")) {
-        runs_md += fmt::format("| {}-{} | {} | {} | {:.0f} | `{}` |\n", e, obs,
-                               s->value("iterations", 0), s->value("env_steps", 0),
-                               s->value("train_seconds", 0.0),
-                               s->value("weights_digest", std::string()));
+        runs_md +=
+            fmt::format("| {}-{} | {} | {} | {:.0f} | `{}` |\n", e, obs, s->value("iterations", 0),
+                        s->value("env_steps", 0), s->value("train_seconds", 0.0),
+                        s->value("weights_digest", std::string()));
       }
     }
     if (!sweeps.count("image")) continue;
@@ -395,14 +402,12 @@ void reproduce(const ReproduceOptions& o) {
       std::string paper_gap = e == "merge" ? paper_merge_gap(label) : "";
       if (paper) paper_gap = pct(paper->image.mean, paper->precise.mean);
       if (e == "ring" || e == "figure_eight") paper_gap = "same level (figure only)";
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", e,
-                        setting, cellm(hv), cellm(im), cellm(pr), cellm(po),
-                        im && pr ? pct(im->mean, pr->mean) : "—",
-                        im && hv ? pct(im->mean, hv->mean) : "—",
-                        paper ? fmt_m(paper->hv, outflow) : "—",
-                        paper ? fmt_m(paper->image, outflow) : "—",
-                        paper ? fmt_m(paper->precise, outflow) : "—",
-                        paper_gap.empty() ? "—" : paper_gap);
+      md += fmt::format(
+          "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", e, setting, cellm(hv),
+          cellm(im), cellm(pr), cellm(po), im && pr ? pct(im->mean, pr->mean) : "—",
+          im && hv ? pct(im->mean, hv->mean) : "—", paper ? fmt_m(paper->hv, outflow) : "—",
+          paper ? fmt_m(paper->image, outflow) : "—", paper ? fmt_m(paper->precise, outflow) : "—",
+          paper_gap.empty() ? "—" : paper_gap);
       if (im && pr && hv) {
         ++n;
         within2 += im->mean >= pr->mean * 0.98;
@@ -416,10 +421,10 @@ void reproduce(const ReproduceOptions& o) {
           return fmt::format("{:.1f} ± {:.1f}", s["east_west_approaches"]["mean"].get<double>(),
                              s["east_west_approaches"]["std"].get<double>());
         };
-        md += fmt::format("| intersection | E/W vehicles stopped at the end | {} | {} | {} | — | — "
-                          "| — | 5 | 3 | 3 | — |\n",
-                          queue("image", "all_hv"), queue("image", "policy"),
-                          queue("precise", "policy"));
+        md += fmt::format(
+            "| intersection | E/W vehicles stopped at the end | {} | {} | {} | — | — "
+            "| — | 5 | 3 | 3 | — |\n",
+            queue("image", "all_hv"), queue("image", "policy"), queue("precise", "policy"));
       }
     }
     if (n > 0) {
@@ -428,29 +433,35 @@ void reproduce(const ReproduceOptions& o) {
           within2, n, beats_hv, n));
     }
   }
-  md += "\n## Goals (reported, not tuned for)\n\n"
-        "The issue's goals: the pixel policy matches the precise one within 2 % in ring and "
-        "figure eight at every density and beats all-HV everywhere; intersection, merge and "
-        "bottleneck image policies beat all-HV and come within the paper's gaps of precise.\n\n";
+  md +=
+      "\n## Goals (reported, not tuned for)\n\n"
+      "The issue's goals: the pixel policy matches the precise one within 2 % in ring and "
+      "figure eight at every density and beats all-HV everywhere; intersection, merge and "
+      "bottleneck image policies beat all-HV and come within the paper's gaps of precise.\n\n";
   for (const std::string& g : goal_notes) md += g + "\n";
   md += "\n## Figures\n\n";
   const std::pair<const char*, const char*> figures[] = {
-      {"ring_grid.png", "Ring: mean speed vs density, image / precise / position / all-HV (Fig. 3 left)"},
+      {"ring_grid.png",
+       "Ring: mean speed vs density, image / precise / position / all-HV (Fig. 3 left)"},
       {"ring_time_space_all_hv.png", "Ring time-space diagram, all HVs (Fig. 3 middle)"},
       {"ring_time_space_image.png", "Ring time-space diagram, image policy (Fig. 3 right)"},
-      {"ring_time_space_position.png", "Ring time-space diagram, position-only policy (Fig. 3 right)"},
+      {"ring_time_space_position.png",
+       "Ring time-space diagram, position-only policy (Fig. 3 right)"},
       {"figure_eight_grid.png", "Figure eight: mean speed vs density (Fig. 4 left)"},
       {"merge_grid.png", "Merge: mean speed per inflow pair (Fig. 4 right)"},
       {"intersection_final_all_hv.png", "Intersection at the end of an episode, all HVs (Fig. 5)"},
-      {"intersection_final_image.png", "Intersection at the end of an episode, image policy (Fig. 5)"},
+      {"intersection_final_image.png",
+       "Intersection at the end of an episode, image policy (Fig. 5)"},
       {"intersection_grid.png", "Intersection mean speed beside the paper's"},
       {"bottleneck_grid.png", "Bottleneck outflow per inflow beside the paper's"}};
   for (const auto& [file, caption] : figures) {
-    if (fs::exists(figs / file)) md += fmt::format("### {}\n\n![{}](figures/{})\n\n", caption, caption, file);
+    if (fs::exists(figs / file))
+      md += fmt::format("### {}\n\n![{}](figures/{})\n\n", caption, caption, file);
   }
   md += "## Runs\n\n" + runs_md +
         "\nEach run folder (`runs/<env>-<obs>/`) holds config.yaml, progress.csv, checkpoint.pt, "
-        "summary.json, eval.json (the config's own setting) and sweep.csv/.json (the paper's grid).\n";
+        "summary.json, eval.json (the config's own setting) and sweep.csv/.json (the paper's "
+        "grid).\n";
   io::write_file_atomic((out / "REPORT.md").string(), md);
   fmt::print("wrote {}\n", (out / "REPORT.md").string());
 }

@@ -31,10 +31,9 @@ std::string write_grid_figure(const std::string& dir, const std::string& stem,
                               const std::string& env, const std::vector<GridCurve>& curves,
                               std::string* warning);
 // Convenience for one run's sweep.
-std::string write_grid_figure(const std::string& dir, const std::string& stem,
-                              const std::string& env,
-                              const std::vector<std::pair<std::string, std::vector<SweepRow>>>& runs,
-                              std::string* warning);
+std::string write_grid_figure(
+    const std::string& dir, const std::string& stem, const std::string& env,
+    const std::vector<std::pair<std::string, std::vector<SweepRow>>>& runs, std::string* warning);
 
 // The sweep as a Markdown table (policy, all-HV, gain).
 std::string sweep_table(const std::vector<SweepRow>& rows);
@@ -45,9 +44,9 @@ struct ReproduceOptions {
   std::vector<std::string> envs;  // empty: all five
   int32_t threads = 1;
   int32_t rollouts = 10;
-  int32_t iterations = -1;        // > 0: every run trains this many (smoke runs)
-  std::vector<std::string> set;   // --set overrides for every run (smoke runs)
-  std::string command;            // the command line, for REPORT.md
+  int32_t iterations = -1;       // > 0: every run trains this many (smoke runs)
+  std::vector<std::string> set;  // --set overrides for every run (smoke runs)
+  std::string command;           // the command line, for REPORT.md
 };
 
 // The training iterations `budget` gives env (quick: sized for two cores; paper: 200).

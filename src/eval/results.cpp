@@ -75,10 +75,9 @@ std::string summary_line(const EvalResult& r) {
   return s;
 }
 
-std::vector<SweepRow> run_sweep(const rl::RunConfig& run, const Policy& policy,
-                                const EvalOptions& o,
-                                const std::function<void(size_t, size_t, const std::string&)>&
-                                    progress) {
+std::vector<SweepRow> run_sweep(
+    const rl::RunConfig& run, const Policy& policy, const EvalOptions& o,
+    const std::function<void(size_t, size_t, const std::string&)>& progress) {
   const std::vector<env::BaselineSetting> settings = sweep_settings(run.env.env);
   std::vector<SweepRow> rows;
   for (size_t k = 0; k < settings.size(); ++k) {

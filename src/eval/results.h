@@ -26,10 +26,9 @@ struct SweepRow {
 // Evaluates policy and all-HV at every sweep setting of the run's environment (same seeds
 // for both, so each pair differs only by the control). progress(k, n, label) is called
 // before setting k.
-std::vector<SweepRow> run_sweep(const rl::RunConfig& run, const Policy& policy,
-                                const EvalOptions& o,
-                                const std::function<void(size_t, size_t, const std::string&)>&
-                                    progress = nullptr);
+std::vector<SweepRow> run_sweep(
+    const rl::RunConfig& run, const Policy& policy, const EvalOptions& o,
+    const std::function<void(size_t, size_t, const std::string&)>& progress = nullptr);
 
 // sweep.csv: env,observation,setting,x,density_veh_per_km,paper_metric,policy_mean,
 // policy_std,hv_mean,hv_std,gain_pct,policy_terminated,(intersection) queues.
