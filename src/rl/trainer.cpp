@@ -102,6 +102,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
         "' already holds a run: pass --resume to continue it, or choose another --out");
   }
   check(cfg);
+  const std::string git_rev = io::git_revision();  // of the code that starts the run
   cfg.train.sgd_shards = resolved_shards(cfg);  // saved resolved: the run does not depend on "auto"
   io::ensure_writable_dir(opt.out);
   io::write_file_atomic(config_path, to_yaml(cfg));
@@ -264,7 +265,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
                             {"last_episode_reward_mean", result.last.reward_mean},
                             {"weights_digest", result.weights_digest},
                             {"threads", opt.threads},
-                            {"git_rev", io::git_revision()},
+                            {"git_rev", git_rev},
                             {"machine", io::machine_name()},
                             {"finished_utc", io::utc_timestamp()}};
   io::write_file_atomic(opt.out + "/summary.json", summary.dump(2) + "\n");
