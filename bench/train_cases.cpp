@@ -42,6 +42,7 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   const bool baseline = variant == "libtorch_fp32";
   cfg.sgd_shards = baseline ? 1 : 2;
   cfg.precision = variant == "sharded_bf16" ? "bf16" : "fp32";
+  cfg.channels_last = !baseline;  // the baseline is libtorch's default layout
   rl::NetSpec spec;
   spec.model = "cnn";
   spec.channels = channels;

@@ -171,6 +171,41 @@ TEST(Ppo, SameSeedSameWeightsForAnyThreadCountAnotherSeedOthers) {
   EXPECT_NE(one, train_toy(1, 8, 3));
 }
 
+// The CNN's SGD passes (channels-last fp32 and bf16 replicas) give the same weights on one
+// and on two threads.
+std::string cnn_update(int threads, const std::string& precision) {
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  TrainConfig cfg;
+  cfg.sgd_iters = 1;
+  cfg.minibatch = 16;
+  cfg.sgd_shards = 2;
+  cfg.precision = precision;
+  Ppo ppo(make_actor_critic(spec, 2, 5), cfg, threads);
+  SampleBatch b;
+  b.resize(1, 32, 2 * 84 * 84, 0, 2);
+  uint32_t x = 1;
+  for (auto& p : b.images) p = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+  for (int64_t i = 0; i < 32; ++i) {
+    b.advantages[i] = (i % 3) - 1.0f;
+    b.value_targets[i] = 0.5f;
+    b.logp[i] = -2.0f;
+    b.actions[2 * i] = 0.3f, b.actions[2 * i + 1] = -0.2f;
+  }
+  ppo.update(b, 0);
+  return weights_digest(ppo.model());
+}
+
+TEST(Ppo, CnnUpdateIsThreadCountInvariantInFp32AndBf16) {
+  at::set_num_threads(1);
+  for (const char* precision : {"fp32", "bf16"}) {
+    const std::string one = cnn_update(1, precision);
+    EXPECT_EQ(one, cnn_update(2, precision)) << precision;
+  }
+  EXPECT_NE(cnn_update(1, "fp32"), cnn_update(1, "bf16"));
+}
+
 TEST(Checkpoint, RoundTripContinuesExactlyLikeAnUninterruptedRun) {
   at::set_num_threads(1);
   const std::string path =

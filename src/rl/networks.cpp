@@ -30,6 +30,12 @@ NetImpl::NetImpl(const NetSpec& spec, int64_t outputs, double head_init_std) : s
     for (auto* b : {&conv1_->bias, &conv2_->bias, &fc_->bias, &head_->bias}) {
       torch::nn::init::zeros_(*b);
     }
+    if (spec.channels_last) {
+      torch::NoGradGuard no_grad;
+      for (auto* w : {&conv1_->weight, &conv2_->weight}) {
+        w->set_data(w->contiguous(at::MemoryFormat::ChannelsLast));
+      }
+    }
   } else if (spec.model == "mlp") {
     fc_ = register_module("fc", torch::nn::Linear(spec.input_dim, spec.hidden));
     fc2_ = register_module("fc2", torch::nn::Linear(spec.hidden, spec.hidden));
@@ -45,9 +51,11 @@ NetImpl::NetImpl(const NetSpec& spec, int64_t outputs, double head_init_std) : s
 
 torch::Tensor NetImpl::forward(const torch::Tensor& x) {
   if (spec_.model == "cnn") {
-    auto h = torch::relu(conv1_->forward(x));  // [N, 16, 21, 21]
+    const auto layout =
+        spec_.channels_last ? at::MemoryFormat::ChannelsLast : at::MemoryFormat::Contiguous;
+    auto h = torch::relu(conv1_->forward(x.contiguous(layout)));  // [N, 16, 21, 21]
     // TensorFlow's "same" for 4x4/2 on 21: one row/column before, two after.
-    h = torch::constant_pad_nd(h, {1, 2, 1, 2});
+    h = torch::constant_pad_nd(h, {1, 2, 1, 2}).contiguous(layout);
     h = torch::relu(conv2_->forward(h));  // [N, 32, 11, 11]
     h = torch::relu(fc_->forward(h.flatten(1)));
     return head_->forward(h);

@@ -16,6 +16,9 @@ struct NetSpec {
   int64_t channels = 1;       // cnn: stacked frames
   int64_t input_dim = 0;      // mlp: observation size
   int64_t hidden = 256;       // mlp width
+  // cnn: convolutions in channels-last layout (oneDNN's fast fp32 path on this CPU; the
+  // bf16 path is faster in the default layout). Changes rounding, not the function.
+  bool channels_last = false;
 };
 
 // One trunk + linear head with `outputs` units.

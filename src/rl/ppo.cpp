@@ -33,7 +33,9 @@ Ppo::Ppo(ActorCritic model, const TrainConfig& cfg, int threads)
       std::make_unique<torch::optim::Adam>(model_->parameters(), torch::optim::AdamOptions(cfg.lr));
   // (0 = auto is resolved by the trainer; a direct caller gets one shard.)
   for (int s = 0; s < std::max(1, cfg.sgd_shards); ++s) {
-    replicas_.push_back(ActorCritic(model_->spec(), model_->action_dim()));
+    NetSpec spec = model_->spec();
+    spec.channels_last = spec.model == "cnn" && cfg.precision == "fp32" && cfg.channels_last;
+    replicas_.push_back(ActorCritic(spec, model_->action_dim()));
     // bf16: the replicas compute in bfloat16 (AVX512-BF16 doubles the dot-product rate);
     // the master weights, their gradients and Adam stay fp32.
     if (cfg.precision == "bf16") replicas_.back()->to(torch::kBFloat16);

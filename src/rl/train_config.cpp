@@ -54,6 +54,8 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("sgd_shards", T::kInt, &t.sgd_shards, 0, 1024,
       "minibatch gradient in this many parts, run in parallel (0: 2 for cnn, 1 for mlp); "
       "results depend on it, not on --threads");
+  add("channels_last", T::kBool, &t.channels_last, 0, 0,
+      "fp32 SGD passes: convolutions in channels-last layout (faster here; changes rounding)");
   add("episodes_per_batch", T::kInt, &t.episodes_per_batch, 1, 1e6, "train batch = horizon x this");
   add("envs", T::kInt, &t.envs, 1, 4096, "rollout environments");
   add("iterations", T::kInt, &t.iterations, 1, 1e9, "training iterations");

@@ -33,6 +33,8 @@ struct TrainConfig {
   // Each minibatch's gradient as this many fixed parts (see ppo.h); 0 = auto: 2 for the CNN
   // (two cores' worth of work), 1 for the MLP (too small to split).
   int sgd_shards = 0;
+  // fp32 SGD passes run the convolutions channels-last (oneDNN's faster fp32 layout here).
+  bool channels_last = true;
   int episodes_per_batch = 10;  // train batch = horizon x this
   int envs = 10;                // rollout environments (each runs batch/envs steps)
   int iterations = 200;
