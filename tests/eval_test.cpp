@@ -228,3 +228,26 @@ TEST(EvalEndToEnd, TrainOneIterationEvaluateAndSweep) {
 
 }  // namespace
 }  // namespace mtc
+
+namespace mtc {
+namespace {
+
+// All-HV under the eval protocol is the baseline: no RV is left in a slot (a ring RV that
+// stayed flagged as an RV used to be held at its speed by the zero action and jam the ring).
+TEST(EvalMetrics, AllHvRingMatchesTheBaseline) {
+  rl::RunConfig c = rl::load_run_config(std::string(MTC_SOURCE_DIR) + "/configs/ring.yaml", "ring");
+  c.env.randomize_network = false;
+  c.env.ring_length_m = 260;
+  eval::EvalOptions o;
+  o.rollouts = 3;
+  const eval::EvalResult r = eval::evaluate(c, c.env, nullptr, o);
+  env::BaselineSetting s{"L=260", 0, {}};
+  s.overrides.ring_length_m = 260;
+  s.overrides.all_hv = true;
+  const env::BaselineRow b = env::run_baseline("ring", "eval", s, 3, 0);
+  EXPECT_NEAR(r.metric.mean, b.metric.mean, 0.2);
+  for (const auto& rr : r.rollouts) EXPECT_GT(rr.metric, 2.5);
+}
+
+}  // namespace
+}  // namespace mtc

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,18 +21,18 @@ namespace mtc::eval {
 namespace fs = std::filesystem;
 namespace {
 
-std::string style_for(const std::string& name) {
-  if (name.find("all-HV") != std::string::npos) {
-    return name.rfind("paper", 0) == 0 ? "lc rgb '#bbbbbb'" : "lc rgb '#555555' pt 5 dt 2";
-  }
+// Line charts get points and dashes; bars only a colour.
+std::string style_for(const std::string& name, bool bars = false) {
   const bool paper = name.rfind("paper", 0) == 0;
-  if (name.find("image") != std::string::npos) {
-    return paper ? "lc rgb '#f4a6a6'" : "lc rgb '#d62728' pt 7";
+  std::string colour = "#2ca02c", marks = " pt 11";
+  if (name.find("all-HV") != std::string::npos) {
+    colour = paper ? "#bbbbbb" : "#555555", marks = " pt 5 dt 2";
+  } else if (name.find("image") != std::string::npos) {
+    colour = paper ? "#f4a6a6" : "#d62728", marks = " pt 7";
+  } else if (name.find("precise") != std::string::npos) {
+    colour = paper ? "#a6c8e8" : "#1f77b4", marks = " pt 9";
   }
-  if (name.find("precise") != std::string::npos) {
-    return paper ? "lc rgb '#a6c8e8'" : "lc rgb '#1f77b4' pt 9";
-  }
-  return "lc rgb '#2ca02c' pt 11";
+  return fmt::format("lc rgb '{}'{}", colour, bars ? "" : marks);
 }
 
 // The paper's numbers (Table I / II, ENVIRONMENTS.md): {all-HV, image, precise} per setting.
@@ -75,6 +76,29 @@ bool up_to_date(const fs::path& product, const std::vector<fs::path>& inputs) {
     if (!fs::exists(in) || fs::last_write_time(in) > fs::last_write_time(product)) return false;
   }
   return true;
+}
+
+// The source tree's revision (this binary's sources), with "-dirty" for uncommitted changes;
+// the working directory's when the source tree is not a checkout.
+std::string source_revision() {
+#ifdef MTC_SOURCE_DIR
+  const std::string cmd = fmt::format(
+      "git -C '{0}' rev-parse --short HEAD 2>/dev/null && "
+      "(git -C '{0}' diff --quiet HEAD -- src apps configs 2>/dev/null || echo dirty)",
+      MTC_SOURCE_DIR);
+  if (std::FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[64] = {0};
+    std::string rev, line;
+    while (std::fgets(buf, sizeof buf, p)) {
+      line = buf;
+      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+      rev += rev.empty() ? line : "-" + line;
+    }
+    pclose(p);
+    if (!rev.empty()) return rev;
+  }
+#endif
+  return io::git_revision();
 }
 
 std::string fmt_m(const env::Moments& m, bool outflow) {
@@ -123,7 +147,8 @@ std::string write_grid_figure(const std::string& dir, const std::string& stem,
   if (curves.empty()) return "";
   std::vector<Series> series;
   for (const GridCurve& c : curves) {
-    Series s{c.name, {}, {}, style_for(c.name)};
+    const bool bars = env != "ring" && env != "figure_eight";
+    Series s{c.name, {}, {}, style_for(c.name, bars)};
     for (const env::Moments& m : c.values) s.mean.push_back(m.mean), s.std.push_back(m.std);
     series.push_back(std::move(s));
   }
@@ -136,9 +161,9 @@ std::string write_grid_figure(const std::string& dir, const std::string& stem,
   }
   const std::vector<std::string>& cats = curves[0].labels;
   if (env == "bottleneck" || env == "intersection") {
-    Series ph{"paper all-HV", {}, {}, style_for("paper all-HV")};
-    Series pi{"paper image", {}, {}, style_for("paper image")};
-    Series pp{"paper precise", {}, {}, style_for("paper precise")};
+    Series ph{"paper all-HV", {}, {}, style_for("paper all-HV", true)};
+    Series pi{"paper image", {}, {}, style_for("paper image", true)};
+    Series pp{"paper precise", {}, {}, style_for("paper precise", true)};
     for (const std::string& l : cats) {
       const auto p = paper_numbers(env, l);
       ph.mean.push_back(p ? p->hv.mean : NAN), ph.std.push_back(p ? p->hv.std : NAN);
@@ -273,7 +298,7 @@ void reproduce(const ReproduceOptions& o) {
                          {"engine", "native"},
                          {"seed", 0},
                          {"randomize_network", false}};
-        j["git_rev"] = io::git_revision();
+        j["git_rev"] = source_revision();
         io::write_file_atomic((dir / "eval.json").string(), j.dump(2) + "\n");
         fmt::print(stderr, "  {}\n", summary_line(r));
         std::string warning;
@@ -296,12 +321,10 @@ void reproduce(const ReproduceOptions& o) {
             run_sweep(run, *policy, eval_options(o), [&](size_t k, size_t n, const std::string& l) {
               fmt::print(stderr, "  sweep {}/{}: {}\n", k + 1, n, l);
             });
-        nlohmann::json sj = {{"run", dir.string()},
-                             {"env", e},
-                             {"observation", obs},
-                             {"protocol", {{"rollouts", o.rollouts}, {"seed", 0}}},
-                             {"git_rev", io::git_revision()},
-                             {"rows", sweep_json(rows)}};
+        nlohmann::json sj = {
+            {"run", dir.string()},          {"env", e},
+            {"observation", obs},           {"protocol", {{"rollouts", o.rollouts}, {"seed", 0}}},
+            {"git_rev", source_revision()}, {"rows", sweep_json(rows)}};
         io::write_file_atomic((dir / "sweep.json").string(), sj.dump(2) + "\n");
         io::write_file_atomic((dir / "sweep.csv").string(), sweep_csv(rows));
         if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
@@ -353,7 +376,7 @@ void reproduce(const ReproduceOptions& o) {
       "- budget: {} ({} training profile{})\n"
       "- protocol: {} rollouts per setting, policy mean actions, network randomisation off, mean "
       "± population std across rollouts (docs/evaluation.md)\n\n",
-      o.command, io::git_revision(), io::utc_timestamp(), io::machine_name(), o.budget,
+      o.command, source_revision(), io::utc_timestamp(), io::machine_name(), o.budget,
       o.budget == "paper" ? "paper" : "fast",
       o.iterations > 0 ? fmt::format(", {} iterations per run", o.iterations) : "", o.rollouts);
   md +=

@@ -135,6 +135,7 @@ std::string write_time_space_figure(const std::string& dir, const std::string& s
   spec.road_length_m = r.time_space_road_m;
   spec.warmup_end_s = warmup_end_s;
   spec.max_speed_mps = 8.0;
+  spec.point_size = 0.35;  // samples every 0.5 s: dots alone would be too faint
   return io::write_time_space(dir, stem, r.time_space, spec, warning);
 }
 

@@ -56,7 +56,11 @@ std::string write_time_space(const std::string& dir, const std::string& stem,
         "set style textbox opaque noborder\n",
         spec.warmup_end_s);
   }
-  script += fmt::format("plot '{}' every ::1 using 1:2:3 with dots lc palette\n",
+  script +=
+      spec.point_size > 0.0
+          ? fmt::format("plot '{}' every ::1 using 1:2:3 with points pt 7 ps {:.2f} lc palette\n",
+                        csv.filename().string(), spec.point_size)
+          : fmt::format("plot '{}' every ::1 using 1:2:3 with dots lc palette\n",
                         csv.filename().string());
   // RVs drawn on top in black would hide the waves; the colour already tells the story.
   write_file_atomic(gp.string(), script);

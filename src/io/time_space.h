@@ -20,6 +20,7 @@ struct TimeSpaceSpec {
   double road_length_m = 0.0;  // y-axis range
   double warmup_end_s = -1.0;  // marked with a vertical line when >= 0
   double max_speed_mps = 0.0;  // colour scale top; 0 = from the data
+  double point_size = 0.0;     // 0: gnuplot dots; > 0: filled circles of this size
 };
 
 // Writes <stem>.csv and <stem>.gp into dir and runs gnuplot to make <stem>.png.

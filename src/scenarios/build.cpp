@@ -46,6 +46,7 @@ Scenario build_scenario(std::string_view env, const Overrides& o, uint64_t seed)
     if (o.hv_noise) d.hv_noise = *o.hv_noise;
     if (o.rv_warmup) d.rv_warmup = *o.rv_warmup;
     if (o.all_hv) d.rv_warmup = RvWarmup::kHuman;  // the RV drives as an HV throughout
+    d.all_hv = o.all_hv;
     return build_ring(d, seed);
   }
   if (env == "figure_eight") {

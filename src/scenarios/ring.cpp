@@ -100,7 +100,7 @@ Scenario build_ring(const RingDef& def, uint64_t seed) {
     const int32_t edge = std::min(3, static_cast<int32_t>(x / quarter));
     sim::VehicleSpec spec;
     spec.type = k < def.num_hv ? 0 : 1;
-    spec.is_rv = k >= def.num_hv;
+    spec.is_rv = k >= def.num_hv && !def.all_hv;
     spec.route = 0;
     spec.route_pos = edge * lanes_per_edge;
     spec.pos_m = x - edge * quarter;

@@ -26,6 +26,7 @@ struct RingDef {
   int32_t arc_points = 40;  // polyline points per quarter (FLOW's resolution)
   double hv_noise = 0.2;    // sigma of the HV acceleration noise
   RvWarmup rv_warmup = RvWarmup::kHuman;
+  bool all_hv = false;  // the RV is an HV (baselines): not flagged as an RV, so no env controls it
   double dt_s = 0.1;
   int32_t warmup_steps = 3000;
   int32_t horizon_steps = 3000;
