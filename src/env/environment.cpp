@@ -128,9 +128,7 @@ StepResult Env::step(const float* actions, uint8_t* image, float* vec) {
     clipped_[k] = std::clamp(actions[k], static_cast<float>(cfg_.action_range[0]),
                              static_cast<float>(cfg_.action_range[1]));
     const int32_t id = slots_->vehicle(k);
-    // all_hv (baselines): the ring's RV stays in its slot (observations and rewards still
-    // see it) but drives as an HV, ignoring the action.
-    if (id < 0 || cfg_.all_hv) continue;
+    if (id < 0) continue;
     s_.control[id] =
         static_cast<uint8_t>(speed_cap ? sim::Control::kSpeedCap : sim::Control::kAccel);
     s_.command[id] = clipped_[k];
