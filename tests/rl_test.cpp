@@ -20,11 +20,11 @@ TEST(Gaussian, LogProbEntropyAndKlMatchTheClosedForms) {
   auto log_std = torch::tensor({{std::log(2.0f), 0.0f}});
   auto x = torch::tensor({{1.5f, -1.0f}});
   // log N(1.5; 0.5, 2) + log N(-1; -1, 1)
-  const double expect = (-0.5 * 0.25 - std::log(2.0) - 0.5 * std::log(2 * M_PI)) +
-                        (-0.5 * std::log(2 * M_PI));
+  const double expect =
+      (-0.5 * 0.25 - std::log(2.0) - 0.5 * std::log(2 * M_PI)) + (-0.5 * std::log(2 * M_PI));
   EXPECT_NEAR(gaussian_logp(mean, log_std, x).item<double>(), expect, 1e-6);
-  EXPECT_NEAR(gaussian_entropy(log_std).item<double>(),
-              std::log(2.0) + 1.0 + std::log(2 * M_PI), 1e-6);
+  EXPECT_NEAR(gaussian_entropy(log_std).item<double>(), std::log(2.0) + 1.0 + std::log(2 * M_PI),
+              1e-6);
   EXPECT_NEAR(gaussian_kl(mean, log_std, mean, log_std).item<double>(), 0.0, 1e-7);
   // KL(N(0,1) || N(1,1)) = 1/2 per dimension.
   auto z = torch::zeros({1, 1});
@@ -33,13 +33,13 @@ TEST(Gaussian, LogProbEntropyAndKlMatchTheClosedForms) {
 
 TEST(Networks, CnnInputIsPaddedByTwoAndScaled) {
   std::vector<uint8_t> frame(84 * 84, 0);
-  frame[0] = 255;              // top-left pixel
-  frame[83 * 84 + 83] = 51;    // bottom-right pixel
+  frame[0] = 255;            // top-left pixel
+  frame[83 * 84 + 83] = 51;  // bottom-right pixel
   std::vector<float> out(kPaddedSide * kPaddedSide, -1.0f);
   frames_to_input(frame.data(), 1, 1, out.data());
-  EXPECT_EQ(out[0], 0.0f);                                 // border
-  EXPECT_EQ(out[2 * kPaddedSide + 2], 1.0f);               // pixel (0, 0)
-  EXPECT_FLOAT_EQ(out[85 * kPaddedSide + 85], 0.2f);       // pixel (83, 83)
+  EXPECT_EQ(out[0], 0.0f);                            // border
+  EXPECT_EQ(out[2 * kPaddedSide + 2], 1.0f);          // pixel (0, 0)
+  EXPECT_FLOAT_EQ(out[85 * kPaddedSide + 85], 0.2f);  // pixel (83, 83)
   EXPECT_EQ(out[87 * kPaddedSide + 87], 0.0f);
 }
 
