@@ -14,7 +14,7 @@ namespace {
 // the values, only on the shapes.
 rl::SampleBatch random_batch(int64_t channels, int64_t action_dim, int64_t n) {
   rl::SampleBatch b;
-  b.resize(1, n, channels * 84 * 84, 0, action_dim);
+  b.resize(1, n, channels * rl::kFramePixels, 0, action_dim);
   uint32_t x = 12345;
   for (auto& p : b.images) p = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
   for (int64_t i = 0; i < n; ++i) {
@@ -53,7 +53,6 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   if (baseline) at::set_num_threads(2);
   uint64_t key = 0;
   for (auto _ : bs) {
-    if (baseline) at::set_num_threads(2);
     ppo.update(b, key++);
   }
   at::set_num_threads(1);

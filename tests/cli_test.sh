@@ -106,7 +106,6 @@ if "$MTC" train ring "${TINY[@]}" --iterations 3 --seed 4 --out "$TMP/full" >/de
   [[ -n "$d_full" && "$d_full" == "$d_killed" ]] || { echo "FAIL: killed+resumed weights $d_killed != uninterrupted $d_full"; fails=$((fails+1)); }
   [[ "$d_full" == "$d_t2" ]] || { echo "FAIL: 2 threads gave weights $d_t2 != $d_full"; fails=$((fails+1)); }
   [[ "$d_full" != "$d_s5" ]] || { echo "FAIL: another seed gave the same weights"; fails=$((fails+1)); }
-  cmp -s "$TMP/full/progress.csv" "$TMP/killed/progress.csv" 2>/dev/null
   [[ $(cut -d, -f1-11 "$TMP/full/progress.csv") == $(cut -d, -f1-11 "$TMP/killed/progress.csv") ]] || { echo "FAIL: resumed progress.csv differs"; fails=$((fails+1)); }
   echo "ok: train kill/resume, threads and seeds (weights $d_full)"
 else

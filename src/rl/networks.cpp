@@ -84,7 +84,7 @@ ActorCritic make_actor_critic(const NetSpec& spec, int64_t action_dim, uint64_t 
 }
 
 void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, float* out) {
-  constexpr int64_t kSide = 84, kPad = 2;
+  constexpr int64_t kSide = kFrameSide, kPad = 2;
   const int64_t planes = n * channels;
   std::memset(out, 0, sizeof(float) * planes * kPaddedSide * kPaddedSide);
   for (int64_t p = 0; p < planes; ++p) {

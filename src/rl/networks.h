@@ -56,8 +56,13 @@ TORCH_MODULE(ActorCritic);
 // Initial weights are a pure function of the seed (torch's generator is seeded here).
 ActorCritic make_actor_critic(const NetSpec& spec, int64_t action_dim, uint64_t seed);
 
-// The pre-padded CNN input side (84 + 2 x 2).
-inline constexpr int64_t kPaddedSide = 88;
+// One observation frame is 84 x 84 bytes; the pre-padded CNN input side is 84 + 2 x 2.
+inline constexpr int64_t kFrameSide = 84;
+inline constexpr int64_t kFramePixels = kFrameSide * kFrameSide;
+inline constexpr int64_t kPaddedSide = kFrameSide + 4;
+
+// Stacked frames in an image observation of `image_bytes`.
+inline int64_t frame_channels(int64_t image_bytes) { return image_bytes / kFramePixels; }
 
 // uint8 frames [N, C, 84, 84] -> floats [N, C, 88, 88] / 255 with a zero border of 2.
 void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, float* out);

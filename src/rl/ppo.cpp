@@ -61,24 +61,24 @@ void Ppo::compute_advantages(SampleBatch& b) const {
 }
 
 torch::Tensor Ppo::gather_obs(const SampleBatch& b, const int64_t* idx, int64_t n,
-                              std::vector<float>& obs_scratch_) {
+                              std::vector<float>& scratch) {
   if (b.image_bytes > 0) {
-    const int64_t channels = b.image_bytes / (84 * 84);
+    const int64_t channels = frame_channels(b.image_bytes);
     const int64_t per = channels * kPaddedSide * kPaddedSide;
-    obs_scratch_.resize(static_cast<size_t>(n * per));
+    scratch.resize(static_cast<size_t>(n * per));
     for (int64_t i = 0; i < n; ++i) {
       frames_to_input(b.images.data() + idx[i] * b.image_bytes, 1, channels,
-                      obs_scratch_.data() + i * per);
+                      scratch.data() + i * per);
     }
-    return torch::from_blob(obs_scratch_.data(), {n, channels, kPaddedSide, kPaddedSide},
+    return torch::from_blob(scratch.data(), {n, channels, kPaddedSide, kPaddedSide},
                             torch::kFloat32);
   }
-  obs_scratch_.resize(static_cast<size_t>(n * b.vector_dim));
+  scratch.resize(static_cast<size_t>(n * b.vector_dim));
   for (int64_t i = 0; i < n; ++i) {
     std::copy_n(b.vectors.data() + idx[i] * b.vector_dim, b.vector_dim,
-                obs_scratch_.data() + i * b.vector_dim);
+                scratch.data() + i * b.vector_dim);
   }
-  return torch::from_blob(obs_scratch_.data(), {n, b.vector_dim}, torch::kFloat32);
+  return torch::from_blob(scratch.data(), {n, b.vector_dim}, torch::kFloat32);
 }
 
 namespace {

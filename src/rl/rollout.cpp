@@ -1,7 +1,6 @@
 #include "rl/rollout.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "rl/gaussian.h"
@@ -21,7 +20,7 @@ Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double 
   const auto n = static_cast<size_t>(n_);
   if (vec.image_observation()) {
     images_.resize(n * vec.image_bytes());
-    input_.resize(n * (vec.image_bytes() / (84 * 84)) * kPaddedSide * kPaddedSide);
+    input_.resize(n * frame_channels(vec.image_bytes()) * kPaddedSide * kPaddedSide);
   } else {
     vectors_.resize(n * vec.vector_dim());
   }
@@ -37,7 +36,7 @@ Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double 
 
 torch::Tensor Rollout::input() {
   if (vec_.image_observation()) {
-    const int64_t c = vec_.image_bytes() / (84 * 84);
+    const int64_t c = frame_channels(vec_.image_bytes());
     frames_to_input(images_.data(), n_, c, input_.data());
     return torch::from_blob(input_.data(), {n_, c, kPaddedSide, kPaddedSide}, torch::kFloat32);
   }
@@ -83,7 +82,6 @@ void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, fl
 
 void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, bool deterministic,
                       SampleBatch& out, RolloutStats& stats) {
-  const auto t0 = std::chrono::steady_clock::now();
   out.resize(n_, steps, vec_.image_observation() ? vec_.image_bytes() : 0,
              vec_.image_observation() ? 0 : vec_.vector_dim(), a_dim_);
   vec_.set_next_episode(first_episode);
@@ -133,7 +131,6 @@ void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, 
     }
   }
   stats.env_steps = n_ * steps;
-  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace mtc::rl

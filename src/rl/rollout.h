@@ -17,7 +17,6 @@ namespace mtc::rl {
 struct RolloutStats {
   std::vector<env::FinishedEpisode> episodes;  // finished during this rollout
   int64_t env_steps = 0;
-  double seconds = 0.0;
 };
 
 class Rollout {
@@ -39,7 +38,6 @@ class Rollout {
            float* logp, float* values);
 
   const env::Batch& batch() const { return batch_; }
-  env::VecEnv& vec() { return vec_; }
 
  private:
   torch::Tensor input();  // the current observations as the network's input

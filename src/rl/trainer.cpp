@@ -115,7 +115,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
   spec.model = resolved_model(cfg);
   spec.hidden = cfg.train.mlp_hidden;
   if (vec.image_observation()) {
-    spec.channels = vec.image_bytes() / (84 * 84);
+    spec.channels = frame_channels(vec.image_bytes());
   } else {
     spec.input_dim = vec.vector_dim();
   }
