@@ -38,6 +38,21 @@ std::string finish(const std::string& dir, const std::string& stem, std::string*
   return "";
 }
 
+// <stem>.csv: one row per key, each series' mean and std beside it.
+void write_series_csv(const std::string& dir, const std::string& stem, const std::string& key,
+                      const std::vector<std::string>& rows, const std::vector<Series>& series) {
+  std::string csv = header(key, series);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    csv += rows[i];
+    for (const Series& s : series) {
+      csv += fmt::format(",{},{}", cell(i < s.mean.size() ? s.mean[i] : NAN),
+                         cell(i < s.std.size() ? s.std[i] : NAN));
+    }
+    csv += "\n";
+  }
+  io::write_file_atomic((fs::path(dir) / (stem + ".csv")).string(), csv);
+}
+
 }  // namespace
 
 bool render_gnuplot(const std::string& dir, const std::string& stem) {
@@ -49,16 +64,9 @@ std::string write_line_figure(const std::string& dir, const std::string& stem,
                               const std::string& title, const std::string& xlabel,
                               const std::string& ylabel, const std::vector<double>& x,
                               const std::vector<Series>& series, std::string* warning) {
-  std::string csv = header("x", series);
-  for (size_t i = 0; i < x.size(); ++i) {
-    csv += fmt::format("{:.4f}", x[i]);
-    for (const Series& s : series) {
-      csv += fmt::format(",{},{}", cell(i < s.mean.size() ? s.mean[i] : NAN),
-                         cell(i < s.std.size() ? s.std[i] : NAN));
-    }
-    csv += "\n";
-  }
-  io::write_file_atomic((fs::path(dir) / (stem + ".csv")).string(), csv);
+  std::vector<std::string> rows;
+  for (double v : x) rows.push_back(fmt::format("{:.4f}", v));
+  write_series_csv(dir, stem, "x", rows, series);
   std::string script = fmt::format(
       "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
       "set terminal pngcairo size 900,600 font 'Sans,12'\n"
@@ -85,16 +93,7 @@ std::string write_bar_figure(const std::string& dir, const std::string& stem,
                              const std::string& title, const std::string& ylabel,
                              const std::vector<std::string>& categories,
                              const std::vector<Series>& series, std::string* warning, double ymin) {
-  std::string csv = header("category", series);
-  for (size_t i = 0; i < categories.size(); ++i) {
-    csv += categories[i];
-    for (const Series& s : series) {
-      csv += fmt::format(",{},{}", cell(i < s.mean.size() ? s.mean[i] : NAN),
-                         cell(i < s.std.size() ? s.std[i] : NAN));
-    }
-    csv += "\n";
-  }
-  io::write_file_atomic((fs::path(dir) / (stem + ".csv")).string(), csv);
+  write_series_csv(dir, stem, "category", categories, series);
   std::string script = fmt::format(
       "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
       "set terminal pngcairo size 900,600 font 'Sans,12'\n"
