@@ -77,6 +77,13 @@ if "$MTC" render merge --frames 3 --out "$TMP/frames" >/dev/null; then
 else
   echo "FAIL: render --frames"; fails=$((fails+1))
 fi
+# The same pictures from SUMO (issue 7), when this binary has the SUMO backend.
+if "$MTC" render ring --help | grep -q sumo; then
+  SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" render bottleneck --network --engine sumo --steps 200 --out "$TMP/sumo-net.png" >/dev/null 2>&1 \
+    && [[ -s "$TMP/sumo-net.png" ]] || { echo "FAIL: render --network --engine sumo"; fails=$((fails+1)); }
+  SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" render ring --frames 2 --engine sumo --out "$TMP/sumo-frames" >/dev/null 2>&1 \
+    && [[ -s "$TMP/sumo-frames/obs_00001.png" ]] || { echo "FAIL: render --frames --engine sumo"; fails=$((fails+1)); }
+fi
 printf 'env: ring\nsim:\n  dt_s: 0.1\n  horizon: 10\n' > "$TMP/bad.yaml"
 expect_error "bad.yaml:4:3: unknown key 'sim.horizon' \(did you mean 'sim.horizon_steps'\?\)" render ring --frames 1 --config "$TMP/bad.yaml" --out "$TMP/f2"
 expect_error "is for ring, not merge" render merge --frames 1 --config "$TMP/bad.yaml" --out "$TMP/f3"

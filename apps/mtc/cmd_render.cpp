@@ -3,6 +3,7 @@
 // `mtc render <env> --frames N --out DIR`: N steps of the RL environment's image observation
 // as PNGs (the slot frames side by side) and an animated GIF of the whole network with the
 // RVs' observation windows next to their 84x84 views.
+// Both take --engine sumo to draw what SUMO 1.15 drives (same State, same renderer).
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -11,7 +12,9 @@
 #include <vector>
 
 #include "commands.h"
+#include "engine_flag.h"
 #include "env/config.h"
+#include "env/engine.h"
 #include "env/environment.h"
 #include "env/episode_view.h"
 #include "io/gif.h"
@@ -20,7 +23,6 @@
 #include "io/output_dir.h"
 #include "scenario_flags.h"
 #include "scenarios/registry.h"
-#include "sim/step.h"
 
 namespace mtc::app {
 namespace {
@@ -35,6 +37,7 @@ struct RenderOptions {
   int64_t steps = -1;
   uint64_t seed = 0;
   std::string out;
+  std::string engine = "native";
 };
 
 // The RL environment's observations, step by step, with RVs holding their speed.
@@ -48,6 +51,7 @@ void render_frames(const RenderOptions& o) {
   const std::string dir = o.out.empty() ? "out/render-" + o.env : o.out;
   io::ensure_writable_dir(dir);
   env::Env e(c, o.seed);
+  e.set_engine(make_engine(o.engine));
   std::vector<uint8_t> obs(e.image_bytes());
   e.reset(obs.data(), nullptr);
   env::EpisodeView view(e);
@@ -97,11 +101,14 @@ void run_render(const RenderOptions& o) {
   const std::string dir = out.has_parent_path() ? out.parent_path().string() : ".";
   io::ensure_writable_dir(dir);
   sim::State s = sc.initial;
+  const std::unique_ptr<env::Engine> engine = make_engine(o.engine);
+  engine->reset(sc, s);
   const int64_t steps =
       o.steps >= 0 ? o.steps : std::max<int64_t>(sc.warmup_steps, sc.horizon_steps / 2);
-  for (int64_t k = 0; k < steps; ++k) sim::step(sc.network, sc.params, s);
+  for (int64_t k = 0; k < steps; ++k) engine->step(sc, s);
   std::string warning;
-  const std::string title = fmt::format("{} after {} steps ({:.0f} s), {} vehicles, seed {}", o.env,
+  const std::string title = fmt::format("{}{} after {} steps ({:.0f} s), {} vehicles, seed {}",
+                                        o.env, o.engine == "native" ? "" : " (" + o.engine + ")",
                                         steps, steps * sc.params.dt_s, s.num_active, o.seed);
   const std::string png =
       io::write_network_plot(dir, out.stem().string(), title, sc.network, sc.params, s, &warning);
@@ -127,6 +134,7 @@ void add_render_command(CLI::App& app) {
                   "Steps to simulate first (default: warm-up or half the horizon)")
       ->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
   cmd->add_option("--seed", o->seed, "Seed");
+  add_engine_flag(cmd, o->engine);
   cmd->add_option("--out", o->out,
                   "--network: PNG file (default out/network-<env>.png); --frames: folder");
   cmd->callback([o] { run_render(*o); });
