@@ -114,6 +114,14 @@ if "$MTC" train ring "${TINY[@]}" --iterations 3 --seed 4 --out "$TMP/full" >/de
   [[ "$d_full" == "$d_t2" ]] || { echo "FAIL: 2 threads gave weights $d_t2 != $d_full"; fails=$((fails+1)); }
   [[ "$d_full" != "$d_s5" ]] || { echo "FAIL: another seed gave the same weights"; fails=$((fails+1)); }
   [[ $(cut -d, -f1-11 "$TMP/full/progress.csv") == $(cut -d, -f1-11 "$TMP/killed/progress.csv") ]] || { echo "FAIL: resumed progress.csv differs"; fails=$((fails+1)); }
+  # The selected policy: best.pt (fast profile: evaluated every 2 iterations) by name.
+  if "$MTC" eval "$TMP/full" --checkpoint best.pt --rollouts 1 >/dev/null 2>&1; then
+    grep -q '"file": "best.pt"' "$TMP/full/eval.json" || { echo "FAIL: eval.json does not name best.pt"; fails=$((fails+1)); }
+    grep -q "\"iteration\": $(sed -n 's/.*"iteration": \([0-9]*\).*/\1/p' "$TMP/full/best.json")," "$TMP/full/eval.json" \
+      || { echo "FAIL: eval --checkpoint best.pt did not load best.json's iteration"; fails=$((fails+1)); }
+  else
+    echo "FAIL: eval --checkpoint best.pt"; fails=$((fails+1))
+  fi
   echo "ok: train kill/resume, threads and seeds (weights $d_full)"
 else
   echo "FAIL: train ring did not succeed"; fails=$((fails+1))
@@ -135,6 +143,7 @@ if "$MTC" train ring --obs precise --profile fast --iterations 1 --set sim.horiz
      --set sim.warmup_steps=100 --out "$TMP/tiny" --quiet >/dev/null; then
   cp "$TMP/tiny/config.yaml" "$TMP/empty-run/config.yaml"
   expect_error "has no checkpoint.pt" eval "$TMP/empty-run"
+  expect_error "has no best.pt \(best.pt needs train.eval_every > 0" eval "$TMP/tiny" --checkpoint best.pt
   "$MTC" eval "$TMP/tiny" --rollouts 3 --threads 2 >/dev/null 2>&1 && cp "$TMP/tiny/eval.json" "$TMP/e1.json"
   "$MTC" eval "$TMP/tiny" --rollouts 3 --threads 1 >/dev/null 2>&1 && cp "$TMP/tiny/eval.json" "$TMP/e2.json"
   if ! cmp -s "$TMP/e1.json" "$TMP/e2.json"; then echo "FAIL: eval.json differs between runs"; fails=$((fails+1)); fi

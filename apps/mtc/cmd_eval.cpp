@@ -22,7 +22,7 @@ namespace mtc::app {
 namespace {
 
 struct EvalFlags {
-  std::string run, engine = "native";
+  std::string run, engine = "native", checkpoint = "checkpoint.pt";
   std::vector<std::string> set;
   int32_t rollouts = 10, threads = 1;
   uint64_t seed = 0;
@@ -35,7 +35,7 @@ void run_eval(const EvalFlags& f) {
   cfg.env.randomize_network = false;  // the paper evaluates at fixed network sizes
   rl::check(cfg);
   std::shared_ptr<const eval::Policy> policy;
-  if (!f.all_hv) policy = eval::load_policy(f.run, cfg);
+  if (!f.all_hv) policy = eval::load_policy(f.run, cfg, f.checkpoint);
   eval::EvalOptions o;
   o.rollouts = f.rollouts;
   o.stochastic = f.stochastic;
@@ -63,7 +63,8 @@ void run_eval(const EvalFlags& f) {
       {"warmup_steps", cfg.env.warmup_steps},   {"horizon_steps", cfg.env.horizon_steps}};
   if (policy) {
     const eval::PolicyInfo info = eval::policy_info(*policy);
-    j["checkpoint"] = {{"iteration", info.iteration},
+    j["checkpoint"] = {{"file", f.checkpoint},
+                       {"iteration", info.iteration},
                        {"env_steps", info.env_steps},
                        {"model", info.model},
                        {"weights_digest", info.weights_digest}};
@@ -117,6 +118,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--rollouts", f->rollouts, "rollouts (the paper: 10)")
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--stochastic", f->stochastic, "sample actions instead of the policy mean");
+  cmd->add_option("--checkpoint", f->checkpoint,
+                  "checkpoint.pt (the last iteration) or best.pt (best deterministic evaluation "
+                  "during training)")
+      ->check(CLI::IsMember({"checkpoint.pt", "best.pt"}));
   add_engine_flag(cmd, f->engine);
   cmd->add_option("--set", f->set,
                   "override a config key, e.g. --set network.length_m=230 (repeatable)");

@@ -19,7 +19,7 @@ namespace mtc::app {
 namespace {
 
 struct SweepFlags {
-  std::string run;
+  std::string run, checkpoint = "checkpoint.pt";
   int32_t rollouts = 10, threads = 1;
   uint64_t seed = 0;
   bool stochastic = false;
@@ -27,7 +27,7 @@ struct SweepFlags {
 
 void run_sweep_cmd(const SweepFlags& f) {
   const rl::RunConfig cfg = eval::load_run(f.run);
-  const auto policy = eval::load_policy(f.run, cfg);
+  const auto policy = eval::load_policy(f.run, cfg, f.checkpoint);
   io::ensure_writable_dir(f.run);
   eval::EvalOptions o;
   o.rollouts = f.rollouts;
@@ -43,6 +43,7 @@ void run_sweep_cmd(const SweepFlags& f) {
   nlohmann::json j = {{"run", f.run},
                       {"env", cfg.env.env},
                       {"observation", cfg.env.observation},
+                      {"checkpoint", f.checkpoint},
                       {"protocol",
                        {{"rollouts", f.rollouts},
                         {"stochastic", f.stochastic},
@@ -74,6 +75,10 @@ void add_sweep_command(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_option("--seed", f->seed, "evaluation seed");
   cmd->add_flag("--stochastic", f->stochastic, "sample actions instead of the policy mean");
+  cmd->add_option("--checkpoint", f->checkpoint,
+                  "checkpoint.pt (the last iteration) or best.pt (best deterministic evaluation "
+                  "during training)")
+      ->check(CLI::IsMember({"checkpoint.pt", "best.pt"}));
   cmd->callback([f] { run_sweep_cmd(*f); });
 }
 

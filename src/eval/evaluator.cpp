@@ -35,11 +35,15 @@ rl::RunConfig load_run(const std::string& run_dir) {
   return rl::load_run_config(path);
 }
 
-std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::RunConfig& cfg) {
-  const std::string path = (fs::path(run_dir) / "checkpoint.pt").string();
+std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::RunConfig& cfg,
+                                          const std::string& checkpoint) {
+  const std::string path = (fs::path(run_dir) / checkpoint).string();
   if (!fs::exists(path)) {
-    throw std::runtime_error("run folder '" + run_dir +
-                             "' has no checkpoint.pt (training has not finished an iteration)");
+    throw std::runtime_error(
+        "run folder '" + run_dir + "' has no " + checkpoint +
+        (checkpoint == "checkpoint.pt"
+             ? " (training has not finished an iteration)"
+             : " (best.pt needs train.eval_every > 0; checkpoint.pt is the last iteration)"));
   }
   const env::Env probe(cfg.env, 0);
   rl::NetSpec spec;

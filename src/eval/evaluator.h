@@ -27,9 +27,11 @@ struct PolicyInfo {
   std::string weights_digest;
 };
 
-// Loads RUN/checkpoint.pt for the run config `cfg` (RUN/config.yaml). Throws
-// std::runtime_error naming the path when the folder or checkpoint is missing.
-std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::RunConfig& cfg);
+// Loads RUN/<checkpoint> (the last iteration's checkpoint.pt, or best.pt: the best
+// deterministic evaluation during training) for the run config `cfg` (RUN/config.yaml).
+// Throws std::runtime_error naming the path when the folder or checkpoint is missing.
+std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::RunConfig& cfg,
+                                          const std::string& checkpoint = "checkpoint.pt");
 PolicyInfo policy_info(const Policy& p);
 
 // RUN/config.yaml, with a clear error when RUN is not a run folder.

@@ -124,6 +124,20 @@ int quick_iterations(const std::string& env) {
   return 20;
 }
 
+std::vector<std::string> recipe_overrides(const std::string& env) {
+  // The ring's reward with the reference's speed scale (0.2): with the paper's printed 1 the
+  // precise policy settles near all-HV (docs/paper-vs-reference.md row 10, measured in
+  // results/training/README.md). --set on the command line comes after and wins.
+  if (env == "ring") return {"reward.speed_weight=0.2"};
+  return {};
+}
+
+std::string policy_checkpoint(const fs::path& run_dir) {
+  // best.pt (best deterministic evaluation during training, written when eval_every > 0) is
+  // the run's selected policy; checkpoint.pt (the last iteration) otherwise.
+  return fs::exists(run_dir / "best.pt") ? "best.pt" : "checkpoint.pt";
+}
+
 std::pair<GridCurve, GridCurve> curves_from_sweep(const std::string& name,
                                                   const nlohmann::json& rows) {
   GridCurve p{name, {}, {}, {}}, h{"all-HV", {}, {}, {}};
@@ -258,6 +272,7 @@ void reproduce(const ReproduceOptions& o) {
       rl::RunConfig cfg = rl::load_run_config(env::default_config_path(e), e);
       rl::apply_profile(cfg.train, o.budget == "paper" ? "paper" : "fast");
       cfg.env.observation = obs;
+      rl::apply_run_overrides(cfg, recipe_overrides(e));
       cfg.train.iterations = o.iterations > 0      ? o.iterations
                              : o.budget == "paper" ? 200
                                                    : quick_iterations(e);
@@ -273,7 +288,8 @@ void reproduce(const ReproduceOptions& o) {
         t.threads = o.threads;
         rl::train(cfg, t);
       }
-      const fs::path ckpt = dir / "checkpoint.pt";
+      const std::string ckpt_name = policy_checkpoint(dir);
+      const fs::path ckpt = dir / ckpt_name;
       const bool ts = e == "ring" && obs != "precise";
       const bool frame = e == "intersection" && obs == "image";
       const fs::path ts_png = figs / fmt::format("ring_time_space_{}.png", obs);
@@ -284,7 +300,7 @@ void reproduce(const ReproduceOptions& o) {
       st.say(fmt::format("evaluate and sweep {} {}{}", e, obs, swept ? ": done, skipped" : ""));
       if (!swept) {
         const rl::RunConfig run = load_run(dir.string());
-        const auto policy = load_policy(dir.string(), run);
+        const auto policy = load_policy(dir.string(), run, ckpt_name);
         EvalOptions eo = eval_options(o);
         eo.record_time_space = ts;
         eo.record_final_frame = frame;
@@ -293,6 +309,7 @@ void reproduce(const ReproduceOptions& o) {
         const EvalResult r = evaluate(run, at, policy.get(), eo);
         nlohmann::json j = to_json(r);
         j["run"] = dir.string();
+        j["checkpoint"] = ckpt_name;
         j["protocol"] = {{"rollouts", o.rollouts},
                          {"stochastic", false},
                          {"engine", "native"},
@@ -321,10 +338,13 @@ void reproduce(const ReproduceOptions& o) {
             run_sweep(run, *policy, eval_options(o), [&](size_t k, size_t n, const std::string& l) {
               fmt::print(stderr, "  sweep {}/{}: {}\n", k + 1, n, l);
             });
-        nlohmann::json sj = {
-            {"run", dir.string()},          {"env", e},
-            {"observation", obs},           {"protocol", {{"rollouts", o.rollouts}, {"seed", 0}}},
-            {"git_rev", source_revision()}, {"rows", sweep_json(rows)}};
+        nlohmann::json sj = {{"run", dir.string()},
+                             {"env", e},
+                             {"observation", obs},
+                             {"checkpoint", ckpt_name},
+                             {"protocol", {{"rollouts", o.rollouts}, {"seed", 0}}},
+                             {"git_rev", source_revision()},
+                             {"rows", sweep_json(rows)}};
         io::write_file_atomic((dir / "sweep.json").string(), sj.dump(2) + "\n");
         io::write_file_atomic((dir / "sweep.csv").string(), sweep_csv(rows));
         if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);

@@ -3,6 +3,7 @@
 // chosen environments, evaluates and sweeps them beside the all-HV baseline, draws the
 // paper's figures and writes REPORT.md with one table beside the paper's numbers.
 // Resumable: finished trainings, sweeps and figures are skipped on a rerun.
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -51,6 +52,10 @@ struct ReproduceOptions {
 
 // The training iterations `budget` gives env (quick: sized for two cores; paper: 200).
 int quick_iterations(const std::string& env);
+// Config overrides every reproduce run of env gets before --set (the training recipe).
+std::vector<std::string> recipe_overrides(const std::string& env);
+// The checkpoint file of a run folder that reproduce evaluates: best.pt if present.
+std::string policy_checkpoint(const std::filesystem::path& run_dir);
 
 void reproduce(const ReproduceOptions& o);
 
