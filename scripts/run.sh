@@ -16,14 +16,21 @@ mtc=build/release/mtc
 if [[ -e "$out/checkpoint.pt" ]]; then
   $mtc train ring --resume --iterations "$iterations" --threads "$threads" --out "$out"
 else
-  $mtc train ring --obs image --profile fast --iterations "$iterations" --threads "$threads" --out "$out"
+  # The reference's reward scale (docs/paper-vs-reference.md row 10), as mtc reproduce uses.
+  $mtc train ring --obs image --profile fast --set reward.speed_weight=0.2 \
+    --iterations "$iterations" --threads "$threads" --out "$out"
 fi
+# The selected policy: best.pt, the best of the deterministic evaluations during training.
+ckpt=checkpoint.pt
+[[ -e "$out/best.pt" ]] && ckpt=best.pt
 # Fixed-length evaluation (L = 260 m): policy and all-HV baseline, with time-space diagrams.
-$mtc eval "$out" --rollouts 10 --threads "$threads" --time-space
+# Sampled actions, as the reference evaluated (explore on): a one-frame pixel policy cannot
+# see its own speed, and its mean action can hold a stopped RV still (results/training).
+$mtc eval "$out" --checkpoint "$ckpt" --stochastic --rollouts 10 --threads "$threads" --time-space
 $mtc eval "$out" --rollouts 10 --threads "$threads" --time-space --all-hv
 # The paper's density sweep (76..104.5 veh/km) with the baseline beside, and its figure.
-$mtc sweep "$out" --rollouts 10 --threads "$threads"
-echo "run folder:   $out (progress.csv, TensorBoard events, checkpoint.pt)"
+$mtc sweep "$out" --checkpoint "$ckpt" --rollouts 10 --threads "$threads" --stochastic
+echo "run folder:   $out (progress.csv, TensorBoard events, checkpoint.pt, best.pt)"
 echo "evaluation:   $out/eval.json, $out/eval_all_hv.json"
 echo "sweep:        $out/sweep.csv"
 ls "$out"/*.png 2>/dev/null | sed 's/^/figure:       /'

@@ -13,8 +13,9 @@ void apply_profile(TrainConfig& t, const std::string& profile) {
     t.kl_coeff = paper.kl_coeff, t.clip = paper.clip, t.eval_every = paper.eval_every;
   } else if (profile == "fast") {
     // Two cores and minutes instead of a cluster and hours: fewer, larger steps. Chosen by
-    // the measurements in docs/training.md; everything else stays the paper's.
-    t.lr = 5e-4;
+    // the measurements in docs/training.md (5e-4 was unstable on the ring, 2e-4 learned);
+    // everything else stays the paper's.
+    t.lr = 2e-4;
     t.sgd_iters = 5;
     t.minibatch = 512;
     t.episodes_per_batch = 6;
