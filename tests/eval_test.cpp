@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -160,6 +161,31 @@ TEST(EvalErrors, MissingRunOrCheckpoint) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("checkpoint.pt"), std::string::npos);
   }
+  fs::remove_all(d);
+}
+
+TEST(EvalReproduce, RecipeOverridesApplyWhereTheyShould) {
+  auto has = [](const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  const auto ring_precise = eval::recipe_overrides("ring", "precise", "quick");
+  EXPECT_TRUE(has(ring_precise, "reward.speed_weight=0.2"));
+  EXPECT_FALSE(has(ring_precise, "train.precision=bf16"));  // bf16 is for the CNN only
+  EXPECT_TRUE(has(eval::recipe_overrides("merge", "image", "quick"), "train.precision=bf16"));
+  EXPECT_TRUE(eval::recipe_overrides("merge", "image", "paper").empty());
+  // Every override is a valid key of the run schema (a typo would throw here).
+  rl::RunConfig c = rl::load_run_config(env::default_config_path("ring"), "ring");
+  EXPECT_NO_THROW(rl::apply_run_overrides(c, eval::recipe_overrides("ring", "image", "quick")));
+  EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.2);
+  EXPECT_EQ(c.train.precision, "bf16");
+}
+
+TEST(EvalReproduce, EvaluatesBestPtWhenTrainingKeptOne) {
+  const fs::path d = fs::temp_directory_path() / ("mtc_eval_best_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  EXPECT_EQ(eval::policy_checkpoint(d), "checkpoint.pt");
+  std::ofstream(d / "best.pt") << "x";
+  EXPECT_EQ(eval::policy_checkpoint(d), "best.pt");
   fs::remove_all(d);
 }
 

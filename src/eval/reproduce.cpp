@@ -124,12 +124,17 @@ int quick_iterations(const std::string& env) {
   return 20;
 }
 
-std::vector<std::string> recipe_overrides(const std::string& env) {
+std::vector<std::string> recipe_overrides(const std::string& env, const std::string& obs,
+                                          const std::string& budget) {
+  std::vector<std::string> set;
   // The ring's reward with the reference's speed scale (0.2): with the paper's printed 1 the
   // precise policy settles near all-HV (docs/paper-vs-reference.md row 10, measured in
   // results/training/README.md). --set on the command line comes after and wins.
-  if (env == "ring") return {"reward.speed_weight=0.2"};
-  return {};
+  if (env == "ring") set.emplace_back("reward.speed_weight=0.2");
+  // The quick budget's CNN updates in bfloat16 (about 3x the fp32 samples/s here; the ring
+  // pixel policy learned as in fp32, docs/training.md).
+  if (budget == "quick" && obs == "image") set.emplace_back("train.precision=bf16");
+  return set;
 }
 
 std::string policy_checkpoint(const fs::path& run_dir) {
@@ -272,7 +277,7 @@ void reproduce(const ReproduceOptions& o) {
       rl::RunConfig cfg = rl::load_run_config(env::default_config_path(e), e);
       rl::apply_profile(cfg.train, o.budget == "paper" ? "paper" : "fast");
       cfg.env.observation = obs;
-      rl::apply_run_overrides(cfg, recipe_overrides(e));
+      rl::apply_run_overrides(cfg, recipe_overrides(e, obs, o.budget));
       cfg.train.iterations = o.iterations > 0      ? o.iterations
                              : o.budget == "paper" ? 200
                                                    : quick_iterations(e);

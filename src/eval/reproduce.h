@@ -52,8 +52,9 @@ struct ReproduceOptions {
 
 // The training iterations `budget` gives env (quick: sized for two cores; paper: 200).
 int quick_iterations(const std::string& env);
-// Config overrides every reproduce run of env gets before --set (the training recipe).
-std::vector<std::string> recipe_overrides(const std::string& env);
+// Config overrides a reproduce run of (env, obs) gets before --set (the training recipe).
+std::vector<std::string> recipe_overrides(const std::string& env, const std::string& obs,
+                                          const std::string& budget);
 // The checkpoint file of a run folder that reproduce evaluates: best.pt if present.
 std::string policy_checkpoint(const std::filesystem::path& run_dir);
 
