@@ -16,8 +16,9 @@ mtc=build/release/mtc
 if [[ -e "$out/checkpoint.pt" ]]; then
   $mtc train ring --resume --iterations "$iterations" --threads "$threads" --out "$out"
 else
-  # The reference's reward scale (docs/paper-vs-reference.md row 10), as mtc reproduce uses.
-  $mtc train ring --obs image --profile fast --set reward.speed_weight=0.2 \
+  # The reference's reward scale (docs/paper-vs-reference.md row 10) and bf16 CNN updates,
+  # as mtc reproduce --budget quick trains (docs/training.md).
+  $mtc train ring --obs image --profile fast --set reward.speed_weight=0.2 --set train.precision=bf16 \
     --iterations "$iterations" --threads "$threads" --out "$out"
 fi
 # The selected policy: best.pt, the best of the deterministic evaluations during training.
