@@ -322,6 +322,54 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
   }
 }
 
+// SUMO's link leader at a crossing, as getLeader reports it to FLOW's IDM: a foe whose
+// back is on the crossing's other junction lane and not yet past the conflict area
+// (conflict start + width) is superimposed on the ego's path with the conflict starts
+// aligned; the gap is the ego's distance to its conflict start less the foe's back's
+// distance to its own and the width, floored at SUMO's minimum gap. Only while nothing
+// is ahead of the ego up to the end of its own junction lane (SUMO looks no further).
+void crossing_leader(const Ctx& c, int32_t id, const Link& link, double d0, const Conflict& cf) {
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  if (c.s.gap_m[id] < d0 + c.net.lanes[link.to_lane].length_m) return;
+  const double w = c.params.crossing_width_m;
+  const double foe_end = cf.other_distance_m + 0.5 * w;  // a back beyond it has passed
+  const double base = d0 + cf.distance_m - cf.other_distance_m - w;
+  int32_t best = -1;
+  double best_gap = kNoGap;
+  auto consider = [&](int32_t foe, double back) {
+    if (back > foe_end) return;
+    const double g = std::max(base + back, t.sumo_min_gap_m);
+    if (g < best_gap) best_gap = g, best = foe;
+  };
+  const int32_t lane = c.net.links[cf.other_link].to_lane;
+  for (int32_t k = c.lane_begin(lane); k < c.lane_end(lane); ++k) {
+    const int32_t foe = c.s.lane_order[k];
+    consider(foe, c.s.pos_m[foe] - c.length(foe));
+  }
+  // Fronts already past the junction lane whose backs are still on it.
+  const int32_t next = c.successor(lane);
+  if (next >= 0) {
+    const double len = c.net.lanes[lane].length_m;
+    for (int32_t k = c.lane_begin(next); k < c.lane_end(next); ++k) {
+      const int32_t foe = c.s.lane_order[k];
+      const double back = len + c.s.pos_m[foe] - c.length(foe);
+      if (back >= len) break;  // ascending positions
+      consider(foe, back);
+    }
+  }
+  if (best < 0 || best_gap >= c.s.gap_m[id]) return;
+  // The route leader it replaces still bounds the speed.
+  const int32_t old = c.s.leader[id];
+  if (old >= 0) {
+    c.s.speed_cap_mps[id] = std::min(
+        c.s.speed_cap_mps[id],
+        safe_speed(c.s.gap_m[id], c.s.speed_mps[old], t.safe_decel_mps2,
+                   c.params.types[c.s.type[old]].safe_decel_mps2, c.params.dt_s));
+  }
+  c.s.leader[id] = best;
+  c.s.gap_m[id] = best_gap;
+}
+
 // Applies the conflicts of one link on vehicle id's path; d0 = distance from the front
 // bumper to the start of the link's internal lane (negative once inside it).
 void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& stop) {
@@ -351,6 +399,7 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
       }
       continue;
     }
+    if (t.crossing_leaders && !committed) crossing_leader(c, id, link, d0, cf);
     const double half = cf.half_length_m;
     if (to_point - half <= 0.0) continue;  // inside the area or past it: drive on
     if (crossing_occupied(c, cf.other_link, cf.other_distance_m, cf.other_half_length_m)) {

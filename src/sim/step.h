@@ -28,6 +28,8 @@ struct Params {
   // Zipper merges: within this distance of the merge point vehicles on both lanes order
   // themselves by distance to it (SUMO's zipper look-ahead is 100 m as well).
   double zipper_range_m = 100.0;
+  // SUMO's conflict size at a crossing (the foe lane's width), for crossing leaders.
+  double crossing_width_m = 3.2;
 };
 
 // Checks params against the network/state (throws std::invalid_argument): construction time.

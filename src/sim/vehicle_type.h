@@ -42,6 +42,13 @@ struct VehicleType {
   double impatience = 0.0;
   // Yields at minor links (SUMO speed-mode bit 3). Occupied crossings are avoided regardless.
   bool yields = true;
+  // The leader comes from SUMO's getLeader, as FLOW's IDM reads it (ring, figure eight):
+  // approaching a crossing with nothing ahead up to the end of its junction lane, the
+  // vehicle follows a foe on the crossing's other junction lane, superimposed on its own
+  // path with the conflict points aligned, until that foe's back has left the conflict
+  // area. getLeader reports gaps below SUMO's minGap (this value) as minGap.
+  bool crossing_leaders = false;
+  double sumo_min_gap_m = 2.5;
 };
 
 }  // namespace mtc::sim
