@@ -20,11 +20,11 @@ TEST(Gaussian, LogProbEntropyAndKlMatchTheClosedForms) {
   auto log_std = torch::tensor({{std::log(2.0f), 0.0f}});
   auto x = torch::tensor({{1.5f, -1.0f}});
   // log N(1.5; 0.5, 2) + log N(-1; -1, 1)
-  const double expect = (-0.5 * 0.25 - std::log(2.0) - 0.5 * std::log(2 * M_PI)) +
-                        (-0.5 * std::log(2 * M_PI));
+  const double expect =
+      (-0.5 * 0.25 - std::log(2.0) - 0.5 * std::log(2 * M_PI)) + (-0.5 * std::log(2 * M_PI));
   EXPECT_NEAR(gaussian_logp(mean, log_std, x).item<double>(), expect, 1e-6);
-  EXPECT_NEAR(gaussian_entropy(log_std).item<double>(),
-              std::log(2.0) + 1.0 + std::log(2 * M_PI), 1e-6);
+  EXPECT_NEAR(gaussian_entropy(log_std).item<double>(), std::log(2.0) + 1.0 + std::log(2 * M_PI),
+              1e-6);
   EXPECT_NEAR(gaussian_kl(mean, log_std, mean, log_std).item<double>(), 0.0, 1e-7);
   // KL(N(0,1) || N(1,1)) = 1/2 per dimension.
   auto z = torch::zeros({1, 1});
@@ -33,13 +33,13 @@ TEST(Gaussian, LogProbEntropyAndKlMatchTheClosedForms) {
 
 TEST(Networks, CnnInputIsPaddedByTwoAndScaled) {
   std::vector<uint8_t> frame(84 * 84, 0);
-  frame[0] = 255;              // top-left pixel
-  frame[83 * 84 + 83] = 51;    // bottom-right pixel
+  frame[0] = 255;            // top-left pixel
+  frame[83 * 84 + 83] = 51;  // bottom-right pixel
   std::vector<float> out(kPaddedSide * kPaddedSide, -1.0f);
   frames_to_input(frame.data(), 1, 1, out.data());
-  EXPECT_EQ(out[0], 0.0f);                                 // border
-  EXPECT_EQ(out[2 * kPaddedSide + 2], 1.0f);               // pixel (0, 0)
-  EXPECT_FLOAT_EQ(out[85 * kPaddedSide + 85], 0.2f);       // pixel (83, 83)
+  EXPECT_EQ(out[0], 0.0f);                            // border
+  EXPECT_EQ(out[2 * kPaddedSide + 2], 1.0f);          // pixel (0, 0)
+  EXPECT_FLOAT_EQ(out[85 * kPaddedSide + 85], 0.2f);  // pixel (83, 83)
   EXPECT_EQ(out[87 * kPaddedSide + 87], 0.0f);
 }
 
@@ -169,6 +169,41 @@ TEST(Ppo, SameSeedSameWeightsForAnyThreadCountAnotherSeedOthers) {
   EXPECT_EQ(one, train_toy(2, 7, 3));
   EXPECT_EQ(one, train_toy(3, 7, 3));
   EXPECT_NE(one, train_toy(1, 8, 3));
+}
+
+// The CNN's SGD passes (channels-last fp32 and bf16 replicas) give the same weights on one
+// and on two threads.
+std::string cnn_update(int threads, const std::string& precision) {
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  TrainConfig cfg;
+  cfg.sgd_iters = 1;
+  cfg.minibatch = 16;
+  cfg.sgd_shards = 2;
+  cfg.precision = precision;
+  Ppo ppo(make_actor_critic(spec, 2, 5), cfg, threads);
+  SampleBatch b;
+  b.resize(1, 32, 2 * 84 * 84, 0, 2);
+  uint32_t x = 1;
+  for (auto& p : b.images) p = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+  for (int64_t i = 0; i < 32; ++i) {
+    b.advantages[i] = (i % 3) - 1.0f;
+    b.value_targets[i] = 0.5f;
+    b.logp[i] = -2.0f;
+    b.actions[2 * i] = 0.3f, b.actions[2 * i + 1] = -0.2f;
+  }
+  ppo.update(b, 0);
+  return weights_digest(ppo.model());
+}
+
+TEST(Ppo, CnnUpdateIsThreadCountInvariantInFp32AndBf16) {
+  at::set_num_threads(1);
+  for (const char* precision : {"fp32", "bf16"}) {
+    const std::string one = cnn_update(1, precision);
+    EXPECT_EQ(one, cnn_update(2, precision)) << precision;
+  }
+  EXPECT_NE(cnn_update(1, "fp32"), cnn_update(1, "bf16"));
 }
 
 TEST(Checkpoint, RoundTripContinuesExactlyLikeAnUninterruptedRun) {
