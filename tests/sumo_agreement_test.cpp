@@ -39,17 +39,5 @@ TEST(SumoAgreementOpen, BottleneckOutflowWithinFivePercent) {
   }
 }
 
-// The default radius agrees (sumo_test.cpp); the sweep's ends do not.
-TEST(SumoAgreementOpen, FigureEightMeanSpeedWithinFivePercentOverTheSweep) {
-  sumo::SumoEngine engine;
-  const auto grids = env::paper_grids("figure_eight", {});  // (kept alive for the loop)
-  for (const env::BaselineSetting& s : grids[0].second) {
-    const env::BaselineRow native = env::run_baseline("figure_eight", "eval", s, 1, 0);
-    const env::BaselineRow ref = env::run_baseline("figure_eight", "eval", s, 1, 0, &engine);
-    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
-        << s.label << ": native " << native.metric.mean << " vs SUMO " << ref.metric.mean;
-  }
-}
-
 }  // namespace
 }  // namespace mtc

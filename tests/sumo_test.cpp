@@ -157,6 +157,19 @@ TEST(SumoAgreement, FigureEightMeanSpeedWithinFivePercentAtTheDefaultRadius) {
       << native.metric.mean << " vs SUMO " << ref.metric.mean;
 }
 
+// The whole sweep agrees since the native figure eight drives SUMO's speed-mode-1
+// junction model (docs/dynamics.md); one seed per radius keeps the test short.
+TEST(SumoAgreement, FigureEightMeanSpeedWithinFivePercentOverTheSweep) {
+  sumo::SumoEngine engine;
+  const auto grids = env::paper_grids("figure_eight", {});  // (kept alive for the loop)
+  for (const env::BaselineSetting& s : grids[0].second) {
+    const env::BaselineRow native = env::run_baseline("figure_eight", "eval", s, 1, 0);
+    const env::BaselineRow ref = env::run_baseline("figure_eight", "eval", s, 1, 0, &engine);
+    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
+        << s.label << ": native " << native.metric.mean << " vs SUMO " << ref.metric.mean;
+  }
+}
+
 TEST(SumoAgreement, IntersectionSpeedWithinTenPercentAndQueuesWithinOneVehicle) {
   sumo::SumoEngine engine;
   const env::BaselineSetting s{"paper", 0, all_hv(0.0)};

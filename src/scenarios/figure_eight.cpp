@@ -71,11 +71,23 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
   sc.network = b.build();
   sc.params.dt_s = def.dt_s;
   // FLOW drives these vehicles with speed mode 1, under which SUMO's minor-road crawl does
-  // not apply; the westbound stream still yields at the crossing.
+  // not apply.
   sc.params.minor_visibility_m = 0.0;
   sim::VehicleType hv = ring_human_type(def.hv_noise);
   hv.safe_decel_mps2 = 1.5;  // the reference's SUMO decel for these HVs
   sim::VehicleType rv = ring_robot_type(def.hv_noise, RvWarmup::kHuman);
+  // Speed mode 1 (safe speed only): nobody yields by right of way; FLOW's IDM sees a foe on
+  // the crossing as SUMO's getLeader reports it, SUMO's IDM of the vType (accel 2.6, the
+  // type's decel, minGap 2.5) caps the commands, orders the crossing first come first
+  // served and drives on the junction lanes. Against SUMO 1.15 this takes the sweep's mean
+  // speed from -16.6..+12.4 % to -0.2..-0.4 % (docs/dynamics.md).
+  for (sim::VehicleType* t : {&hv, &rv}) {
+    t->yields = false;
+    t->crossing_leaders = true;
+    t->sumo_caps = true;
+    t->sumo_cf = kSumoDefaultIdm;
+    t->sumo_cf.decel_mps2 = t->safe_decel_mps2;
+  }
   sc.params.types = {hv, rv};
   sc.warmup_steps = def.warmup_steps;
   sc.horizon_steps = def.horizon_steps;

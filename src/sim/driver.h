@@ -88,4 +88,14 @@ inline double safe_speed(double gap_m, double v_lead_mps, double decel_mps2, dou
   return 0.5 * (-bdt + std::sqrt(bdt * bdt + 8.0 * b * budget));
 }
 
+// SUMO's IDM stop speed: the IDM towards a standing obstacle without the minimum gap, 0
+// closer than 1 cm, and the plain safe stopping speed when the IDM would not start moving.
+inline double sumo_idm_stop_speed(const IdmParams& p, double v0_mps, double v_mps, double gap_m,
+                                  double decel_mps2, double dt_s, int substeps) {
+  if (gap_m < 0.01) return 0.0;
+  const double v = sumo_idm_speed(p, v0_mps, v_mps, 0.0, gap_m, true, false, dt_s, substeps);
+  if (v_mps < 1e-6 && v < 1e-6) return safe_speed(gap_m, 0.0, decel_mps2, decel_mps2, dt_s);
+  return v;
+}
+
 }  // namespace mtc::sim

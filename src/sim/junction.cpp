@@ -9,6 +9,8 @@
 //    conflict point [earliest arrival, latest clearing] comes within junction_gap_s of its
 //    own [arrival, clearing] (SUMO's arrival/leave-time test); otherwise it stops at the
 //    stop line (or, already inside, before the conflict area).
+// Types with sumo_caps (FLOW's speed mode 1) replace the last two by SUMO's link leaders:
+// at a crossing, whoever is on the junction first goes first (link_leader_cap).
 // Outputs: leader/gap replaced by closer merge foes, and stop_dist_m.
 #include <algorithm>
 #include <cmath>
@@ -361,13 +363,88 @@ void crossing_leader(const Ctx& c, int32_t id, const Link& link, double d0, cons
   // The route leader it replaces still bounds the speed.
   const int32_t old = c.s.leader[id];
   if (old >= 0) {
-    c.s.speed_cap_mps[id] = std::min(
-        c.s.speed_cap_mps[id],
-        safe_speed(c.s.gap_m[id], c.s.speed_mps[old], t.safe_decel_mps2,
-                   c.params.types[c.s.type[old]].safe_decel_mps2, c.params.dt_s));
+    c.s.speed_cap_mps[id] =
+        std::min(c.s.speed_cap_mps[id],
+                 safe_speed(c.s.gap_m[id], c.s.speed_mps[old], t.safe_decel_mps2,
+                            c.params.types[c.s.type[old]].safe_decel_mps2, c.params.dt_s));
   }
   c.s.leader[id] = best;
   c.s.gap_m[id] = best_gap;
+}
+
+// The foe entered the junction before the ego: SUMO keeps whoever first saw the other as
+// its link leader, i.e. whoever came onto the junction first, as the leader until it has
+// left (same step: the major approach, then the lower id, first).
+bool entered_first(const Ctx& c, int32_t foe, int32_t id, const Link& link, const Conflict& cf) {
+  if (c.s.lane_since[foe] != c.s.lane_since[id]) return c.s.lane_since[foe] < c.s.lane_since[id];
+  const bool foe_major = c.net.links[cf.other_link].rule == LinkRule::kMajor;
+  const bool ego_major = link.rule == LinkRule::kMajor;
+  return foe_major != ego_major ? foe_major : foe < id;
+}
+
+// SUMO's link leaders at a crossing for FLOW's speed mode 1 (no right of way): a foe with
+// its back on the crossing's other junction lane, not past the conflict area, and on the
+// junction before the ego, caps the ego's speed at the larger of SUMO's follow speed
+// behind it (paths superimposed at the conflict starts, as for crossing_leader) and
+// SUMO's stop speed for a point the minimum gap before the ego's conflict start (SUMO
+// 1.15's emission fits it to the centimetre): the ego may always drive up to there, so a
+// car waiting for a foe creeps on instead of standing. Once in its conflict area the
+// ego ignores foes. mtc's safe speeds bound both terms (no collision either way).
+void link_leader_cap(const Ctx& c, int32_t id, const Link& link, double d0, const Conflict& cf) {
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const double w = c.params.crossing_width_m;
+  const double to_area = d0 + cf.distance_m - 0.5 * w;  // SUMO's distance to the crossing
+  if (to_area < 0.0) return;
+  const double dt = c.params.dt_s;
+  const int n = sumo_idm_substeps(dt);
+  const double v = c.s.speed_mps[id], v0 = std::max(c.max_speed(id), 1e-3);
+  const double b = t.safe_decel_mps2;
+  const bool on_junction = d0 <= 0.0;
+  const double foe_start = cf.other_distance_m - 0.5 * w;
+  double stop_v = -1.0;  // computed on the first foe
+  auto consider = [&](int32_t foe, double back, bool front_on_lane) {
+    const double back_to_start = foe_start - back;
+    if (foe == id || back_to_start + w < 0.0) return;  // itself (a far link) or past the area
+    if (on_junction && front_on_lane && !entered_first(c, foe, id, link, cf)) return;
+    if (stop_v < 0.0) {
+      const double to_stop = std::max(0.0, to_area - t.sumo_cf.min_gap_m);
+      stop_v = std::min(sumo_idm_stop_speed(t.sumo_cf, v0, v, to_stop, b, dt, n),
+                        safe_speed(to_stop, 0.0, b, b, dt));
+    }
+    const double gap = to_area - back_to_start - w;
+    const double u = c.s.speed_mps[foe];
+    const double fb = c.params.types[c.s.type[foe]].safe_decel_mps2;
+    const double follow =
+        gap <= 0.0 ? 0.0
+                   : std::min(sumo_idm_speed(t.sumo_cf, v0, v, u, gap, true, true, dt, n),
+                              safe_speed(gap, u, b, fb, dt));
+    c.s.speed_cap_mps[id] = std::min(c.s.speed_cap_mps[id], std::max(follow, stop_v));
+  };
+  const int32_t lane = c.net.links[cf.other_link].to_lane;
+  for (int32_t k = c.lane_begin(lane); k < c.lane_end(lane); ++k) {
+    const int32_t foe = c.s.lane_order[k];
+    consider(foe, c.s.pos_m[foe] - c.length(foe), true);
+  }
+  const int32_t next = c.successor(lane);  // fronts past the junction lane, backs on it
+  if (next < 0) return;
+  const double len = c.net.lanes[lane].length_m;
+  for (int32_t k = c.lane_begin(next); k < c.lane_end(next); ++k) {
+    const int32_t foe = c.s.lane_order[k];
+    const double back = len + c.s.pos_m[foe] - c.length(foe);
+    if (back >= len) break;  // ascending positions
+    consider(foe, back, false);
+  }
+}
+
+// SUMO's follow speed behind the route leader caps FLOW's command (speed mode bit 0).
+double sumo_follow_cap(const Ctx& c, int32_t id) {
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const int32_t leader = c.s.leader[id];
+  if (!t.sumo_caps || leader < 0 || c.net.lanes[c.s.lane[id]].internal) return kNoGap;
+  const double dt = c.params.dt_s;
+  return sumo_idm_speed(t.sumo_cf, std::max(c.max_speed(id), 1e-3), c.s.speed_mps[id],
+                        c.s.speed_mps[leader], c.s.gap_m[id], true, true, dt,
+                        sumo_idm_substeps(dt));
 }
 
 // Applies the conflicts of one link on vehicle id's path; d0 = distance from the front
@@ -400,6 +477,10 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
       continue;
     }
     if (t.crossing_leaders && !committed) crossing_leader(c, id, link, d0, cf);
+    if (t.sumo_caps) {  // SUMO's link leaders instead of the occupancy stop and yielding
+      link_leader_cap(c, id, link, d0, cf);
+      continue;
+    }
     const double half = cf.half_length_m;
     if (to_point - half <= 0.0) continue;  // inside the area or past it: drive on
     if (crossing_occupied(c, cf.other_link, cf.other_distance_m, cf.other_half_length_m)) {
@@ -430,7 +511,7 @@ void resolve_junctions(const Network& net, const Params& params, State& s) {
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (!s.active[id]) continue;
     double stop = kNoGap;
-    s.speed_cap_mps[id] = kNoGap;
+    s.speed_cap_mps[id] = sumo_follow_cap(c, id);  // before crossing leaders replace the leader
     const int32_t route = s.route[id];
     const int32_t lane = s.lane[id];
     // Inside a junction: the link that led onto this internal lane.

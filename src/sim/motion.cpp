@@ -48,20 +48,19 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
       }
       return sqrt_dt * vt.noise_sigma * noise[id % 4];
     };
-    if (driven && vt.sumo_idm) {
+    // FLOW leaves vehicles on junction-internal lanes to SUMO: its IDM of the vType
+    // drives them there, towards SUMO's desired speed and without FLOW's noise.
+    const bool sumo_here = driven && vt.sumo_caps && lane.internal;
+    if (driven && (vt.sumo_idm || sumo_here)) {
       // SUMO's IDM: sub-stepped speed update; its stop speed ignores the minimum gap and
       // falls back to the plain safe stopping speed when the IDM would not start moving.
-      v_next = sumo_idm_speed(vt.idm, v0, v, v_lead, s.gap_m[id], leader >= 0, true, dt, substeps);
-      if (vt.noise_sigma > 0.0) v_next += noise_of() * dt;
+      const IdmParams& p = sumo_here ? vt.sumo_cf : vt.idm;
+      const double v0s = sumo_here ? std::max(max_speed, 1e-3) : v0;
+      v_next = sumo_idm_speed(p, v0s, v, v_lead, s.gap_m[id], leader >= 0, true, dt, substeps);
+      if (vt.noise_sigma > 0.0 && !sumo_here) v_next += noise_of() * dt;
       if (has_stop) {
-        double v_stop = 0.0;
-        if (stop >= 0.01) {
-          v_stop = sumo_idm_speed(vt.idm, v0, v, 0.0, stop, true, false, dt, substeps);
-          if (v < 1e-6 && v_stop < 1e-6) {
-            v_stop = safe_speed(stop, 0.0, vt.safe_decel_mps2, vt.safe_decel_mps2, dt);
-          }
-        }
-        v_next = std::min(v_next, v_stop);
+        v_next = std::min(v_next,
+                          sumo_idm_stop_speed(p, v0s, v, stop, vt.safe_decel_mps2, dt, substeps));
       }
       // The driver brakes at most by its safe deceleration (SUMO's IDM bound, here without
       // SUMO's emergency margin): followers' safe speeds assume no harder braking ahead.
@@ -121,6 +120,7 @@ void move(const Network& net, const Params& params, State& s) {
       lane = next.lane;
       route_pos = next.route_pos;
     }
+    if (lane != s.lane[id]) s.lane_since[id] = s.step;  // the step in progress
     s.lane[id] = lane;
     s.route_pos[id] = route_pos;
     s.pos_m[id] = lane >= 0 ? pos : 0.0;

@@ -20,6 +20,7 @@ State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64
   s.accel_mps2.assign(n, 0.0);
   s.odometer_m.assign(n, 0.0);
   s.waiting_s.assign(n, 0.0);
+  s.lane_since.assign(n, 0);
   s.speed_factor.assign(n, 1.0);
   s.control.assign(n, static_cast<uint8_t>(Control::kDriver));
   s.command.assign(n, 0.0);
@@ -59,6 +60,7 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
   s.accel_mps2[id] = 0.0;
   s.odometer_m[id] = 0.0;
   s.waiting_s[id] = 0.0;
+  s.lane_since[id] = s.step;
   s.speed_factor[id] = spec.speed_factor;
   s.control[id] = static_cast<uint8_t>(Control::kDriver);
   s.command[id] = 0.0;
@@ -111,6 +113,7 @@ uint64_t hash(const State& s) {
   f.vec(s.accel_mps2);
   f.vec(s.odometer_m);
   f.vec(s.waiting_s);
+  f.vec(s.lane_since);
   f.vec(s.speed_factor);
   f.vec(s.control);
   f.vec(s.command);

@@ -37,6 +37,7 @@ struct State {
   std::vector<double> accel_mps2;    // realised acceleration of the last step
   std::vector<double> odometer_m;    // distance driven since insertion
   std::vector<double> waiting_s;     // time at < 0.1 m/s since last moving (SUMO's waiting time)
+  std::vector<int64_t> lane_since;   // step at which the front entered the current lane
   std::vector<double> speed_factor;  // multiplies the lane limit for the desired speed
   std::vector<uint8_t> control;      // Control
   std::vector<double> command;       // acceleration command (m/s^2) when control == kAccel

@@ -49,6 +49,12 @@ struct VehicleType {
   // area. getLeader reports gaps below SUMO's minGap (this value) as minGap.
   bool crossing_leaders = false;
   double sumo_min_gap_m = 2.5;
+  // FLOW's commands reach SUMO under speed mode 1 (figure eight): SUMO's own car-following
+  // model (sumo_cf, the vType's IDM) caps them behind the leader, replaces mtc's
+  // occupancy stop at crossings by SUMO's link-leader speed (first on the junction goes
+  // first), and drives the vehicle on junction-internal lanes, where FLOW leaves it to SUMO.
+  bool sumo_caps = false;
+  IdmParams sumo_cf;
 };
 
 }  // namespace mtc::sim

@@ -202,6 +202,7 @@ struct SumoEngine::Impl {
         }
         if (rp >= 0) {
           s.index_dirty |= s.lane[id] != p.lane;
+          if (s.lane[id] != p.lane) s.lane_since[id] = s.step;
           s.lane[id] = p.lane;
           s.route_pos[id] = rp;
           s.pos_m[id] = p.pos_m;
