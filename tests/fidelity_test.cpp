@@ -1,9 +1,12 @@
 // Cross-validation of the native engine against SUMO 1.15 (issue 7): all-HV, noise-free runs
 // of the merge, bottleneck and intersection against numbers stored from SUMO.
 //
-// SUMO numbers: `SUMO_HOME=/usr/share/sumo /usr/bin/python3 tools/sumo_reference/run_all.py`
-// (FLOW's networks, vTypes, flows and speed modes, SUMO's noise-free IDM, seeds 1-3; the
-// per-seed values are in tools/sumo_reference/results.jsonl). mtc: the same as
+// SUMO numbers: merge and bottleneck from `mtc validate --seeds 10` (the SUMO backend,
+// seeds 0-9, docs/validation.md), the intersection from
+// `SUMO_HOME=/usr/share/sumo /usr/bin/python3 tools/sumo_reference/run_all.py` (seeds 1-3,
+// tools/sumo_reference/results.jsonl; all seeds alike). The python reference's 3-seed merge
+// means differ from the backend's 10-seed ones by up to 5 % (1300/100: 14.64 vs 15.39 m/s,
+// SUMO's seed spread 0.49), too much to test 5 % against. mtc: the same as
 // `mtc baseline <env> --seeds 10 --threads 1 --hv-noise 0`.
 #include <gtest/gtest.h>
 
@@ -30,37 +33,30 @@ double rel(double a, double b) { return std::abs(a - b) / b; }
 struct MergePair {
   double f, m, sumo_mean_speed;
 };
-// SUMO 1.15 mean speed over the 375 s episode (mean of seeds 1-3).
-constexpr MergePair kMergeSumo[] = {{1100, 200, 11.070},
-                                    {1300, 100, 14.644},
-                                    {1300, 200, 8.842},
-                                    {1500, 200, 7.597},
-                                    {1500, 300, 5.230}};
+// SUMO 1.15 mean speed over the 375 s episode (mean of seeds 0-9).
+constexpr MergePair kMergeSumo[] = {{1100, 200, 11.328},
+                                    {1300, 100, 15.389},
+                                    {1300, 200, 9.079},
+                                    {1500, 200, 7.539},
+                                    {1500, 300, 5.215}};
 
+// All five pairs since SUMO's approach registration, blind approach and internal junction
+// (docs/dynamics.md); 1100/200 was 6 % off before and tested at 8 %.
 TEST(Fidelity, MergeMeanSpeedWithinFivePercentOfSumo) {
   for (const MergePair& p : kMergeSumo) {
-    if (p.f == 1100) continue;  // known gap, see the next test
     const double v = run("merge", p.f, p.m).mean_speed.mean;
     EXPECT_LT(rel(v, p.sumo_mean_speed), 0.05)
         << p.f << "/" << p.m << ": mtc " << v << " SUMO " << p.sumo_mean_speed;
   }
 }
 
-// Known remaining gap (docs/baselines.md): at 1100/200 mtc is 6 % faster than SUMO.
-// Guards the improvement from 57 % (before SUMO's merge acceptance) until it is closed.
-TEST(Fidelity, MergeLowInflowNearSumo) {
-  const MergePair& p = kMergeSumo[0];
-  const double v = run("merge", p.f, p.m).mean_speed.mean;
-  EXPECT_LT(rel(v, p.sumo_mean_speed), 0.08) << "mtc " << v << " SUMO " << p.sumo_mean_speed;
-}
-
-// SUMO 1.15 outflow over the last 500 s (mean of seeds 1-3): 1656.0 (F 2300), 1648.8 (2500).
-// Known remaining gap: mtc is 6 % below (was 19 % before the zipper look-ahead fix).
-TEST(Fidelity, BottleneckOutflowNearSumo) {
-  const std::pair<double, double> cases[] = {{2300, 1656.0}, {2500, 1648.8}};
+// SUMO 1.15 outflow over the last 500 s (mean of seeds 0-9): 1661.0 (F 2300), 1670.4
+// (2500). Within 5 % since SUMO's zipper foe selection (was 6-7 % below, tested at 8 %).
+TEST(Fidelity, BottleneckOutflowWithinFivePercentOfSumo) {
+  const std::pair<double, double> cases[] = {{2300, 1661.0}, {2500, 1670.4}};
   for (auto [f, sumo] : cases) {
     const double q = run("bottleneck", f, 0).outflow.mean;
-    EXPECT_LT(rel(q, sumo), 0.08) << f << ": mtc " << q << " SUMO " << sumo;
+    EXPECT_LT(rel(q, sumo), 0.05) << f << ": mtc " << q << " SUMO " << sumo;
   }
 }
 

@@ -177,5 +177,20 @@ TEST(SumoAgreement, IntersectionSpeedWithinTenPercentAndQueuesWithinOneVehicle) 
   EXPECT_EQ(checked, 2);
 }
 
+// The bottleneck on the paper's grid, noise 0 as `mtc validate` runs it. It met 5 % once
+// the native engine followed SUMO's zipper foe selection (docs/dynamics.md).
+TEST(SumoAgreement, BottleneckOutflowWithinFivePercent) {
+  sumo::SumoEngine engine;
+  scenarios::Overrides common;
+  common.hv_noise = 0.0;
+  const auto grids = env::paper_grids("bottleneck", common);  // (kept alive for the loop)
+  for (const env::BaselineSetting& s : grids[0].second) {
+    const env::BaselineRow native = env::run_baseline("bottleneck", "eval", s, 2, 0);
+    const env::BaselineRow ref = env::run_baseline("bottleneck", "eval", s, 2, 0, &engine);
+    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
+        << s.label << ": native " << native.metric.mean << " vs SUMO " << ref.metric.mean;
+  }
+}
+
 }  // namespace
 }  // namespace mtc

@@ -50,6 +50,9 @@ Scenario build_merge(const MergeDef& def, uint64_t seed) {
   b.connect(inflow_top, j_top);
   b.connect(j_top, top);
   const int32_t ramp_at_top = b.connect(top, j_top_ramp, sim::LinkRule::kMinor);
+  // netconvert splits the top ramp's connection at an internal junction 12.81 of its 23.27 m
+  // (SUMO's lanes :top_merge_1_0 and :top_merge_2_0): ramp vehicles queue up to there.
+  b.set_wait(ramp_at_top, 23.3 * 12.81 / 23.27);
   b.connect(j_top_ramp, top_merge);
   b.connect(inflow_bot, j_bot);
   b.connect(j_bot, bottom);

@@ -1,9 +1,9 @@
 // Phase: junction right of way, after the leaders are known.
 //
 // Three rules, all driven by the network's conflict records (no scenario names here):
-//  - merges: a foe closer to the merge point is a (virtual) leader, by distance to that
-//    point. Zipper links order both approaches this way within zipper_range_m, which makes
-//    them alternate; at priority merges only foes already inside the junction count.
+//  - merges: a foe inside the junction closer to the merge point is a (virtual) leader, by
+//    distance to that point. At zipper links, foes still on their approach cap the speed by
+//    SUMO's zipper model (within zipper_range_m of the link), which makes them alternate.
 //  - crossings: nobody enters a conflict area while a foe's body is inside it.
 //  - minor links: a yielding vehicle enters only if no major vehicle's occupation of the
 //    conflict point [earliest arrival, latest clearing] comes within junction_gap_s of its
@@ -31,6 +31,10 @@ double travel_time(double d, double v, double a, double vmax) {
 
 // Slowest speed assumed for a foe's clearing time: a standing foe "clears" very late.
 constexpr double kCrawlMps = 0.5;
+
+// How far upstream SUMO's merge acceptance searches for foes; approach_registered decides
+// which of them count (SUMO registers vehicles hundreds of metres before short links).
+constexpr double kRegistrationSearchM = 300.0;
 
 struct Ctx {
   const Network& net;
@@ -152,23 +156,72 @@ bool gap_accepted(const Ctx& c, int32_t id, double to_point_m, double half_m, co
   return ok;
 }
 
+// Whether SUMO has a vehicle registered as approaching the link that leaves `link_from`
+// (MSVehicle's look-ahead, re-derived): a vehicle registers at every link up to the first
+// one after which it has both seen more than its step plus braking distance and passed
+// more than max(5 lengths, length + internal length) of normal lanes beyond its own.
+bool approach_registered(const Ctx& c, int32_t foe, int32_t link_from) {
+  int32_t lane = c.s.lane[foe];
+  if (lane == link_from) return true;
+  const VehicleType& ft = c.params.types[c.s.type[foe]];
+  const double dt = c.params.dt_s, u = c.s.speed_mps[foe];
+  const double un = std::min(c.max_speed(foe), u + ft.idm.accel_mps2 * dt);
+  const double dist = un * dt + un * un / (2.0 * ft.idm.decel_mps2);
+  const double len = ft.length_m;
+  double seen = c.net.lanes[lane].length_m - c.s.pos_m[foe];
+  double seen_normal = 0.0, seen_internal = c.net.lanes[lane].internal ? seen : 0.0;
+  bool had_normal = false;
+  int32_t pos = c.s.route_pos[foe];
+  for (int k = 0; k < 16; ++k) {
+    const NextLane next = next_on_route(c.net, c.s.route[foe], pos);
+    if (next.lane < 0) return false;
+    had_normal = had_normal || !c.net.lanes[next.lane].internal;
+    if ((seen > dist || un <= 0.0) && had_normal &&
+        seen_normal > std::max(5.0 * len, len + seen_internal)) {
+      return false;
+    }
+    lane = next.lane;
+    pos = next.route_pos;
+    if (lane == link_from) return true;
+    const double l = c.net.lanes[lane].length_m;
+    (c.net.lanes[lane].internal ? seen_internal : seen_normal) += l;
+    seen += l;
+  }
+  return false;
+}
+
 // SUMO's acceptance test at a priority merge, re-derived from its junction model (MSLink's
 // blocked-by-foe rule): the yielding ego compares its [arrival, leave] times at the link
 // with each major foe's. Behind a foe it needs 1 s after the foe has left and must not
 // arrive faster than the foe leaves; ahead of a foe, the foe must arrive 1 s after the ego
 // has left and, braking, must be able to reach the merge no faster than the ego leaves it.
 // An impatient ego (impatience + waiting / 180 s) assumes the foe brakes by that fraction
-// of its deceleration from the ego's arrival on. Foes count once within SUMO's approach
-// registration range (one step plus braking distance, at least 25 m).
-bool sumo_merge_accepted(const Ctx& c, int32_t id, double d0, const Conflict& cf) {
+// of its deceleration from the ego's arrival on. Foes count once SUMO has registered their
+// approach (approach_registered). An ego too far from the stop line to see the major road
+// (`blind`) plans SUMO's slow arrival for it.
+bool sumo_merge_accepted(const Ctx& c, int32_t id, double d0, const Conflict& cf, bool blind,
+                         double wait_m) {
   const double dt = c.params.dt_s;
   const VehicleType& t = c.params.types[c.s.type[id]];
   const double v = c.s.speed_mps[id], vmax = c.max_speed(id);
   const double a = t.idm.accel_mps2, b = t.idm.decel_mps2;
-  const double link_m = cf.distance_m;  // from the link to the merge point
+  const double link_m = cf.distance_m - wait_m;  // from the wait point to the merge point
   const double d_in = std::max(0.0, d0);
-  const double v_arr = std::min(vmax, std::sqrt(v * v + 2.0 * a * d_in));
-  const double t_arr = travel_time(d_in, v, a, vmax);
+  double v_arr = std::min(vmax, std::sqrt(v * v + 2.0 * a * d_in));
+  double t_arr = travel_time(d_in, v, a, vmax);
+  if (blind) {
+    // Not seeing the major road yet, SUMO plans to arrive no faster than it could
+    // accelerate to over the visibility distance from a speed that can stop within it,
+    // braking to that as late as possible.
+    const double vis = c.params.minor_visibility_m;
+    const double v_vis = safe_speed(vis, 0.0, b, b, dt);
+    v_arr = std::min(v_arr, std::sqrt(v_vis * v_vis + 2.0 * a * vis));
+    if (v_arr < v) {
+      const double t_dec = (v - v_arr) / b, d_dec = t_dec * 0.5 * (v + v_arr);
+      t_arr = d_in >= d_dec ? t_dec + (d_in - d_dec) / v
+                            : (v - std::sqrt(std::max(0.0, v * v - 2.0 * b * d_in))) / b;
+    }
+  }
   const double v_leave = std::min(vmax, std::sqrt(v_arr * v_arr + 2.0 * a * link_m));
   const double t_leave =
       t_arr + (link_m + t.length_m) / std::max(0.5 * (v_arr + v_leave), kCrawlMps);
@@ -176,7 +229,7 @@ bool sumo_merge_accepted(const Ctx& c, int32_t id, double d0, const Conflict& cf
   constexpr double kHeadwayS = 1.0;  // SUMO's look-ahead time at priority links
   bool ok = true;
   for_each_approaching_foe(
-      c, cf.other_link, cf.other_distance_m, c.params.junction_lookahead_m,
+      c, cf.other_link, cf.other_distance_m, kRegistrationSearchM,
       /*include_upstream=*/true, [&](int32_t foe, double d) {
         const VehicleType& ft = c.params.types[c.s.type[foe]];
         const double u = c.s.speed_mps[foe], umax = c.max_speed(foe);
@@ -186,8 +239,7 @@ bool sumo_merge_accepted(const Ctx& c, int32_t id, double d0, const Conflict& cf
         if (fd0 <= 0.0) {
           f_leave = (d + ft.length_m) / std::max(u, kCrawlMps);
         } else {
-          const double un = std::min(umax, u + fa * dt);
-          if (fd0 > std::max(25.0, un * dt + un * un / (2.0 * fb))) return false;  // unseen
+          if (!approach_registered(c, foe, c.net.links[cf.other_link].from_lane)) return false;
           const double u_arr = std::min(umax, std::sqrt(u * u + 2.0 * fa * fd0));
           f_arr = travel_time(fd0, u, fa, umax);
           u_leave = std::min(umax, std::sqrt(u_arr * u_arr + 2.0 * fa * cf.other_distance_m));
@@ -226,29 +278,119 @@ bool sumo_merge_accepted(const Ctx& c, int32_t id, double d0, const Conflict& cf
   return ok;
 }
 
-// Zipper anticipation (the idea of SUMO's zipper model, re-derived): a foe still on its
-// approach does not have to be followed at full distance yet, only once it reaches the
-// merge. The ego plans the acceleration that opens the secure gap by then and blends it
-// with plain following by its own time to the merge (w = t/10 s), never braking harder for
-// the foe than comfortable far away or than an emergency stop close by. As in SUMO, both
-// vehicles' end speeds are extrapolated by accelerating to their top speeds (the ego's is
-// not capped by the foe's), times are rounded up to whole steps (at least 1 s), and the
-// gaps are net of the minimum gap.
-double zipper_cap(const Ctx& c, int32_t id, double to_point_m, int32_t foe, double foe_to_point_m) {
+// A vehicle's approach to a zipper link as SUMO registers it (MSVehicle's link approach,
+// re-derived): the speed it plans this step (accelerating, following a leader that is still
+// on its lane, not yet anything beyond the link), the arrival speed (that speed extrapolated
+// by accelerating, but no faster than the leader allows now), the earliest arrival with it,
+// and the leave time after the link's length plus its own at the mean of arrival and leave
+// speed. Times count from the start of this step.
+struct Approach {
+  double v = 0.0, v_arr = 0.0, v_leave = 0.0, t_arr = 0.0, t_leave = 0.0;
+};
+
+Approach link_approach(const Ctx& c, int32_t id, double to_link_m, double link_m) {
+  const double dt = c.params.dt_s;
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const double v = c.s.speed_mps[id], vmax = c.max_speed(id);
+  const double a = t.idm.accel_mps2, b = t.idm.decel_mps2;
+  const double v0 = t.v0_from_lane ? vmax : t.idm.v0_mps;
+  const int substeps = sumo_idm_substeps(dt);
+  // Only a leader whose back is still on the ego's lane counts (the others lie beyond the
+  // link, where SUMO looks only after registering the approach).
+  const int32_t ld = c.s.leader[id];
+  const bool lane_leader =
+      ld >= 0 && (c.s.lane[ld] == c.s.lane[id] ||
+                  (c.successor(c.s.lane[id]) == c.s.lane[ld] && c.s.pos_m[ld] < c.length(ld)));
+  double vp = sumo_idm_speed(t.idm, v0, v, lane_leader ? c.s.speed_mps[ld] : 0.0,
+                             lane_leader ? c.s.gap_m[id] : kNoGap, lane_leader, true, dt, substeps);
+  vp = std::min({vp, vmax, v + a * dt});
+  Approach r;
+  r.v = vp;
+  r.v_arr = std::min(vmax, std::sqrt(vp * vp + 2.0 * a * to_link_m));
+  if (lane_leader) r.v_arr = std::min(r.v_arr, vp);
+  // SUMO's minimal arrival time: reach the arrival speed as early (or, braking, as late)
+  // as possible and hold it.
+  const double acc = r.v_arr >= vp ? a : -b;
+  const double t_acc = (r.v_arr - vp) / acc;
+  const double d_acc = t_acc * 0.5 * (r.v_arr + vp);
+  if (to_link_m <= 0.0) {
+    r.t_arr = 0.0;
+  } else if (to_link_m >= d_acc) {
+    r.t_arr = t_acc + (to_link_m - d_acc) / std::max({vp, r.v_arr, 0.1});
+  } else {
+    r.t_arr = (-vp + std::sqrt(std::max(0.0, vp * vp + 2.0 * acc * to_link_m))) / acc;
+  }
+  r.v_leave = std::max(r.v_arr, std::min(vmax, std::sqrt(r.v_arr * r.v_arr + 2.0 * a * link_m)));
+  r.t_leave = r.t_arr + (link_m + t.length_m) / std::max(0.5 * (r.v_arr + r.v_leave), 1e-6);
+  return r;
+}
+
+// SUMO's blocked-by-foe test at a zipper link (4 s look-ahead, both links target the same
+// lane): behind a foe the ego needs 4 s after the foe has left and must not arrive faster
+// than the foe leaves; ahead of it the foe must arrive 4 s after the ego has left and,
+// braking, no faster than the ego leaves. An impatient ego assumes that a foe arriving after
+// it brakes by that fraction of its deceleration from the ego's arrival on.
+bool zipper_blocked(const Ctx& c, int32_t id, const Approach& e, double imp, int32_t foe,
+                    const Approach& f, double foe_to_link_m) {
+  const double dt = c.params.dt_s;
+  constexpr double kLookaheadS = 4.0;
+  const double b = c.params.types[c.s.type[id]].idm.decel_mps2;
+  const double fb = c.params.types[c.s.type[foe]].idm.decel_mps2;
+  const double u = c.s.speed_mps[foe];
+  auto unsafe = [](double lead_v, double follow_v, double lead_b, double follow_b) {
+    return lead_v * lead_v / lead_b <= follow_v * follow_v / follow_b;
+  };
+  if (f.t_leave < e.t_arr) {
+    return e.t_arr - f.t_leave < kLookaheadS || unsafe(f.v_leave, e.v_arr, fb, b);
+  }
+  double f_arr = f.t_arr;
+  double u_brake =
+      u * u > 2.0 * fb * foe_to_link_m ? std::sqrt(u * u - 2.0 * fb * foe_to_link_m) : 0.0;
+  if (imp > 0.0 && e.t_arr < f.t_arr && std::floor(e.t_arr / dt) != std::floor(f.t_arr / dt)) {
+    // The foe, at its average speed until its arrival, brakes by imp * fb from the ego's
+    // arrival on (one that can stop counts as 30 s late).
+    const double m = fb * imp;
+    const double span = f.t_arr - e.t_arr;
+    const double dm = span * m;
+    const double vf = foe_to_link_m / (f.t_arr + dt);
+    const double rest = foe_to_link_m - vf * e.t_arr;
+    double fatb = f.t_arr + 30.0;
+    u_brake = 0.0;
+    if (0.5 * vf * vf / m > rest) {
+      const double disc = std::max(0.0, 4.0 * (vf - dm) * (vf - dm) - 4.0 * m * span * dm);
+      const double x = (-0.5 * std::sqrt(disc) - dm + vf) / m;
+      fatb = f.t_arr + x;
+      u_brake = vf - (span + x) * m;
+    }
+    f_arr = (1.0 - imp) * f.t_arr + imp * fatb;
+  }
+  if (f_arr > e.t_leave + kLookaheadS) return unsafe(e.v_leave, u_brake, b, fb);
+  return true;
+}
+
+// SUMO's zipper speed for one foe still on its approach (its idea re-derived): the ego does
+// not have to follow the foe at full distance yet, only once the foe reaches the link. It
+// plans the acceleration that opens the secure gap by then and blends it with plain
+// following by its own time to the link (w = t/10 s), never braking harder for the foe than
+// comfortable far away or than an emergency stop close by. End speeds are extrapolated by
+// accelerating over the distance to the link (the ego's no faster than the foe's), times
+// are rounded up to whole steps (at least 1 s), the gaps are net of the minimum gap.
+double zipper_cap(const Ctx& c, int32_t id, double to_link_m, int32_t foe, double foe_to_link_m) {
   const double dt = c.params.dt_s;
   const VehicleType& t = c.params.types[c.s.type[id]];
   const VehicleType& ft = c.params.types[c.s.type[foe]];
   const double v = c.s.speed_mps[id], u = c.s.speed_mps[foe];
   const double vmax = c.max_speed(id), umax = c.max_speed(foe);
-  const double bumper_gap = to_point_m - foe_to_point_m - ft.length_m;
+  const double bumper_gap = to_link_m - foe_to_link_m - ft.length_m;
   const double gap = bumper_gap - t.idm.min_gap_m;
   auto whole_steps = [dt](double x) { return std::max(1.0, std::ceil(x / dt) * dt); };
-  const double u_end = std::min(umax, std::sqrt(u * u + 2.0 * ft.idm.accel_mps2 * foe_to_point_m));
+  const double u_end = std::min(umax, std::sqrt(u * u + 2.0 * ft.idm.accel_mps2 * foe_to_link_m));
   const double u_avg = 0.5 * (u + u_end);
-  const double t_f = whole_steps(foe_to_point_m / std::max(1e-6, u_avg));
-  const double v_end = std::min(vmax, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_point_m));
+  const double t_f = whole_steps(foe_to_link_m / std::max(1e-6, u_avg));
+  const double v_end =
+      std::min({vmax, u_end, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_link_m)});
   const double v_avg = 0.5 * (v + v_end);
-  const double t_e = whole_steps(to_point_m / std::max(1e-6, v_avg));
+  const double t_e = whole_steps(to_link_m / std::max(1e-6, v_avg));
   // IDM's secure gap at the end speeds (the minimum gap is already out of `gap`).
   const double safe_gap = std::max(
       0.0, v_end * t.idm.time_headway_s +
@@ -271,6 +413,42 @@ double zipper_cap(const Ctx& c, int32_t id, double to_point_m, int32_t foe, doub
   return std::max({v_follow, v - max_decel * dt, w * v_plan + (1.0 - w) * v_follow});
 }
 
+// The zipper speed cap of an ego still on its approach (SUMO's zipper model): every foe
+// approaching the other link that blocks the ego's link (zipper_blocked) and is ahead of it
+// by distance to the link (or behind but too fast to brake for it) caps the speed by
+// zipper_cap; foes that arrive after the ego are skipped unless the ego could easily brake
+// for them. Ties go to the higher lane index.
+double zipper_speed(const Ctx& c, int32_t id, double d0, const Conflict& cf, double foe_range_m) {
+  const VehicleType& t = c.params.types[c.s.type[id]];
+  const double v = c.s.speed_mps[id], b = t.idm.decel_mps2;
+  const Approach e = link_approach(c, id, d0, cf.distance_m);
+  const double brake_gap = v * v / (2.0 * b);
+  const bool can_brake = d0 > brake_gap || v < b * c.params.dt_s;
+  const double imp = can_brake ? std::min(1.0, t.impatience + c.s.waiting_s[id] / 180.0) : 1.0;
+  // SUMO's rough test whether `follow` (at fd from the link) can brake for `lead` (at ld).
+  auto could_brake = [&](double fd, double ld, int32_t follow, int32_t lead) {
+    const double fb = c.params.types[c.s.type[follow]].idm.decel_mps2;
+    return fd > ld && fd - ld > c.s.speed_mps[follow] - fb - c.s.speed_mps[lead];
+  };
+  double cap = kNoGap;
+  for_each_approaching_foe(
+      c, cf.other_link, cf.other_distance_m, foe_range_m, true, [&](int32_t foe, double d) {
+        const double fd = d - cf.other_distance_m;
+        if (fd <= 0.0) return false;  // inside the junction: a merge leader, not a zipper foe
+        const Approach f = link_approach(c, foe, fd, cf.other_distance_m);
+        if (could_brake(fd, d0, foe, id)) return false;
+        if (f.t_arr > e.t_arr && !could_brake(d0, fd, id, foe)) return false;
+        if (f.t_arr == e.t_arr && fd == d0 &&
+            c.net.lanes[c.s.lane[id]].lane_number < c.net.lanes[c.s.lane[foe]].lane_number) {
+          return false;
+        }
+        if (!zipper_blocked(c, id, e, imp, foe, f, fd)) return false;
+        cap = std::min(cap, zipper_cap(c, id, d0, foe, fd));
+        return false;
+      });
+  return cap;
+}
+
 // At a merge, a foe closer to the merge point is a leader by distance to that point:
 // inside the junction (on its internal lane) it replaces the route leader if closer; at a
 // zipper, the closest foe still on its approach caps the speed by anticipation.
@@ -284,18 +462,16 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
   if (to_point_m - (zipper ? cf.distance_m : 0.0) > range) return;
   const double foe_range = range + (zipper ? cf.other_distance_m : 0.0);
   const double inside_m = cf.other_distance_m;  // foes closer than this are in the junction
-  int32_t hard = -1, soft = -1;
-  double hard_d = -1.0, soft_d = -1.0;
+  int32_t hard = -1;
+  double hard_d = -1.0;
   for_each_approaching_foe(
-      c, cf.other_link, cf.other_distance_m, foe_range, zipper,
+      c, cf.other_link, cf.other_distance_m, inside_m, false,
       [&](int32_t foe, double d) {
+        // A foe still before its link's internal junction is not on SUMO's foe lane yet.
+        if (c.s.pos_m[foe] < foe_link.wait_m) return false;
         const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
         if (!ahead) return false;
-        if (d <= inside_m) {
-          if (d > hard_d) hard_d = d, hard = foe;
-        } else if (d > soft_d) {
-          soft_d = d, soft = foe;
-        }
+        if (d <= inside_m && d > hard_d) hard_d = d, hard = foe;
         return true;  // the rest of this lane is further ahead: not the closest
       },
       to_point_m);
@@ -316,9 +492,9 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
       c.s.gap_m[id] = gap;
     }
   }
-  if (soft >= 0) {
-    c.s.speed_cap_mps[id] =
-        std::min(c.s.speed_cap_mps[id], zipper_cap(c, id, to_point_m, soft, soft_d));
+  const double d0 = to_point_m - cf.distance_m;
+  if (zipper && d0 > 0.0) {
+    c.s.speed_cap_mps[id] = std::min(c.s.speed_cap_mps[id], zipper_speed(c, id, d0, cf, foe_range));
   }
 }
 
@@ -327,7 +503,10 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
 void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& stop) {
   const Link& link = c.net.links[link_id];
   const VehicleType& t = c.params.types[c.s.type[id]];
-  const bool committed = d0 <= 0.0;
+  // A yielding vehicle decides, and waits, at the link's wait point (the stop line, or the
+  // internal junction of a "cont" link); past it, it is committed.
+  const double dw = d0 + link.wait_m;
+  const bool committed = dw <= 0.0;
   for (int32_t k = link.conflicts.begin; k < link.conflicts.end(); ++k) {
     const Conflict& cf = c.net.conflicts[k];
     const double to_point = d0 + cf.distance_m;
@@ -335,19 +514,23 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
                             c.net.links[cf.other_link].rule == LinkRule::kMajor && t.yields;
     // Too far from the stop line to see the major road: keep a speed from which it could
     // still stop there (SUMO caps the speed; it does not brake for the line as for a car).
-    const bool blind = must_yield && !committed && d0 > c.params.minor_visibility_m &&
+    // SUMO-driven vehicles at merges instead run SUMO's acceptance test with the slow
+    // arrival not seeing implies: they drive on when it lets them in, else brake for the
+    // stop line (SUMO's link-wait speed). Without major foes they do not slow down at all.
+    const bool blind = must_yield && !committed && dw > c.params.minor_visibility_m &&
                        c.params.minor_visibility_m > 0.0;
-    if (blind) {
+    const bool sumo_merge = cf.merge && must_yield && t.sumo_idm;
+    if (blind && !sumo_merge) {
       const double b = t.safe_decel_mps2;
       c.s.speed_cap_mps[id] =
-          std::min(c.s.speed_cap_mps[id], safe_speed(d0, 0.0, b, b, c.params.dt_s));
+          std::min(c.s.speed_cap_mps[id], safe_speed(dw, 0.0, b, b, c.params.dt_s));
     }
     if (cf.merge) {
       merge_leader(c, id, link, to_point, cf);
-      if (must_yield && !committed && !blind &&
-          !(t.sumo_idm ? sumo_merge_accepted(c, id, d0, cf)
+      if (must_yield && !committed && (sumo_merge || !blind) &&
+          !(t.sumo_idm ? sumo_merge_accepted(c, id, dw, cf, blind, link.wait_m)
                        : gap_accepted(c, id, to_point, 0.0, cf))) {
-        stop = std::min(stop, d0);
+        stop = std::min(stop, dw);
       }
       continue;
     }
@@ -356,7 +539,7 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
     if (crossing_occupied(c, cf.other_link, cf.other_distance_m, cf.other_half_length_m)) {
       stop = std::min(stop, to_point - half);
       // A yielding vehicle waits at its stop line, not inside the junction.
-      if (must_yield && !committed && !blind) stop = std::min(stop, d0);
+      if (must_yield && !committed && !blind) stop = std::min(stop, dw);
       continue;
     }
     if (!must_yield || blind) continue;
@@ -369,7 +552,7 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
         go = false;
       }
     }
-    if (!go) stop = std::min(stop, committed ? to_point - half : d0);
+    if (!go) stop = std::min(stop, committed ? to_point - half : dw);
   }
 }
 

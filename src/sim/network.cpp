@@ -96,6 +96,15 @@ int32_t NetworkBuilder::connect(int32_t from_lane, int32_t to_lane, LinkRule rul
   return static_cast<int32_t>(pending_links_.size()) - 1;
 }
 
+void NetworkBuilder::set_wait(int32_t link, double wait_m) {
+  if (link < 0 || link >= static_cast<int32_t>(pending_links_.size())) {
+    throw std::invalid_argument("set_wait: bad link index");
+  }
+  const double len = net_.lanes[pending_links_[link].to].length_m;
+  if (!(wait_m >= 0.0 && wait_m < len)) throw std::invalid_argument("set_wait: outside to_lane");
+  pending_links_[link].wait_m = wait_m;
+}
+
 int32_t NetworkBuilder::add_route(std::string name, const std::vector<int32_t>& lanes,
                                   int32_t loop_to) {
   if (lanes.empty()) throw std::invalid_argument("route '" + name + "' has no lanes");
@@ -152,7 +161,7 @@ Network NetworkBuilder::build() {
     if (from.links.count == 0) from.links.begin = static_cast<int32_t>(net.links.size());
     ++from.links.count;
     final_index[k] = static_cast<int32_t>(net.links.size());
-    net.links.push_back({p.from, p.to, p.rule, {0, 0}});
+    net.links.push_back({p.from, p.to, p.rule, {0, 0}, p.wait_m});
   }
   // Incoming links grouped by to_lane.
   for (Lane& l : net.lanes) l.in_links = {0, 0};

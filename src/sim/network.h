@@ -46,6 +46,10 @@ struct Link {
   int32_t to_lane = -1;  // the lane entered: an internal lane or the next edge's lane
   LinkRule rule = LinkRule::kFree;
   Range conflicts;  // into Network::conflicts
+  // Where a yielding vehicle waits, in metres into to_lane: 0 at the stop line; > 0 where
+  // netconvert splits the connection at an internal junction (SUMO enters such a "cont"
+  // link freely and yields at the split, 12.8 m into the merge's top ramp).
+  double wait_m = 0.0;
 };
 
 // One pair of links whose paths cross or merge, stored once per side. Distances are
@@ -124,6 +128,8 @@ class NetworkBuilder {
                    double speed_limit_mps, const std::vector<Vec2>& shape, bool internal = false,
                    double width_m = 3.2);
   int32_t connect(int32_t from_lane, int32_t to_lane, LinkRule rule = LinkRule::kFree);
+  // Sets Link::wait_m of a link returned by connect.
+  void set_wait(int32_t link, double wait_m);
   int32_t add_route(std::string name, const std::vector<int32_t>& lanes, int32_t loop_to = -1);
   // Records that links a and b (indices returned by connect) cross, at distances along their
   // to_lanes, with the given half lengths of the conflict area on each.
@@ -139,6 +145,7 @@ class NetworkBuilder {
   struct PendingLink {
     int32_t from, to;
     LinkRule rule;
+    double wait_m = 0.0;
   };
   struct PendingConflict {
     int32_t link, other;
