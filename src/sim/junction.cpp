@@ -435,8 +435,8 @@ double zipper_speed(const Ctx& c, int32_t id, double d0, const Conflict& cf, dou
       c, cf.other_link, cf.other_distance_m, foe_range_m, true, [&](int32_t foe, double d) {
         const double fd = d - cf.other_distance_m;
         if (fd <= 0.0) return false;  // inside the junction: a merge leader, not a zipper foe
-        const Approach f = link_approach(c, foe, fd, cf.other_distance_m);
         if (could_brake(fd, d0, foe, id)) return false;
+        const Approach f = link_approach(c, foe, fd, cf.other_distance_m);
         if (f.t_arr > e.t_arr && !could_brake(d0, fd, id, foe)) return false;
         if (f.t_arr == e.t_arr && fd == d0 &&
             c.net.lanes[c.s.lane[id]].lane_number < c.net.lanes[c.s.lane[foe]].lane_number) {
