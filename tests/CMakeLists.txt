@@ -38,12 +38,6 @@ if(MTC_HAVE_SUMO)
   add_executable(mtc_sumo_tests sumo_test.cpp)
   target_link_libraries(mtc_sumo_tests PRIVATE mtc_sumo GTest::gtest GTest::gtest_main)
   gtest_discover_tests(mtc_sumo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sumo)
-  # Agreement checks the native model does not meet yet: labelled, and left out of the
-  # release test preset (CMakePresets.json: "sumo-agreement" runs them).
-  add_executable(mtc_sumo_agreement_tests sumo_agreement_test.cpp)
-  target_link_libraries(mtc_sumo_agreement_tests PRIVATE mtc_sumo GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(mtc_sumo_agreement_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS sumo_agreement)
 endif()
 
 # Evaluation (links libtorch through mtc_eval): protocol, determinism, train -> eval smoke.

@@ -1,6 +1,6 @@
 // The SUMO backend run for real (libsumo in this process): every network builds and runs
 // without teleports or collisions, the State mirror is consistent, and the agreement
-// checks of issue 7 that the native engine meets (the others: sumo_agreement_test.cpp).
+// checks of issue 7: every environment's all-HV traffic within the issue's tolerances.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -188,6 +188,40 @@ TEST(SumoAgreement, IntersectionSpeedWithinTenPercentAndQueuesWithinOneVehicle) 
     }
   }
   EXPECT_EQ(checked, 2);
+}
+
+// The bottleneck on the paper's grid, noise 0 as `mtc validate` runs it. It met 5 % once
+// the native engine followed SUMO's zipper foe selection (docs/dynamics.md).
+TEST(SumoAgreement, BottleneckOutflowWithinFivePercent) {
+  sumo::SumoEngine engine;
+  scenarios::Overrides common;
+  common.hv_noise = 0.0;
+  const auto grids = env::paper_grids("bottleneck", common);  // (kept alive for the loop)
+  for (const env::BaselineSetting& s : grids[0].second) {
+    const env::BaselineRow native = env::run_baseline("bottleneck", "eval", s, 2, 0);
+    const env::BaselineRow ref = env::run_baseline("bottleneck", "eval", s, 2, 0, &engine);
+    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
+        << s.label << ": native " << native.metric.mean << " vs SUMO " << ref.metric.mean;
+  }
+}
+
+
+// The merge on the paper's five inflow pairs, noise 0 as `mtc validate` runs it, over 10
+// seeds: SUMO's merge varies three times as much from seed to seed as the native one (its
+// seeds 0 and 1 at 1500/300 lie 3 % below its 10-seed mean), so two seeds would test SUMO's
+// sampling noise rather than the model. Met once the native engine followed SUMO's
+// approach registration and blind approach at merges (docs/dynamics.md).
+TEST(SumoAgreement, MergeMeanSpeedWithinFivePercent) {
+  sumo::SumoEngine engine;
+  scenarios::Overrides common;
+  common.hv_noise = 0.0;
+  const auto grids = env::paper_grids("merge", common);  // (kept alive for the loop)
+  for (const env::BaselineSetting& s : grids[0].second) {
+    const env::BaselineRow native = env::run_baseline("merge", "eval", s, 10, 0);
+    const env::BaselineRow ref = env::run_baseline("merge", "eval", s, 10, 0, &engine);
+    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
+        << s.label << ": native " << native.metric.mean << " vs SUMO " << ref.metric.mean;
+  }
 }
 
 }  // namespace
