@@ -5,5 +5,3 @@ target_link_libraries(mtc_eval_core PUBLIC mtc_options mtc_env mtc_io fmt::fmt)
 
 add_library(mtc_eval evaluator.cpp results.cpp reproduce.cpp)
 target_link_libraries(mtc_eval PUBLIC mtc_eval_core mtc_rl nlohmann_json::nlohmann_json)
-# REPORT.md names the source tree's git revision.
-target_compile_definitions(mtc_eval PRIVATE MTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -78,28 +78,8 @@ bool up_to_date(const fs::path& product, const std::vector<fs::path>& inputs) {
   return true;
 }
 
-// The source tree's revision (this binary's sources), with "-dirty" for uncommitted changes;
-// the working directory's when the source tree is not a checkout.
-std::string source_revision() {
-#ifdef MTC_SOURCE_DIR
-  const std::string cmd = fmt::format(
-      "git -C '{0}' rev-parse --short HEAD 2>/dev/null && "
-      "(git -C '{0}' diff --quiet HEAD -- src apps configs 2>/dev/null || echo dirty)",
-      MTC_SOURCE_DIR);
-  if (std::FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[64] = {0};
-    std::string rev, line;
-    while (std::fgets(buf, sizeof buf, p)) {
-      line = buf;
-      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
-      rev += rev.empty() ? line : "-" + line;
-    }
-    pclose(p);
-    if (!rev.empty()) return rev;
-  }
-#endif
-  return io::git_revision();
-}
+// The revision of the sources this binary was built from (io::git_revision).
+std::string source_revision() { return io::git_revision(); }
 
 std::string fmt_m(const env::Moments& m, bool outflow) {
   return outflow ? fmt::format("{:.1f} ± {:.1f}", m.mean, m.std)

@@ -7,6 +7,8 @@
 #include <string>
 #include <thread>
 
+#include "build_revision.h"  // generated: MTC_BUILD_REVISION (cmake/build_revision.cmake)
+
 namespace mtc::io {
 
 std::string machine_name() {
@@ -33,16 +35,7 @@ std::string machine_name() {
   return slug + "-" + std::to_string(std::thread::hardware_concurrency()) + "cpu";
 }
 
-std::string git_revision() {
-  std::FILE* p = popen("git rev-parse --short HEAD 2>/dev/null", "r");
-  if (!p) return "unknown";
-  char buf[64] = {0};
-  std::string rev;
-  if (std::fgets(buf, sizeof buf, p)) rev = buf;
-  pclose(p);
-  while (!rev.empty() && (rev.back() == '\n' || rev.back() == '\r')) rev.pop_back();
-  return rev.empty() ? "unknown" : rev;
-}
+std::string git_revision() { return MTC_BUILD_REVISION; }
 
 std::string utc_timestamp() {
   const std::time_t now = std::time(nullptr);

@@ -7,7 +7,9 @@ namespace mtc::io {
 // used for bench/results/<machine>/: hostnames of containers change every boot.
 std::string machine_name();
 
-// `git rev-parse --short HEAD` of the working directory, or "unknown" outside a checkout.
+// The git revision of the sources this binary was built from (short hash, "-dirty" when
+// src/apps/configs differed from it; "unknown" when built outside a checkout). Recorded at
+// build time, so it does not depend on the working directory a run starts in.
 std::string git_revision();
 
 // Current UTC time as ISO 8601 (for result metadata; never used by the simulation).
