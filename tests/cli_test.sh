@@ -114,6 +114,11 @@ if "$MTC" train ring "${TINY[@]}" --iterations 3 --seed 4 --out "$TMP/full" >/de
   [[ "$d_full" == "$d_t2" ]] || { echo "FAIL: 2 threads gave weights $d_t2 != $d_full"; fails=$((fails+1)); }
   [[ "$d_full" != "$d_s5" ]] || { echo "FAIL: another seed gave the same weights"; fails=$((fails+1)); }
   [[ $(cut -d, -f1-11 "$TMP/full/progress.csv") == $(cut -d, -f1-11 "$TMP/killed/progress.csv") ]] || { echo "FAIL: resumed progress.csv differs"; fails=$((fails+1)); }
+  # Runs record the revision the binary was built from (wherever they start).
+  src_rev=$(git -C "$(dirname "$0")/.." rev-parse --short HEAD 2>/dev/null)
+  if [[ -n "$src_rev" ]] && ! grep -q "\"git_rev\": \"$src_rev" "$TMP/full/summary.json"; then
+    echo "FAIL: summary.json does not record the build's revision $src_rev"; fails=$((fails+1))
+  fi
   # The selected policy: best.pt (fast profile: evaluated every 2 iterations) by name.
   if "$MTC" eval "$TMP/full" --checkpoint best.pt --rollouts 1 >/dev/null 2>&1; then
     grep -q '"file": "best.pt"' "$TMP/full/eval.json" || { echo "FAIL: eval.json does not name best.pt"; fails=$((fails+1)); }
