@@ -205,7 +205,6 @@ TEST(SumoAgreement, BottleneckOutflowWithinFivePercent) {
   }
 }
 
-
 // The merge on the paper's five inflow pairs, noise 0 as `mtc validate` runs it, over 10
 // seeds: SUMO's merge varies three times as much from seed to seed as the native one (its
 // seeds 0 and 1 at 1500/300 lie 3 % below its 10-seed mean), so two seeds would test SUMO's
