@@ -164,5 +164,27 @@ else
   echo "FAIL: tiny training run failed"; fails=$((fails+1))
 fi
 
+# mtc reproduce end to end on the ring (tiny episodes): REPORT.md and figures; a rerun with
+# --stochastic redoes the evaluations (sampled actions) but not the training.
+R=(reproduce --envs ring --iterations 1 --rollouts 1 --threads 2 --out "$TMP/repro"
+   --set sim.horizon_steps=60 --set sim.warmup_steps=20 --set train.minibatch=32)
+if "$MTC" "${R[@]}" >/dev/null 2>&1; then
+  for f in REPORT.md figures/ring_grid.png runs/ring-image/sweep.json runs/ring-precise/eval.json; do
+    [[ -s "$TMP/repro/$f" ]] || { echo "FAIL: reproduce did not write $f"; fails=$((fails+1)); }
+  done
+  grep -q "policy mean actions" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md lacks its protocol"; fails=$((fails+1)); }
+  cp "$TMP/repro/runs/ring-precise/summary.json" "$TMP/summary-before.json"
+  if "$MTC" "${R[@]}" --stochastic >/dev/null 2>&1; then
+    grep -q '"stochastic": true' "$TMP/repro/runs/ring-precise/eval.json" || { echo "FAIL: reproduce --stochastic kept the old evaluation"; fails=$((fails+1)); }
+    cmp -s "$TMP/summary-before.json" "$TMP/repro/runs/ring-precise/summary.json" || { echo "FAIL: reproduce --stochastic retrained"; fails=$((fails+1)); }
+    grep -q "sampled policy actions" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md does not say sampled actions"; fails=$((fails+1)); }
+    echo "ok: reproduce wrote REPORT.md and figures; --stochastic re-evaluated without retraining"
+  else
+    echo "FAIL: reproduce --stochastic"; fails=$((fails+1))
+  fi
+else
+  echo "FAIL: reproduce"; fails=$((fails+1))
+fi
+
 if [[ $fails -ne 0 ]]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

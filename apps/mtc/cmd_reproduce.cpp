@@ -24,6 +24,7 @@ void run_reproduce(eval::ReproduceOptions o) {
   if (!o.envs.empty()) cmd += " --envs " + join(o.envs, ",");
   cmd += fmt::format(" --threads {}", o.threads);
   if (o.rollouts != 10) cmd += fmt::format(" --rollouts {}", o.rollouts);
+  if (o.stochastic) cmd += " --stochastic";
   if (o.iterations > 0) cmd += fmt::format(" --iterations {}", o.iterations);
   for (const std::string& s : o.set) cmd += " --set " + s;
   o.command = cmd;
@@ -46,6 +47,9 @@ void add_reproduce_command(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_option("--rollouts", o->rollouts, "evaluation rollouts per setting (the paper: 10)")
       ->check(CLI::Range(1, 100000));
+  cmd->add_flag("--stochastic", o->stochastic,
+                "evaluate with sampled actions, as the reference did (default: policy mean); "
+                "a rerun with the other choice redoes the evaluations, not the training");
   // For smoke runs of the pipeline; not part of the paper's protocol.
   cmd->add_option("--iterations", o->iterations, "training iterations of every run (smoke tests)")
       ->group("");

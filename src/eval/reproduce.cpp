@@ -230,7 +230,16 @@ EvalOptions eval_options(const ReproduceOptions& o) {
   EvalOptions e;
   e.rollouts = o.rollouts;
   e.threads = o.threads;
+  e.stochastic = o.stochastic;
   return e;
+}
+
+// An evaluation file made with this protocol (files without the key: mean actions).
+bool same_protocol(const fs::path& file, const ReproduceOptions& o) {
+  const auto j = read_json(file);
+  if (!j || !j->contains("protocol")) return false;
+  return j->at("protocol").value("stochastic", false) == o.stochastic &&
+         j->at("protocol").value("rollouts", 0) == o.rollouts;
 }
 
 }  // namespace
@@ -279,9 +288,10 @@ void reproduce(const ReproduceOptions& o) {
       const bool frame = e == "intersection" && obs == "image";
       const fs::path ts_png = figs / fmt::format("ring_time_space_{}.png", obs);
       const fs::path frame_png = figs / "intersection_final_image.png";
-      const bool swept = up_to_date(dir / "sweep.json", {ckpt}) &&
-                         up_to_date(dir / "eval.json", {ckpt}) && (!ts || fs::exists(ts_png)) &&
-                         (!frame || fs::exists(frame_png));
+      const bool swept =
+          up_to_date(dir / "sweep.json", {ckpt}) && up_to_date(dir / "eval.json", {ckpt}) &&
+          same_protocol(dir / "sweep.json", o) && same_protocol(dir / "eval.json", o) &&
+          (!ts || fs::exists(ts_png)) && (!frame || fs::exists(frame_png));
       st.say(fmt::format("evaluate and sweep {} {}{}", e, obs, swept ? ": done, skipped" : ""));
       if (!swept) {
         const rl::RunConfig run = load_run(dir.string());
@@ -296,7 +306,7 @@ void reproduce(const ReproduceOptions& o) {
         j["run"] = dir.string();
         j["checkpoint"] = ckpt_name;
         j["protocol"] = {{"rollouts", o.rollouts},
-                         {"stochastic", false},
+                         {"stochastic", o.stochastic},
                          {"engine", "native"},
                          {"seed", 0},
                          {"randomize_network", false}};
@@ -323,13 +333,14 @@ void reproduce(const ReproduceOptions& o) {
             run_sweep(run, *policy, eval_options(o), [&](size_t k, size_t n, const std::string& l) {
               fmt::print(stderr, "  sweep {}/{}: {}\n", k + 1, n, l);
             });
-        nlohmann::json sj = {{"run", dir.string()},
-                             {"env", e},
-                             {"observation", obs},
-                             {"checkpoint", ckpt_name},
-                             {"protocol", {{"rollouts", o.rollouts}, {"seed", 0}}},
-                             {"git_rev", source_revision()},
-                             {"rows", sweep_json(rows)}};
+        nlohmann::json sj = {
+            {"run", dir.string()},
+            {"env", e},
+            {"observation", obs},
+            {"checkpoint", ckpt_name},
+            {"protocol", {{"rollouts", o.rollouts}, {"seed", 0}, {"stochastic", o.stochastic}}},
+            {"git_rev", source_revision()},
+            {"rows", sweep_json(rows)}};
         io::write_file_atomic((dir / "sweep.json").string(), sj.dump(2) + "\n");
         io::write_file_atomic((dir / "sweep.csv").string(), sweep_csv(rows));
         if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
@@ -379,11 +390,13 @@ void reproduce(const ReproduceOptions& o) {
       "# mtc reproduce: results\n\n"
       "- command: `{}`\n- git revision: `{}`\n- date (UTC): {}\n- machine: {}\n"
       "- budget: {} ({} training profile{})\n"
-      "- protocol: {} rollouts per setting, policy mean actions, network randomisation off, mean "
+      "- protocol: {} rollouts per setting, {}, network randomisation off, mean "
       "± population std across rollouts (docs/evaluation.md)\n\n",
       o.command, source_revision(), io::utc_timestamp(), io::machine_name(), o.budget,
       o.budget == "paper" ? "paper" : "fast",
-      o.iterations > 0 ? fmt::format(", {} iterations per run", o.iterations) : "", o.rollouts);
+      o.iterations > 0 ? fmt::format(", {} iterations per run", o.iterations) : "", o.rollouts,
+      o.stochastic ? "sampled policy actions (--stochastic, as the reference evaluated)"
+                   : "policy mean actions");
   md +=
       "## Results beside the paper\n\n"
       "Metric: ring mean speed over the last 100 s; figure eight, intersection and merge mean "

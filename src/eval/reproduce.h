@@ -45,6 +45,7 @@ struct ReproduceOptions {
   std::vector<std::string> envs;  // empty: all five
   int32_t threads = 1;
   int32_t rollouts = 10;
+  bool stochastic = false;       // sample the policies' actions (the reference evaluated so)
   int32_t iterations = -1;       // > 0: every run trains this many (smoke runs)
   std::vector<std::string> set;  // --set overrides for every run (smoke runs)
   std::string command;           // the command line, for REPORT.md
