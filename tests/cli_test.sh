@@ -21,6 +21,8 @@ expect_error() {  # expect_error <pattern> <args...>
   echo "ok: mtc $* -> $out"
 }
 
+digest() { sed -n 's/.*"weights_digest": "\([0-9a-f]*\)".*/\1/p' "$1/summary.json"; }
+
 expect_error "unknown environment 'rnig' \(did you mean 'ring'\?\)" simulate rnig --out "$TMP/x"
 expect_error "--radius does not apply to ring" simulate ring --radius 20 --out "$TMP/x"
 expect_error "--length does not apply to merge" simulate merge --length 230 --out "$TMP/x"
@@ -83,6 +85,19 @@ if "$MTC" render ring --help | grep -q sumo; then
     && [[ -s "$TMP/sumo-net.png" ]] || { echo "FAIL: render --network --engine sumo"; fails=$((fails+1)); }
   SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" render ring --frames 2 --engine sumo --out "$TMP/sumo-frames" >/dev/null 2>&1 \
     && [[ -s "$TMP/sumo-frames/obs_00001.png" ]] || { echo "FAIL: render --frames --engine sumo"; fails=$((fails+1)); }
+  # Training on SUMO: one env, no evaluations during training; the run remembers its engine.
+  ST=(--obs precise --profile fast --set sim.horizon_steps=40 --set sim.warmup_steps=10 --set train.minibatch=16 --quiet)
+  expect_error "one simulation per process: use --envs 1 --set train.eval_every=0" train ring "${ST[@]}" --engine sumo --out "$TMP/st0"
+  if SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" train ring "${ST[@]}" --engine sumo --envs 1 --set train.eval_every=0 --iterations 1 --out "$TMP/st" >/dev/null 2>&1; then
+    grep -q '"engine": "sumo"' "$TMP/st/summary.json" || { echo "FAIL: summary.json does not name the sumo engine"; fails=$((fails+1)); }
+    SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" train ring "${ST[@]}" --engine sumo --envs 1 --set train.eval_every=0 --iterations 1 --out "$TMP/st2" >/dev/null 2>&1
+    "$MTC" train ring "${ST[@]}" --envs 1 --set train.eval_every=0 --iterations 1 --out "$TMP/stn" >/dev/null 2>&1
+    [[ -n "$(digest "$TMP/st")" && "$(digest "$TMP/st")" == "$(digest "$TMP/st2")" ]] || { echo "FAIL: SUMO training is not deterministic"; fails=$((fails+1)); }
+    [[ "$(digest "$TMP/st")" != "$(digest "$TMP/stn")" ]] || { echo "FAIL: SUMO and native training gave the same weights"; fails=$((fails+1)); }
+    expect_error "this run trains on the sumo engine, not native" train ring --resume --engine native --iterations 2 --out "$TMP/st" --quiet
+  else
+    echo "FAIL: train --engine sumo"; fails=$((fails+1))
+  fi
 fi
 printf 'env: ring\nsim:\n  dt_s: 0.1\n  horizon: 10\n' > "$TMP/bad.yaml"
 expect_error "bad.yaml:4:3: unknown key 'sim.horizon' \(did you mean 'sim.horizon_steps'\?\)" render ring --frames 1 --config "$TMP/bad.yaml" --out "$TMP/f2"
@@ -96,7 +111,6 @@ TINY=(--obs precise --profile fast --set sim.horizon_steps=60 --set sim.warmup_s
 expect_error "unknown key 'train.gama' \(did you mean 'train.gamma'\?\)" train ring "${TINY[@]}" --set train.gama=1 --out "$TMP/t0"
 expect_error "needs image observations" train ring "${TINY[@]}" --set train.model=cnn --out "$TMP/t0"
 expect_error "not a run folder" train ring --resume --out "$TMP/file" --quiet
-digest() { sed -n 's/.*"weights_digest": "\([0-9a-f]*\)".*/\1/p' "$1/summary.json"; }
 if "$MTC" train ring "${TINY[@]}" --iterations 3 --seed 4 --out "$TMP/full" >/dev/null; then
   for f in config.yaml progress.csv checkpoint.pt summary.json; do
     [[ -s "$TMP/full/$f" ]] || { echo "FAIL: train did not write $f"; fails=$((fails+1)); }

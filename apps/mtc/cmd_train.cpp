@@ -2,10 +2,12 @@
 // (configs/<env>.yaml) plus the `train:` keys, into a run folder that --resume continues.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "engine_flag.h"
 #include "rl/train_config.h"
 #include "rl/trainer.h"
 #include "scenarios/registry.h"
@@ -15,6 +17,7 @@ namespace {
 
 struct TrainFlags {
   std::string env, obs, config, out, profile;
+  std::string engine;  // empty: not given (native for a new run; a resumed run keeps its own)
   std::vector<std::string> set;
   int iterations = -1, envs = -1, threads = 1, seed = 0;
   bool resume = false, quiet = false;
@@ -42,6 +45,21 @@ void run_train(const TrainFlags& f) {
   opt.resume = f.resume;
   opt.threads = f.threads;
   opt.progress = !f.quiet;
+  // The engine is part of the run (train.engine in config.yaml): a resumed run keeps its own.
+  std::string engine;
+  if (f.resume && std::filesystem::exists(opt.out + "/config.yaml")) {
+    engine = rl::load_run_config(opt.out + "/config.yaml").train.engine;
+    if (!f.engine.empty() && f.engine != engine) {
+      throw std::invalid_argument("this run trains on the " + engine + " engine, not " + f.engine);
+    }
+  } else {
+    if (!f.engine.empty()) cfg.train.engine = f.engine;  // else the config's (native)
+    engine = cfg.train.engine;
+  }
+  if (engine != "native") {
+    make_engine(engine).reset();  // fails here, clearly, when SUMO is not built in
+    opt.engine_factory = [engine] { return make_engine(engine); };
+  }
   const rl::TrainResult r = rl::train(cfg, opt);
   fmt::print("trained {} iterations into {} (weights {})\n", r.iterations, opt.out,
              r.weights_digest);
@@ -68,6 +86,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--out", f->out, "run folder (default runs/<env>-<obs>-s<seed>)");
   cmd->add_flag("--resume", f->resume, "continue the run in --out from its last checkpoint");
   cmd->add_flag("--quiet", f->quiet, "no progress output");
+  add_engine_flag(cmd, f->engine);
   cmd->callback([f] { run_train(*f); });
 }
 

@@ -57,6 +57,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "results depend on it, not on --threads");
   add("channels_last", T::kBool, &t.channels_last, 0, 0,
       "fp32 SGD passes: convolutions in channels-last layout (faster here; changes rounding)");
+  add("engine", T::kChoice, &t.engine, 0, 0,
+      "the rollouts' simulator: native, or sumo (one env, no evaluations during training)",
+      {"native", "sumo"});
   add("episodes_per_batch", T::kInt, &t.episodes_per_batch, 1, 1e6, "train batch = horizon x this");
   add("envs", T::kInt, &t.envs, 1, 4096, "rollout environments");
   add("iterations", T::kInt, &t.iterations, 1, 1e9, "training iterations");

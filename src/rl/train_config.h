@@ -35,8 +35,9 @@ struct TrainConfig {
   int sgd_shards = 0;
   // fp32 SGD passes run the convolutions channels-last (oneDNN's faster fp32 layout here).
   bool channels_last = true;
-  int episodes_per_batch = 10;  // train batch = horizon x this
-  int envs = 10;                // rollout environments (each runs batch/envs steps)
+  std::string engine = "native";  // the rollouts' simulator: native or sumo (mtc train --engine)
+  int episodes_per_batch = 10;    // train batch = horizon x this
+  int envs = 10;                  // rollout environments (each runs batch/envs steps)
   int iterations = 200;
   // Every this many iterations, one episode per eval env with the policy's mean actions on
   // the environment's evaluation setting (network randomisation off): progress.csv's

@@ -102,6 +102,20 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
         "' already holds a run: pass --resume to continue it, or choose another --out");
   }
   check(cfg);
+  if (cfg.train.engine != "native") {
+    if (!opt.engine_factory) {
+      throw std::invalid_argument("this run trains on the " + cfg.train.engine +
+                                  " engine: pass --engine " + cfg.train.engine);
+    }
+    if (cfg.train.envs != 1 || cfg.train.eval_every != 0) {
+      throw std::invalid_argument(
+          "training on the " + cfg.train.engine +
+          " engine runs one simulation per process: use --envs 1 --set train.eval_every=0 "
+          "(have " +
+          std::to_string(cfg.train.envs) + " envs, eval_every " +
+          std::to_string(cfg.train.eval_every) + ")");
+    }
+  }
   const std::string git_rev = io::git_revision();  // of the code that starts the run
   cfg.train.sgd_shards = resolved_shards(cfg);  // saved resolved: the run does not depend on "auto"
   io::ensure_writable_dir(opt.out);
@@ -111,6 +125,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
   // PPO shards, whose results do not depend on the thread count.
   at::set_num_threads(1);
   env::VecEnv vec(cfg.env, cfg.train.envs, static_cast<uint64_t>(cfg.train.seed), opt.threads);
+  if (cfg.train.engine != "native") vec.set_engine(0, opt.engine_factory());  // before any reset
   NetSpec spec;
   spec.model = resolved_model(cfg);
   spec.hidden = cfg.train.mlp_hidden;
@@ -265,6 +280,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
                             {"last_episode_reward_mean", result.last.reward_mean},
                             {"weights_digest", result.weights_digest},
                             {"threads", opt.threads},
+                            {"engine", cfg.train.engine},
                             {"git_rev", git_rev},
                             {"machine", io::machine_name()},
                             {"finished_utc", io::utc_timestamp()}};

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
+#include "env/engine.h"
 #include "rl/train_config.h"
 
 namespace mtc::rl {
@@ -18,6 +20,10 @@ struct TrainOptions {
   bool resume = false;   // continue from out/checkpoint.pt with out/config.yaml
   int threads = 1;       // env threads and libtorch threads
   bool progress = true;  // progress bar (terminal) or lines (otherwise) on stderr
+  // Makes the simulator named by train.engine when it is not "native" (the trainer does not
+  // link SUMO; the command line does). SUMO runs one simulation per process, so training on
+  // it needs train.envs = 1 and train.eval_every = 0.
+  std::function<std::unique_ptr<env::Engine>()> engine_factory;
 };
 
 struct IterationLog {
