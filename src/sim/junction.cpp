@@ -12,11 +12,13 @@
 // Types with sumo_caps (FLOW's speed mode 1) replace the last two by SUMO's link leaders:
 // at a crossing, whoever is on the junction first goes first (link_leader_cap).
 // Outputs: leader/gap replaced by closer merge foes, and stop_dist_m.
+// The zipper model is in zipper.cpp, the context and foe walk both use in junction_ctx.h.
 #include <algorithm>
 #include <cmath>
 
 #include "sim/driver.h"
-#include "sim/phases.h"
+#include "sim/junction_ctx.h"
+#include "sim/zipper.h"
 
 namespace mtc::sim::detail {
 namespace {
@@ -37,77 +39,6 @@ constexpr double kCrawlMps = 0.5;
 // How far upstream SUMO's merge acceptance searches for foes; approach_registered decides
 // which of them count (SUMO registers vehicles hundreds of metres before short links).
 constexpr double kRegistrationSearchM = 300.0;
-
-struct Ctx {
-  const Network& net;
-  const Params& params;
-  State& s;
-
-  double max_speed(int32_t id) const {
-    const VehicleType& t = params.types[s.type[id]];
-    return std::min(t.max_speed_mps, s.speed_factor[id] * net.lanes[s.lane[id]].speed_limit_mps);
-  }
-  double length(int32_t id) const { return params.types[s.type[id]].length_m; }
-  int32_t lane_begin(int32_t lane) const { return s.lane_start[lane]; }
-  int32_t lane_end(int32_t lane) const { return s.lane_start[lane + 1]; }
-  int32_t successor(int32_t lane) const {
-    const Lane& l = net.lanes[lane];
-    return l.links.count > 0 ? net.links[l.links.begin].to_lane : -1;
-  }
-};
-
-// Calls fn(foe_id, distance from the foe's front to the conflict point) for every vehicle
-// heading for the conflict point on link `foe_link` at `point_m` along its to_lane: on the
-// internal lane before the point, on its approach lane and upstream up to `range_m`.
-// Lanes are visited rear to front (distances decreasing); fn returns true to skip the rest
-// of the current lane, which makes "closest foe ahead of me" searches stop early.
-// Foes farther than max_d_m from the point are skipped (found by bisection, not visited).
-template <class Fn>
-void for_each_approaching_foe(const Ctx& c, int32_t foe_link, double point_m, double range_m,
-                              bool include_upstream, Fn&& fn, double max_d_m = kNoGap) {
-  const Link& fl = c.net.links[foe_link];
-  // First index of a lane whose vehicles have d = to_point_m + len - pos <= max_d_m.
-  auto first_within = [&](int32_t lane, double front_at_point_m) {
-    const int32_t b = c.lane_begin(lane), e = c.lane_end(lane);
-    if (max_d_m >= kNoGap) return b;
-    const double min_pos = front_at_point_m - max_d_m;
-    const int32_t* order = c.s.lane_order.data();
-    return static_cast<int32_t>(
-        std::lower_bound(order + b, order + e, min_pos,
-                         [&](int32_t id, double x) { return c.s.pos_m[id] < x; }) -
-        order);
-  };
-  for (int32_t k = first_within(fl.to_lane, point_m); k < c.lane_end(fl.to_lane); ++k) {
-    const int32_t id = c.s.lane_order[k];
-    const double d = point_m - c.s.pos_m[id];
-    if (d <= 0.0) break;  // this one and those ahead of it have passed the point
-    if (fn(id, d)) break;
-  }
-  if (!include_upstream) return;
-  // Upstream walk: (lane, distance from that lane's end to the conflict point).
-  struct Item {
-    int32_t lane;
-    double to_point_m;
-  };
-  Item stack[16];
-  int top = 0;
-  stack[top++] = {fl.from_lane, point_m};
-  while (top > 0) {
-    const Item it = stack[--top];
-    const double len = c.net.lanes[it.lane].length_m;
-    for (int32_t k = first_within(it.lane, it.to_point_m + len); k < c.lane_end(it.lane); ++k) {
-      const int32_t id = c.s.lane_order[k];
-      const double d = it.to_point_m + len - c.s.pos_m[id];
-      if (d <= range_m && fn(id, d)) break;
-    }
-    const double further = it.to_point_m + len;
-    if (further >= range_m) continue;
-    const Range in = c.net.lanes[it.lane].in_links;
-    for (int32_t k = in.begin; k < in.end() && top < 16; ++k) {
-      stack[top++] = {c.net.links[c.net.in_links[k]].from_lane, further};
-    }
-  }
-}
 
 // True if a body on the foe link's path overlaps [point - half, point + half].
 bool crossing_occupied(const Ctx& c, int32_t foe_link, double point_m, double half_m) {
@@ -278,177 +209,6 @@ bool sumo_merge_accepted(const Ctx& c, int32_t id, double d0, const Conflict& cf
         return !ok;
       });
   return ok;
-}
-
-// A vehicle's approach to a zipper link as SUMO registers it (MSVehicle's link approach,
-// re-derived): the speed it plans this step (accelerating, following a leader that is still
-// on its lane, not yet anything beyond the link), the arrival speed (that speed extrapolated
-// by accelerating, but no faster than the leader allows now), the earliest arrival with it,
-// and the leave time after the link's length plus its own at the mean of arrival and leave
-// speed. Times count from the start of this step.
-struct Approach {
-  double v = 0.0, v_arr = 0.0, v_leave = 0.0, t_arr = 0.0, t_leave = 0.0;
-};
-
-Approach link_approach(const Ctx& c, int32_t id, double to_link_m, double link_m) {
-  const double dt = c.params.dt_s;
-  const VehicleType& t = c.params.types[c.s.type[id]];
-  const double v = c.s.speed_mps[id], vmax = c.max_speed(id);
-  const double a = t.idm.accel_mps2, b = t.idm.decel_mps2;
-  const double v0 = t.v0_from_lane ? vmax : t.idm.v0_mps;
-  const int substeps = sumo_idm_substeps(dt);
-  // Only a leader whose back is still on the ego's lane counts (the others lie beyond the
-  // link, where SUMO looks only after registering the approach).
-  const int32_t ld = c.s.leader[id];
-  const bool lane_leader =
-      ld >= 0 && (c.s.lane[ld] == c.s.lane[id] ||
-                  (c.successor(c.s.lane[id]) == c.s.lane[ld] && c.s.pos_m[ld] < c.length(ld)));
-  double vp = sumo_idm_speed(t.idm, v0, v, lane_leader ? c.s.speed_mps[ld] : 0.0,
-                             lane_leader ? c.s.gap_m[id] : kNoGap, lane_leader, true, dt, substeps);
-  vp = std::min({vp, vmax, v + a * dt});
-  Approach r;
-  r.v = vp;
-  r.v_arr = std::min(vmax, std::sqrt(vp * vp + 2.0 * a * to_link_m));
-  if (lane_leader) r.v_arr = std::min(r.v_arr, vp);
-  // SUMO's minimal arrival time: reach the arrival speed as early (or, braking, as late)
-  // as possible and hold it.
-  const double acc = r.v_arr >= vp ? a : -b;
-  const double t_acc = (r.v_arr - vp) / acc;
-  const double d_acc = t_acc * 0.5 * (r.v_arr + vp);
-  if (to_link_m <= 0.0) {
-    r.t_arr = 0.0;
-  } else if (to_link_m >= d_acc) {
-    r.t_arr = t_acc + (to_link_m - d_acc) / std::max({vp, r.v_arr, 0.1});
-  } else {
-    r.t_arr = (-vp + std::sqrt(std::max(0.0, vp * vp + 2.0 * acc * to_link_m))) / acc;
-  }
-  r.v_leave = std::max(r.v_arr, std::min(vmax, std::sqrt(r.v_arr * r.v_arr + 2.0 * a * link_m)));
-  r.t_leave = r.t_arr + (link_m + t.length_m) / std::max(0.5 * (r.v_arr + r.v_leave), 1e-6);
-  return r;
-}
-
-// SUMO's blocked-by-foe test at a zipper link (4 s look-ahead, both links target the same
-// lane): behind a foe the ego needs 4 s after the foe has left and must not arrive faster
-// than the foe leaves; ahead of it the foe must arrive 4 s after the ego has left and,
-// braking, no faster than the ego leaves. An impatient ego assumes that a foe arriving after
-// it brakes by that fraction of its deceleration from the ego's arrival on.
-bool zipper_blocked(const Ctx& c, int32_t id, const Approach& e, double imp, int32_t foe,
-                    const Approach& f, double foe_to_link_m) {
-  const double dt = c.params.dt_s;
-  constexpr double kLookaheadS = 4.0;
-  const double b = c.params.types[c.s.type[id]].idm.decel_mps2;
-  const double fb = c.params.types[c.s.type[foe]].idm.decel_mps2;
-  const double u = c.s.speed_mps[foe];
-  auto unsafe = [](double lead_v, double follow_v, double lead_b, double follow_b) {
-    return lead_v * lead_v / lead_b <= follow_v * follow_v / follow_b;
-  };
-  if (f.t_leave < e.t_arr) {
-    return e.t_arr - f.t_leave < kLookaheadS || unsafe(f.v_leave, e.v_arr, fb, b);
-  }
-  double f_arr = f.t_arr;
-  double u_brake =
-      u * u > 2.0 * fb * foe_to_link_m ? std::sqrt(u * u - 2.0 * fb * foe_to_link_m) : 0.0;
-  if (imp > 0.0 && e.t_arr < f.t_arr && std::floor(e.t_arr / dt) != std::floor(f.t_arr / dt)) {
-    // The foe, at its average speed until its arrival, brakes by imp * fb from the ego's
-    // arrival on (one that can stop counts as 30 s late).
-    const double m = fb * imp;
-    const double span = f.t_arr - e.t_arr;
-    const double dm = span * m;
-    const double vf = foe_to_link_m / (f.t_arr + dt);
-    const double rest = foe_to_link_m - vf * e.t_arr;
-    double fatb = f.t_arr + 30.0;
-    u_brake = 0.0;
-    if (0.5 * vf * vf / m > rest) {
-      const double disc = std::max(0.0, 4.0 * (vf - dm) * (vf - dm) - 4.0 * m * span * dm);
-      const double x = (-0.5 * std::sqrt(disc) - dm + vf) / m;
-      fatb = f.t_arr + x;
-      u_brake = vf - (span + x) * m;
-    }
-    f_arr = (1.0 - imp) * f.t_arr + imp * fatb;
-  }
-  if (f_arr > e.t_leave + kLookaheadS) return unsafe(e.v_leave, u_brake, b, fb);
-  return true;
-}
-
-// SUMO's zipper speed for one foe still on its approach (its idea re-derived): the ego does
-// not have to follow the foe at full distance yet, only once the foe reaches the link. It
-// plans the acceleration that opens the secure gap by then and blends it with plain
-// following by its own time to the link (w = t/10 s), never braking harder for the foe than
-// comfortable far away or than an emergency stop close by. End speeds are extrapolated by
-// accelerating over the distance to the link (the ego's no faster than the foe's), times
-// are rounded up to whole steps (at least 1 s), the gaps are net of the minimum gap.
-double zipper_cap(const Ctx& c, int32_t id, double to_link_m, int32_t foe, double foe_to_link_m) {
-  const double dt = c.params.dt_s;
-  const VehicleType& t = c.params.types[c.s.type[id]];
-  const VehicleType& ft = c.params.types[c.s.type[foe]];
-  const double v = c.s.speed_mps[id], u = c.s.speed_mps[foe];
-  const double vmax = c.max_speed(id), umax = c.max_speed(foe);
-  const double bumper_gap = to_link_m - foe_to_link_m - ft.length_m;
-  const double gap = bumper_gap - t.idm.min_gap_m;
-  auto whole_steps = [dt](double x) { return std::max(1.0, std::ceil(x / dt) * dt); };
-  const double u_end = std::min(umax, std::sqrt(u * u + 2.0 * ft.idm.accel_mps2 * foe_to_link_m));
-  const double u_avg = 0.5 * (u + u_end);
-  const double t_f = whole_steps(foe_to_link_m / std::max(1e-6, u_avg));
-  const double v_end =
-      std::min({vmax, u_end, std::sqrt(v * v + 2.0 * t.idm.accel_mps2 * to_link_m)});
-  const double v_avg = 0.5 * (v + v_end);
-  const double t_e = whole_steps(to_link_m / std::max(1e-6, v_avg));
-  // IDM's secure gap at the end speeds (the minimum gap is already out of `gap`).
-  const double safe_gap = std::max(
-      0.0, v_end * t.idm.time_headway_s +
-               v_end * (v_end - u_end) / (2.0 * std::sqrt(t.idm.accel_mps2 * t.idm.decel_mps2)));
-  // gap + u_avg t_f - (v_avg t_f + a t_f^2 / 2) = safe_gap at the foe's arrival.
-  const double delta = gap + t_f * u_avg - safe_gap - v_avg * t_f;
-  const double v_plan = v + 2.0 * delta / (t_f * t_f) * dt;
-  const double v0 = t.v0_from_lane ? vmax : t.idm.v0_mps;
-  double v_follow = 0.0;
-  if (t.sumo_idm) {
-    v_follow = sumo_idm_speed(t.idm, v0, v, u, bumper_gap, true, true, dt, sumo_idm_substeps(dt));
-  } else {
-    v_follow = std::max(0.0, v + idm_accel(t.idm, v0, v, u, bumper_gap, true) * dt);
-    v_follow =
-        std::min(v_follow, safe_speed(bumper_gap, u, t.safe_decel_mps2, ft.safe_decel_mps2, dt));
-  }
-  const double w = std::min(1.0, t_e / 10.0);
-  constexpr double kEmergencyDecel = 9.0;
-  const double max_decel = w * t.idm.decel_mps2 + (1.0 - w) * kEmergencyDecel;
-  return std::max({v_follow, v - max_decel * dt, w * v_plan + (1.0 - w) * v_follow});
-}
-
-// The zipper speed cap of an ego still on its approach (SUMO's zipper model): every foe
-// approaching the other link that blocks the ego's link (zipper_blocked) and is ahead of it
-// by distance to the link (or behind but too fast to brake for it) caps the speed by
-// zipper_cap; foes that arrive after the ego are skipped unless the ego could easily brake
-// for them. Ties go to the higher lane index.
-double zipper_speed(const Ctx& c, int32_t id, double d0, const Conflict& cf, double foe_range_m) {
-  const VehicleType& t = c.params.types[c.s.type[id]];
-  const double v = c.s.speed_mps[id], b = t.idm.decel_mps2;
-  const Approach e = link_approach(c, id, d0, cf.distance_m);
-  const double brake_gap = v * v / (2.0 * b);
-  const bool can_brake = d0 > brake_gap || v < b * c.params.dt_s;
-  const double imp = can_brake ? std::min(1.0, t.impatience + c.s.waiting_s[id] / 180.0) : 1.0;
-  // SUMO's rough test whether `follow` (at fd from the link) can brake for `lead` (at ld).
-  auto could_brake = [&](double fd, double ld, int32_t follow, int32_t lead) {
-    const double fb = c.params.types[c.s.type[follow]].idm.decel_mps2;
-    return fd > ld && fd - ld > c.s.speed_mps[follow] - fb - c.s.speed_mps[lead];
-  };
-  double cap = kNoGap;
-  for_each_approaching_foe(
-      c, cf.other_link, cf.other_distance_m, foe_range_m, true, [&](int32_t foe, double d) {
-        const double fd = d - cf.other_distance_m;
-        if (fd <= 0.0) return false;  // inside the junction: a merge leader, not a zipper foe
-        if (could_brake(fd, d0, foe, id)) return false;
-        const Approach f = link_approach(c, foe, fd, cf.other_distance_m);
-        if (f.t_arr > e.t_arr && !could_brake(d0, fd, id, foe)) return false;
-        if (f.t_arr == e.t_arr && fd == d0 &&
-            c.net.lanes[c.s.lane[id]].lane_number < c.net.lanes[c.s.lane[foe]].lane_number) {
-          return false;
-        }
-        if (!zipper_blocked(c, id, e, imp, foe, f, fd)) return false;
-        cap = std::min(cap, zipper_cap(c, id, d0, foe, fd));
-        return false;
-      });
-  return cap;
 }
 
 // At a merge, a foe closer to the merge point is a leader by distance to that point:
@@ -690,7 +450,10 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
 
 void resolve_junctions(const Network& net, const Params& params, State& s) {
   if (!net.has_conflicts()) return;
-  const Ctx c{net, params, s};
+  // One memo per thread (environments may step in parallel threads), reused across steps.
+  thread_local ApproachMemo approaches;
+  approaches.begin(s.capacity());
+  const Ctx c{net, params, s, approaches};
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (!s.active[id]) continue;
     double stop = kNoGap;
