@@ -134,6 +134,27 @@ TEST(SumoEngine, ClosedLoopMirrorIsConsistent) {
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
+// Every setting of environment `name`'s paper grid: the native metric's mean over `seeds` within
+// `tol` (relative) of SUMO's.
+void expect_grid_agrees(const std::string& name, const scenarios::Overrides& common, int32_t seeds,
+                        double tol) {
+  sumo::SumoEngine engine;
+  const auto grids = env::paper_grids(name, common);  // (kept alive for the loop)
+  for (const env::BaselineSetting& s : grids[0].second) {
+    const env::BaselineRow native = env::run_baseline(name, "eval", s, seeds, 0);
+    const env::BaselineRow ref = env::run_baseline(name, "eval", s, seeds, 0, &engine);
+    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), tol)
+        << name << " " << s.label << ": native " << native.metric.mean << " vs SUMO "
+        << ref.metric.mean;
+  }
+}
+
+scenarios::Overrides noise_free() {
+  scenarios::Overrides o;
+  o.hv_noise = 0.0;
+  return o;
+}
+
 // Issue 7's agreement checks the native engine meets.
 TEST(SumoAgreement, RingMeanSpeedWithinFivePercent) {
   sumo::SumoEngine engine;
@@ -160,14 +181,7 @@ TEST(SumoAgreement, FigureEightMeanSpeedWithinFivePercentAtTheDefaultRadius) {
 // The whole sweep agrees since the native figure eight drives SUMO's speed-mode-1
 // junction model (docs/dynamics.md); one seed per radius keeps the test short.
 TEST(SumoAgreement, FigureEightMeanSpeedWithinFivePercentOverTheSweep) {
-  sumo::SumoEngine engine;
-  const auto grids = env::paper_grids("figure_eight", {});  // (kept alive for the loop)
-  for (const env::BaselineSetting& s : grids[0].second) {
-    const env::BaselineRow native = env::run_baseline("figure_eight", "eval", s, 1, 0);
-    const env::BaselineRow ref = env::run_baseline("figure_eight", "eval", s, 1, 0, &engine);
-    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
-        << s.label << ": native " << native.metric.mean << " vs SUMO " << ref.metric.mean;
-  }
+  expect_grid_agrees("figure_eight", {}, 1, 0.05);
 }
 
 TEST(SumoAgreement, IntersectionSpeedWithinTenPercentAndQueuesWithinOneVehicle) {
@@ -193,16 +207,7 @@ TEST(SumoAgreement, IntersectionSpeedWithinTenPercentAndQueuesWithinOneVehicle) 
 // The bottleneck on the paper's grid, noise 0 as `mtc validate` runs it. It met 5 % once
 // the native engine followed SUMO's zipper foe selection (docs/dynamics.md).
 TEST(SumoAgreement, BottleneckOutflowWithinFivePercent) {
-  sumo::SumoEngine engine;
-  scenarios::Overrides common;
-  common.hv_noise = 0.0;
-  const auto grids = env::paper_grids("bottleneck", common);  // (kept alive for the loop)
-  for (const env::BaselineSetting& s : grids[0].second) {
-    const env::BaselineRow native = env::run_baseline("bottleneck", "eval", s, 2, 0);
-    const env::BaselineRow ref = env::run_baseline("bottleneck", "eval", s, 2, 0, &engine);
-    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
-        << s.label << ": native " << native.metric.mean << " vs SUMO " << ref.metric.mean;
-  }
+  expect_grid_agrees("bottleneck", noise_free(), 2, 0.05);
 }
 
 // The merge on the paper's five inflow pairs, noise 0 as `mtc validate` runs it, over 10
@@ -211,16 +216,7 @@ TEST(SumoAgreement, BottleneckOutflowWithinFivePercent) {
 // sampling noise rather than the model. Met once the native engine followed SUMO's
 // approach registration and blind approach at merges (docs/dynamics.md).
 TEST(SumoAgreement, MergeMeanSpeedWithinFivePercent) {
-  sumo::SumoEngine engine;
-  scenarios::Overrides common;
-  common.hv_noise = 0.0;
-  const auto grids = env::paper_grids("merge", common);  // (kept alive for the loop)
-  for (const env::BaselineSetting& s : grids[0].second) {
-    const env::BaselineRow native = env::run_baseline("merge", "eval", s, 10, 0);
-    const env::BaselineRow ref = env::run_baseline("merge", "eval", s, 10, 0, &engine);
-    EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
-        << s.label << ": native " << native.metric.mean << " vs SUMO " << ref.metric.mean;
-  }
+  expect_grid_agrees("merge", noise_free(), 10, 0.05);
 }
 
 }  // namespace
