@@ -78,9 +78,6 @@ bool up_to_date(const fs::path& product, const std::vector<fs::path>& inputs) {
   return true;
 }
 
-// The revision of the sources this binary was built from (io::git_revision).
-std::string source_revision() { return io::git_revision(); }
-
 std::string fmt_m(const env::Moments& m, bool outflow) {
   return outflow ? fmt::format("{:.1f} ± {:.1f}", m.mean, m.std)
                  : fmt::format("{:.2f} ± {:.2f}", m.mean, m.std);
@@ -310,7 +307,7 @@ void reproduce(const ReproduceOptions& o) {
                          {"engine", "native"},
                          {"seed", 0},
                          {"randomize_network", false}};
-        j["git_rev"] = source_revision();
+        j["git_rev"] = io::git_revision();
         io::write_file_atomic((dir / "eval.json").string(), j.dump(2) + "\n");
         fmt::print(stderr, "  {}\n", summary_line(r));
         std::string warning;
@@ -339,7 +336,7 @@ void reproduce(const ReproduceOptions& o) {
             {"observation", obs},
             {"checkpoint", ckpt_name},
             {"protocol", {{"rollouts", o.rollouts}, {"seed", 0}, {"stochastic", o.stochastic}}},
-            {"git_rev", source_revision()},
+            {"git_rev", io::git_revision()},
             {"rows", sweep_json(rows)}};
         io::write_file_atomic((dir / "sweep.json").string(), sj.dump(2) + "\n");
         io::write_file_atomic((dir / "sweep.csv").string(), sweep_csv(rows));
@@ -392,7 +389,7 @@ void reproduce(const ReproduceOptions& o) {
       "- budget: {} ({} training profile{})\n"
       "- protocol: {} rollouts per setting, {}, network randomisation off, mean "
       "± population std across rollouts (docs/evaluation.md)\n\n",
-      o.command, source_revision(), io::utc_timestamp(), io::machine_name(), o.budget,
+      o.command, io::git_revision(), io::utc_timestamp(), io::machine_name(), o.budget,
       o.budget == "paper" ? "paper" : "fast",
       o.iterations > 0 ? fmt::format(", {} iterations per run", o.iterations) : "", o.rollouts,
       o.stochastic ? "sampled policy actions (--stochastic, as the reference evaluated)"
