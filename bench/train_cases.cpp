@@ -31,8 +31,10 @@ rl::SampleBatch random_batch(int64_t channels, int64_t action_dim, int64_t n) {
   return b;
 }
 
-// variant: "libtorch_fp32" = one shard, libtorch's own 2 intra-op threads (the baseline);
-// "sharded_fp32" / "sharded_bf16" = two single-threaded shards on 2 threads (mtc's update).
+// variant: "libtorch_fp32" = one shard, libtorch's own 2 intra-op threads and its Adam (the
+// baseline); "sharded_fp32" / "sharded_bf16" = two single-threaded shards on 2 threads with
+// the fused optimizer step (mtc's update); "sharded_bf16_torch_adam" = the bf16 shards with
+// libtorch's Adam (what the fused step saves).
 void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   constexpr int64_t kBatch = 1024;
   const int64_t action_dim = channels;  // ring 1 RV, merge 5 slots, bottleneck 15
@@ -41,7 +43,8 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   cfg.minibatch = 128;
   const bool baseline = variant == "libtorch_fp32";
   cfg.sgd_shards = baseline ? 1 : 2;
-  cfg.precision = variant == "sharded_bf16" ? "bf16" : "fp32";
+  cfg.precision = variant.rfind("sharded_bf16", 0) == 0 ? "bf16" : "fp32";
+  cfg.fused_adam = !baseline && variant != "sharded_bf16_torch_adam";
   cfg.channels_last = !baseline;  // the baseline is libtorch's default layout
   rl::NetSpec spec;
   spec.model = "cnn";
@@ -64,7 +67,8 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
 
 void register_train_cases() {
   for (int64_t c : {1, 5, 15}) {
-    for (const char* v : {"libtorch_fp32", "sharded_fp32", "sharded_bf16"}) {
+    for (const char* v :
+         {"libtorch_fp32", "sharded_fp32", "sharded_bf16", "sharded_bf16_torch_adam"}) {
       benchmark::RegisterBenchmark(
           ("ppo_update/" + std::string(v) + "/c" + std::to_string(c)).c_str(),
           [c, v](benchmark::State& s) { ppo_update(s, c, v); })

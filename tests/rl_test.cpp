@@ -43,6 +43,29 @@ TEST(Networks, CnnInputIsPaddedByTwoAndScaled) {
   EXPECT_EQ(out[87 * kPaddedSide + 87], 0.0f);
 }
 
+// The bf16 shards' input is the float input rounded, bit for bit, and every border pixel
+// is zero even in a reused buffer (only the border is written there, not memset).
+TEST(Networks, Bf16CnnInputIsTheFloatInputRounded) {
+  std::vector<uint8_t> frames(2 * 84 * 84);
+  uint32_t x = 3;
+  for (auto& p : frames) p = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+  const int64_t plane = kPaddedSide * kPaddedSide;
+  std::vector<float> f(2 * plane, -1.0f);
+  std::vector<c10::BFloat16> h(2 * plane, c10::BFloat16(-1.0f));
+  frames_to_input(frames.data(), 1, 2, f.data());
+  frames_to_input(frames.data(), 1, 2, h.data());
+  const auto rounded = torch::from_blob(f.data(), {2 * plane}).to(torch::kBFloat16);
+  const auto direct = torch::from_blob(h.data(), {2 * plane}, torch::kBFloat16);
+  EXPECT_TRUE(torch::equal(rounded, direct));
+  // The border of both planes: the first two and last two rows and columns.
+  const auto img = torch::from_blob(f.data(), {2, kPaddedSide, kPaddedSide});
+  EXPECT_EQ(img.narrow(1, 0, 2).abs().max().item<float>(), 0.0f);
+  EXPECT_EQ(img.narrow(1, kPaddedSide - 2, 2).abs().max().item<float>(), 0.0f);
+  EXPECT_EQ(img.narrow(2, 0, 2).abs().max().item<float>(), 0.0f);
+  EXPECT_EQ(img.narrow(2, kPaddedSide - 2, 2).abs().max().item<float>(), 0.0f);
+  EXPECT_GT(img.min().item<float>(), -0.5f);  // nothing left of the -1 fill
+}
+
 TEST(Networks, CnnShapesFollowThePaper) {
   NetSpec spec;
   spec.model = "cnn";
@@ -171,17 +194,17 @@ TEST(Ppo, SameSeedSameWeightsForAnyThreadCountAnotherSeedOthers) {
   EXPECT_NE(one, train_toy(1, 8, 3));
 }
 
-// The CNN's SGD passes (channels-last fp32 and bf16 replicas) give the same weights on one
-// and on two threads.
-std::string cnn_update(int threads, const std::string& precision) {
+// The CNN after PPO updates on a fixed random batch (2 passes of 2 minibatches, 2 shards).
+ActorCritic cnn_updated(int threads, const std::string& precision, bool fused_adam = true) {
   NetSpec spec;
   spec.model = "cnn";
   spec.channels = 2;
   TrainConfig cfg;
-  cfg.sgd_iters = 1;
+  cfg.sgd_iters = 2;
   cfg.minibatch = 16;
   cfg.sgd_shards = 2;
   cfg.precision = precision;
+  cfg.fused_adam = fused_adam;
   Ppo ppo(make_actor_critic(spec, 2, 5), cfg, threads);
   SampleBatch b;
   b.resize(1, 32, 2 * 84 * 84, 0, 2);
@@ -194,9 +217,22 @@ std::string cnn_update(int threads, const std::string& precision) {
     b.actions[2 * i] = 0.3f, b.actions[2 * i + 1] = -0.2f;
   }
   ppo.update(b, 0);
-  return weights_digest(ppo.model());
+  return ppo.model();
 }
 
+std::string cnn_update(int threads, const std::string& precision) {
+  ActorCritic net = cnn_updated(threads, precision);
+  return weights_digest(net);
+}
+
+torch::Tensor flat_weights(ActorCritic net) {
+  std::vector<torch::Tensor> parts;
+  for (const auto& p : net->parameters()) parts.push_back(p.detach().flatten());
+  return torch::cat(parts);
+}
+
+// The CNN's SGD passes (channels-last fp32 and bf16 replicas) give the same weights on one
+// and on two threads.
 TEST(Ppo, CnnUpdateIsThreadCountInvariantInFp32AndBf16) {
   at::set_num_threads(1);
   for (const char* precision : {"fp32", "bf16"}) {
@@ -204,6 +240,25 @@ TEST(Ppo, CnnUpdateIsThreadCountInvariantInFp32AndBf16) {
     EXPECT_EQ(one, cnn_update(2, precision)) << precision;
   }
   EXPECT_NE(cnn_update(1, "fp32"), cnn_update(1, "bf16"));
+}
+
+// The fused optimizer step (rl/shard_adam.h) is libtorch's Adam up to rounding: after four
+// steps of lr 5e-5 each weight moved by up to ~2e-4, and the two paths differ by far less.
+TEST(Ppo, FusedAdamStepMatchesLibtorchAdam) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  const torch::Tensor w0 = flat_weights(make_actor_critic(spec, 2, 5));
+  for (const char* precision : {"fp32", "bf16"}) {
+    const torch::Tensor fused = flat_weights(cnn_updated(2, precision, true));
+    const torch::Tensor torch_adam = flat_weights(cnn_updated(2, precision, false));
+    const double moved = (torch_adam - w0).abs().max().item<double>();
+    const double diff = (fused - torch_adam).abs().max().item<double>();
+    std::printf("%s: moved %.3g, fused vs libtorch %.3g\n", precision, moved, diff);
+    EXPECT_GT(moved, 1e-4) << precision;
+    EXPECT_LT(diff, 1e-3 * moved) << precision;
+  }
 }
 
 TEST(Checkpoint, RoundTripContinuesExactlyLikeAnUninterruptedRun) {

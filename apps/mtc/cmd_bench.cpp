@@ -114,7 +114,10 @@ class Collector : public benchmark::BenchmarkReporter {
       if (r.error_occurred || r.run_type == Run::RT_Aggregate) continue;
       // With repetitions keep each case's fastest run: on a shared 2-core VM the noise is
       // one-sided (other work only ever slows a run down).
-      Row row{r.run_name.function_name, r.iterations, r.GetAdjustedRealTime(), 0.0, 0.0};
+      // GetAdjustedRealTime is in the case's unit (ms for the PPO updates): back to ns.
+      const double ns =
+          r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e9;
+      Row row{r.run_name.function_name, r.iterations, ns, 0.0, 0.0};
       if (auto it = r.counters.find("steps_per_s"); it != r.counters.end()) {
         row.steps_per_s = it->second.value;
       }

@@ -3,7 +3,11 @@
 add_library(mtc_rl_core advantage.cpp train_config.cpp)
 target_link_libraries(mtc_rl_core PUBLIC mtc_options mtc_env mtc_io)
 
-add_library(mtc_rl networks.cpp ppo.cpp rollout.cpp checkpoint.cpp trainer.cpp)
+add_library(mtc_rl allocator.cpp networks.cpp shard_adam.cpp ppo.cpp rollout.cpp checkpoint.cpp trainer.cpp)
 target_link_libraries(mtc_rl PUBLIC mtc_rl_core mtc_env mtc_io torch fmt::fmt nlohmann_json::nlohmann_json)
 # libtorch's headers dominate compile time: parse them once.
 target_precompile_headers(mtc_rl PRIVATE <torch/torch.h>)
+# The fused optimizer step's square root vectorizes only without errno (which the
+# precompiled header was not built with).
+set_source_files_properties(shard_adam.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno"
+                                                      SKIP_PRECOMPILE_HEADERS ON)

@@ -1,6 +1,7 @@
 #include "rl/networks.h"
 
-#include <cstring>
+#include <algorithm>
+#include <array>
 
 namespace mtc::rl {
 namespace {
@@ -83,18 +84,45 @@ ActorCritic make_actor_critic(const NetSpec& spec, int64_t action_dim, uint64_t 
   return ActorCritic(spec, action_dim);
 }
 
-void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, float* out) {
-  constexpr int64_t kSide = kFrameSide, kPad = 2;
-  const int64_t planes = n * channels;
-  std::memset(out, 0, sizeof(float) * planes * kPaddedSide * kPaddedSide);
+namespace {
+
+// Writes each plane's zero border and its pixels through `lut` (one value per byte): only
+// the border is zeroed, since the interior is overwritten anyway.
+template <typename T>
+void pad_frames(const uint8_t* frames, int64_t planes, const T* lut, T* out) {
+  constexpr int64_t kSide = kFrameSide, kPad = 2, kP = kPaddedSide;
+  const T zero = T(0.0f);
   for (int64_t p = 0; p < planes; ++p) {
     const uint8_t* src = frames + p * kSide * kSide;
-    float* dst = out + p * kPaddedSide * kPaddedSide + kPad * kPaddedSide + kPad;
+    T* plane = out + p * kP * kP;
+    std::fill(plane, plane + kPad * kP, zero);                      // top rows
+    std::fill(plane + (kPad + kSide) * kP, plane + kP * kP, zero);  // bottom rows
     for (int64_t y = 0; y < kSide; ++y) {
-      for (int64_t x = 0; x < kSide; ++x)
-        dst[y * kPaddedSide + x] = src[y * kSide + x] * (1.0f / 255.0f);
+      T* row = plane + (kPad + y) * kP;
+      row[0] = row[1] = row[kP - 2] = row[kP - 1] = zero;
+      for (int64_t x = 0; x < kSide; ++x) row[kPad + x] = lut[src[y * kSide + x]];
     }
   }
+}
+
+template <typename T>
+const T* byte_lut() {
+  static const auto lut = [] {
+    std::array<T, 256> t{};
+    for (int v = 0; v < 256; ++v) t[v] = T(static_cast<float>(v) * (1.0f / 255.0f));
+    return t;
+  }();
+  return lut.data();
+}
+
+}  // namespace
+
+void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, float* out) {
+  pad_frames(frames, n * channels, byte_lut<float>(), out);
+}
+
+void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, c10::BFloat16* out) {
+  pad_frames(frames, n * channels, byte_lut<c10::BFloat16>(), out);
 }
 
 }  // namespace mtc::rl

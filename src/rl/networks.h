@@ -66,5 +66,8 @@ inline int64_t frame_channels(int64_t image_bytes) { return image_bytes / kFrame
 
 // uint8 frames [N, C, 84, 84] -> floats [N, C, 88, 88] / 255 with a zero border of 2.
 void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, float* out);
+// The same rounded to bfloat16 (as the float tensor's .to(kBFloat16) would be), for the
+// bf16 SGD shards: half the bytes, and no float copy to convert.
+void frames_to_input(const uint8_t* frames, int64_t n, int64_t channels, c10::BFloat16* out);
 
 }  // namespace mtc::rl

@@ -5,7 +5,9 @@
 #include <thread>
 
 #include "rl/advantage.h"
+#include "rl/allocator.h"
 #include "rl/gaussian.h"
+#include "rl/shard_adam.h"
 #include "sim/rng.h"
 
 namespace mtc::rl {
@@ -29,6 +31,7 @@ Ppo::Ppo(ActorCritic model, const TrainConfig& cfg, int threads)
       cfg_(cfg),
       threads_(std::max(1, threads)),
       kl_(cfg.kl_coeff, cfg.kl_target) {
+  reuse_large_allocations();
   opt_ =
       std::make_unique<torch::optim::Adam>(model_->parameters(), torch::optim::AdamOptions(cfg.lr));
   // (0 = auto is resolved by the trainer; a direct caller gets one shard.)
@@ -41,6 +44,7 @@ Ppo::Ppo(ActorCritic model, const TrainConfig& cfg, int threads)
     if (cfg.precision == "bf16") replicas_.back()->to(torch::kBFloat16);
   }
   scratch_.resize(replicas_.size());
+  scratch16_.resize(replicas_.size());
 }
 
 void Ppo::compute_advantages(SampleBatch& b) const {
@@ -81,6 +85,19 @@ torch::Tensor Ppo::gather_obs(const SampleBatch& b, const int64_t* idx, int64_t 
   return torch::from_blob(scratch.data(), {n, b.vector_dim}, torch::kFloat32);
 }
 
+torch::Tensor Ppo::gather_images_bf16(const SampleBatch& b, const int64_t* idx, int64_t n,
+                                      std::vector<c10::BFloat16>& scratch) {
+  const int64_t channels = frame_channels(b.image_bytes);
+  const int64_t per = channels * kPaddedSide * kPaddedSide;
+  scratch.resize(static_cast<size_t>(n * per));
+  for (int64_t i = 0; i < n; ++i) {
+    frames_to_input(b.images.data() + idx[i] * b.image_bytes, 1, channels,
+                    scratch.data() + i * per);
+  }
+  return torch::from_blob(scratch.data(), {n, channels, kPaddedSide, kPaddedSide},
+                          torch::kBFloat16);
+}
+
 namespace {
 
 // Rows idx of a [size, width] float buffer as a tensor.
@@ -96,19 +113,20 @@ torch::Tensor gather_rows(const std::vector<float>& src, int64_t width, const in
 
 Ppo::ShardSums Ppo::shard_grad(const SampleBatch& b, const int64_t* idx, int64_t n,
                                int64_t minibatch, size_t r) {
+  // The replica holds the master weights: broadcast at the start of update(), then written
+  // by every optimizer step.
   ActorCritic& net = replicas_[r];
-  {
-    torch::NoGradGuard no_grad;
-    auto src = model_->parameters();
-    auto dst = net->parameters();
-    for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
-  }
   for (auto& p : net->parameters()) p.mutable_grad() = torch::Tensor();
   const int64_t a_dim = b.action_dim;
   const double clip = cfg_.clip, vf_clip = cfg_.vf_clip;
   const bool bf16 = cfg_.precision == "bf16";
-  auto obs = gather_obs(b, idx, n, scratch_[r]);
-  if (bf16) obs = obs.to(torch::kBFloat16);
+  torch::Tensor obs;
+  if (bf16 && b.image_bytes > 0) {
+    obs = gather_images_bf16(b, idx, n, scratch16_[r]);
+  } else {
+    obs = gather_obs(b, idx, n, scratch_[r]);
+    if (bf16) obs = obs.to(torch::kBFloat16);
+  }
   auto actions = gather_rows(b.actions, a_dim, idx, n);
   auto dist_old = gather_rows(b.dist_inputs, 2 * a_dim, idx, n);
   auto logp_old = gather_rows(b.logp, 1, idx, n).squeeze(1);
@@ -143,6 +161,21 @@ Ppo::ShardSums Ppo::shard_grad(const SampleBatch& b, const int64_t* idx, int64_t
   return out;
 }
 
+void Ppo::torch_adam_step(const std::vector<torch::Tensor>& params,
+                          const std::vector<std::vector<torch::Tensor>>& replica_params) {
+  {
+    torch::NoGradGuard no_grad;
+    for (size_t i = 0; i < params.size(); ++i) {
+      torch::Tensor g = replica_params[0][i].grad().to(torch::kFloat32, false, true);
+      for (size_t s = 1; s < replica_params.size(); ++s)
+        g.add_(replica_params[s][i].grad().to(torch::kFloat32));
+      params[i].mutable_grad() = g;
+    }
+  }
+  opt_->step();
+  broadcast_weights(params, replica_params);
+}
+
 PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
   PpoStats stats;
   stats.kl_coeff = kl_.coeff();
@@ -153,6 +186,8 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
   auto params = model_->parameters();
   std::vector<std::vector<torch::Tensor>> replica_params;
   for (auto& r : replicas_) replica_params.push_back(r->parameters());
+  // The master weights may have changed since the last update (construction, a checkpoint).
+  broadcast_weights(params, replica_params);
   for (int pass = 0; pass < cfg_.sgd_iters; ++pass) {
     const std::vector<int64_t> perm =
         permutation(n, static_cast<uint64_t>(cfg_.seed), shuffle_key, static_cast<uint32_t>(pass));
@@ -179,16 +214,11 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
         run(s0);
         for (auto& t : pool) t.join();
       }
-      {
-        torch::NoGradGuard no_grad;
-        for (size_t i = 0; i < params.size(); ++i) {
-          torch::Tensor g = replica_params[0][i].grad().to(torch::kFloat32, false, true);
-          for (int64_t s = 1; s < shards; ++s)
-            g.add_(replica_params[s][i].grad().to(torch::kFloat32));
-          params[i].mutable_grad() = g;
-        }
+      if (cfg_.fused_adam) {
+        shard_adam_step(*opt_, params, replica_params, threads_);
+      } else {
+        torch_adam_step(params, replica_params);
       }
-      opt_->step();
       if (last) {
         for (const auto& x : sums) {
           stats.total_loss += x.total, stats.policy_loss += x.policy, stats.vf_loss += x.vf;

@@ -46,6 +46,9 @@ class Ppo {
   // in `scratch`.
   static torch::Tensor gather_obs(const SampleBatch& b, const int64_t* idx, int64_t n,
                                   std::vector<float>& scratch);
+  // Image samples straight into bfloat16 (the bf16 shards' input).
+  static torch::Tensor gather_images_bf16(const SampleBatch& b, const int64_t* idx, int64_t n,
+                                          std::vector<c10::BFloat16>& scratch);
 
  private:
   struct ShardSums {
@@ -55,13 +58,19 @@ class Ppo {
   ShardSums shard_grad(const SampleBatch& b, const int64_t* idx, int64_t n, int64_t minibatch,
                        size_t r);
 
+  // train.fused_adam false: sum the gradients into the master's .grad(), libtorch's Adam
+  // step, then copy the weights into the replicas.
+  void torch_adam_step(const std::vector<torch::Tensor>& params,
+                       const std::vector<std::vector<torch::Tensor>>& replica_params);
+
   ActorCritic model_;
   TrainConfig cfg_;
   int threads_;
   std::unique_ptr<torch::optim::Adam> opt_;
   KlController kl_;
-  std::vector<ActorCritic> replicas_;        // one per shard
-  std::vector<std::vector<float>> scratch_;  // one per shard
+  std::vector<ActorCritic> replicas_;                  // one per shard
+  std::vector<std::vector<float>> scratch_;            // one per shard
+  std::vector<std::vector<c10::BFloat16>> scratch16_;  // one per shard (bf16 images)
 };
 
 // A permutation of 0..n-1, a pure function of (seed, key, pass).

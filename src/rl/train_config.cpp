@@ -57,6 +57,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "results depend on it, not on --threads");
   add("channels_last", T::kBool, &t.channels_last, 0, 0,
       "fp32 SGD passes: convolutions in channels-last layout (faster here; changes rounding)");
+  add("fused_adam", T::kBool, &t.fused_adam, 0, 0,
+      "one fused, threaded pass for gradient sum + Adam + replica copies (false: libtorch's "
+      "Adam; same formula, different rounding)");
   add("engine", T::kChoice, &t.engine, 0, 0,
       "the rollouts' simulator: native, or sumo (one env, no evaluations during training)",
       {"native", "sumo"});

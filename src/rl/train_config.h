@@ -35,6 +35,10 @@ struct TrainConfig {
   int sgd_shards = 0;
   // fp32 SGD passes run the convolutions channels-last (oneDNN's faster fp32 layout here).
   bool channels_last = true;
+  // The optimizer step fused with the shards' gradient sum and the replicas' copies, split
+  // across threads (rl/shard_adam.h); false: torch::optim::Adam's own step. Same formula,
+  // different rounding.
+  bool fused_adam = true;
   std::string engine = "native";  // the rollouts' simulator: native or sumo (mtc train --engine)
   int episodes_per_batch = 10;    // train batch = horizon x this
   int envs = 10;                  // rollout environments (each runs batch/envs steps)
