@@ -1,5 +1,5 @@
 # Written by mtc; re-render with: gnuplot bottleneck_grid.gp (data: bottleneck_grid.csv)
-set terminal pngcairo size 900,600 font 'Sans,12'
+set terminal pngcairo size 1150,600 font 'Sans,12'
 set output 'bottleneck_grid.png'
 set datafile separator ','
 set title 'Bottleneck: outflow over the last 500 s (y axis from 1000)' noenhanced
@@ -9,7 +9,7 @@ set style histogram errorbars gap 2 lw 1
 set style fill solid 0.85 border -1
 set boxwidth 0.9
 set grid ytics
-set key top left
+set key outside right top
 set yrange [1000:*]
 set xtics noenhanced
 plot 'bottleneck_grid.csv' every ::1 using 2:3:xtic(1) lc rgb '#555555' title 'all-HV' noenhanced, \

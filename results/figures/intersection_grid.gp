@@ -1,5 +1,5 @@
 # Written by mtc; re-render with: gnuplot intersection_grid.gp (data: intersection_grid.csv)
-set terminal pngcairo size 900,600 font 'Sans,12'
+set terminal pngcairo size 1150,600 font 'Sans,12'
 set output 'intersection_grid.png'
 set datafile separator ','
 set title 'Intersection: mean speed over the episode' noenhanced
@@ -9,7 +9,7 @@ set style histogram errorbars gap 2 lw 1
 set style fill solid 0.85 border -1
 set boxwidth 0.9
 set grid ytics
-set key top left
+set key outside right top
 set yrange [0:*]
 set xtics noenhanced
 plot 'intersection_grid.csv' every ::1 using 2:3:xtic(1) lc rgb '#555555' title 'all-HV' noenhanced, \

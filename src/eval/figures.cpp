@@ -94,16 +94,18 @@ std::string write_bar_figure(const std::string& dir, const std::string& stem,
                              const std::vector<std::string>& categories,
                              const std::vector<Series>& series, std::string* warning, double ymin) {
   write_series_csv(dir, stem, "category", categories, series);
+  // The key goes beside the plot (inside it covered a bar of the bottleneck's figure), and
+  // the figure is wider so that the merge's category labels still fit.
   std::string script = fmt::format(
       "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
-      "set terminal pngcairo size 900,600 font 'Sans,12'\n"
+      "set terminal pngcairo size 1150,600 font 'Sans,12'\n"
       "set output '{stem}.png'\n"
       "set datafile separator ','\n"
       "set title '{title}' noenhanced\n"
       "set ylabel '{yl}' noenhanced\n"
       "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
       "set style fill solid 0.85 border -1\nset boxwidth 0.9\n"
-      "set grid ytics\nset key top left\nset yrange [{ymin}:*]\nset xtics noenhanced\n"
+      "set grid ytics\nset key outside right top\nset yrange [{ymin}:*]\nset xtics noenhanced\n"
       "plot ",
       fmt::arg("stem", stem), fmt::arg("title", io::gnuplot_escape(title)),
       fmt::arg("yl", io::gnuplot_escape(ylabel)), fmt::arg("ymin", ymin));
