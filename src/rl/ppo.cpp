@@ -64,19 +64,27 @@ void Ppo::compute_advantages(SampleBatch& b) const {
   standardize(b.advantages.data(), static_cast<size_t>(b.size()));
 }
 
+namespace {
+
+// Image samples idx[0..n) as padded network input of element type T in `scratch`.
+template <typename T>
+torch::Tensor gather_frames(const SampleBatch& b, const int64_t* idx, int64_t n,
+                            std::vector<T>& scratch, torch::ScalarType dtype) {
+  const int64_t channels = frame_channels(b.image_bytes);
+  const int64_t per = channels * kPaddedSide * kPaddedSide;
+  scratch.resize(static_cast<size_t>(n * per));
+  for (int64_t i = 0; i < n; ++i) {
+    frames_to_input(b.images.data() + idx[i] * b.image_bytes, 1, channels,
+                    scratch.data() + i * per);
+  }
+  return torch::from_blob(scratch.data(), {n, channels, kPaddedSide, kPaddedSide}, dtype);
+}
+
+}  // namespace
+
 torch::Tensor Ppo::gather_obs(const SampleBatch& b, const int64_t* idx, int64_t n,
                               std::vector<float>& scratch) {
-  if (b.image_bytes > 0) {
-    const int64_t channels = frame_channels(b.image_bytes);
-    const int64_t per = channels * kPaddedSide * kPaddedSide;
-    scratch.resize(static_cast<size_t>(n * per));
-    for (int64_t i = 0; i < n; ++i) {
-      frames_to_input(b.images.data() + idx[i] * b.image_bytes, 1, channels,
-                      scratch.data() + i * per);
-    }
-    return torch::from_blob(scratch.data(), {n, channels, kPaddedSide, kPaddedSide},
-                            torch::kFloat32);
-  }
+  if (b.image_bytes > 0) return gather_frames(b, idx, n, scratch, torch::kFloat32);
   scratch.resize(static_cast<size_t>(n * b.vector_dim));
   for (int64_t i = 0; i < n; ++i) {
     std::copy_n(b.vectors.data() + idx[i] * b.vector_dim, b.vector_dim,
@@ -87,15 +95,7 @@ torch::Tensor Ppo::gather_obs(const SampleBatch& b, const int64_t* idx, int64_t 
 
 torch::Tensor Ppo::gather_images_bf16(const SampleBatch& b, const int64_t* idx, int64_t n,
                                       std::vector<c10::BFloat16>& scratch) {
-  const int64_t channels = frame_channels(b.image_bytes);
-  const int64_t per = channels * kPaddedSide * kPaddedSide;
-  scratch.resize(static_cast<size_t>(n * per));
-  for (int64_t i = 0; i < n; ++i) {
-    frames_to_input(b.images.data() + idx[i] * b.image_bytes, 1, channels,
-                    scratch.data() + i * per);
-  }
-  return torch::from_blob(scratch.data(), {n, channels, kPaddedSide, kPaddedSide},
-                          torch::kBFloat16);
+  return gather_frames(b, idx, n, scratch, torch::kBFloat16);
 }
 
 namespace {
