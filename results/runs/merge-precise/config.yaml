@@ -43,6 +43,8 @@ train:
   precision: fp32  # fp32, or bf16 for the SGD passes (fp32 master weights and Adam; see docs/training.md)
   sgd_shards: 1  # minibatch gradient in this many parts, run in parallel (0: 2 for cnn, 1 for mlp); results depend on it, not on --threads
   channels_last: true  # fp32 SGD passes: convolutions in channels-last layout (faster here; changes rounding)
+  fused_adam: true  # one fused, threaded pass for gradient sum + Adam + replica copies (false: libtorch's Adam; same formula, different rounding)
+  engine: native  # the rollouts' simulator: native, or sumo (one env, no evaluations during training)
   episodes_per_batch: 6  # train batch = horizon x this
   envs: 6  # rollout environments
   iterations: 30  # training iterations
