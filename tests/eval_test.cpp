@@ -252,6 +252,29 @@ TEST(EvalEndToEnd, TrainOneIterationEvaluateAndSweep) {
   }
 }
 
+// The bottleneck's bars start at 1000 veh/h unless one would be hidden below it.
+TEST(EvalFigures, BottleneckAxisStartsAtZeroWhenABarIsBelow1000) {
+  const fs::path dir = fs::temp_directory_path() / ("mtc_bn_fig_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  auto curve = [](const std::string& name, double a, double b) {
+    return eval::GridCurve{name, {"F=2300", "F=2500"}, {2300, 2500}, {{a, 10.0}, {b, 10.0}}};
+  };
+  auto script = [&](double image_vph) {
+    std::string warning;
+    eval::write_grid_figure(dir.string(), "bn", "bottleneck",
+                            {curve("all-HV", 1680, 1690), curve("image", image_vph, 1450)},
+                            &warning);
+    std::ifstream in(dir / "bn.gp");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string high = script(1500), low = script(530);
+  EXPECT_NE(high.find("set yrange [1000:*]"), std::string::npos) << high;
+  EXPECT_NE(high.find("(y axis from 1000)"), std::string::npos);
+  EXPECT_NE(low.find("set yrange [0:*]"), std::string::npos) << low;
+  EXPECT_EQ(low.find("(y axis from 1000)"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mtc
 

@@ -169,8 +169,19 @@ std::string write_grid_figure(const std::string& dir, const std::string& stem,
     series.push_back(ph), series.push_back(pi), series.push_back(pp);
   }
   if (env == "bottleneck") {
-    return write_bar_figure(dir, stem, "Bottleneck: outflow over the last 500 s (y axis from 1000)",
-                            "outflow (veh/h)", cats, series, warning, 1000.0);
+    // From 1000 veh/h, so that the differences between outflows of 1400-1700 show, unless a
+    // bar (minus its error bar) would fall below it: then from 0, so that no bar is hidden.
+    double floor_vph = 1000.0;
+    for (const Series& s : series) {
+      for (size_t i = 0; i < s.mean.size(); ++i) {
+        const double low = s.mean[i] - (std::isnan(s.std[i]) ? 0.0 : s.std[i]);
+        if (!std::isnan(s.mean[i]) && low < floor_vph) floor_vph = 0.0;
+      }
+    }
+    const std::string title = floor_vph > 0.0
+                                  ? "Bottleneck: outflow over the last 500 s (y axis from 1000)"
+                                  : "Bottleneck: outflow over the last 500 s";
+    return write_bar_figure(dir, stem, title, "outflow (veh/h)", cats, series, warning, floor_vph);
   }
   if (env == "merge") {
     return write_bar_figure(dir, stem,
