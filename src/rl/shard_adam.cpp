@@ -11,11 +11,12 @@ namespace {
 
 constexpr size_t kMaxShards = 8;
 
-// One contiguous stretch of one parameter: every pointer addresses the same elements.
+// Adam's constants for one parameter's step (the bias corrections depend on its step count).
 struct Hyper {
   float b1, b2, one_minus_b1, one_minus_b2, step_size, sqrt_bc2, eps;
 };
 
+// One contiguous stretch of one parameter: every pointer addresses the same elements.
 struct Span {
   Hyper h{};
   float* p = nullptr;
@@ -164,9 +165,10 @@ void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& 
       keep.push_back(std::move(g));
     }
     s.outs_bf16 = dtype == torch::kBFloat16;
+    const bool writable = dtype == torch::kFloat32 || dtype == torch::kBFloat16;
     for (size_t k = 0; k < shards; ++k) {
       const torch::Tensor& r = replicas[k][i];
-      if (r.is_contiguous() && r.scalar_type() == dtype) {
+      if (writable && r.is_contiguous() && r.scalar_type() == dtype) {
         s.outs[k] = r.data_ptr();
       } else {
         copy_after.emplace_back(k, i);
