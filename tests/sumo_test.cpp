@@ -140,6 +140,7 @@ void expect_grid_agrees(const std::string& name, const scenarios::Overrides& com
                         double tol) {
   sumo::SumoEngine engine;
   const auto grids = env::paper_grids(name, common);  // (kept alive for the loop)
+  ASSERT_FALSE(grids.empty() || grids[0].second.empty()) << name << ": no paper grid";
   for (const env::BaselineSetting& s : grids[0].second) {
     const env::BaselineRow native = env::run_baseline(name, "eval", s, seeds, 0);
     const env::BaselineRow ref = env::run_baseline(name, "eval", s, seeds, 0, &engine);

@@ -260,6 +260,26 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
   }
 }
 
+// Calls fn(foe, back, front_on_lane) for every vehicle whose back is on junction lane
+// `lane`: those on it (front_on_lane), then those whose front has already passed onto its
+// successor; `back` is the back's position along `lane`.
+template <class Fn>
+void for_each_back_on_lane(const Ctx& c, int32_t lane, Fn&& fn) {
+  for (int32_t k = c.lane_begin(lane); k < c.lane_end(lane); ++k) {
+    const int32_t foe = c.s.lane_order[k];
+    fn(foe, c.s.pos_m[foe] - c.length(foe), true);
+  }
+  const int32_t next = c.successor(lane);
+  if (next < 0) return;
+  const double len = c.net.lanes[lane].length_m;
+  for (int32_t k = c.lane_begin(next); k < c.lane_end(next); ++k) {
+    const int32_t foe = c.s.lane_order[k];
+    const double back = len + c.s.pos_m[foe] - c.length(foe);
+    if (back >= len) break;  // ascending positions
+    fn(foe, back, false);
+  }
+}
+
 // SUMO's link leader at a crossing, as getLeader reports it to FLOW's IDM: a foe whose
 // back is on the crossing's other junction lane and not yet past the conflict area
 // (conflict start + width) is superimposed on the ego's path with the conflict starts
@@ -274,27 +294,12 @@ void crossing_leader(const Ctx& c, int32_t id, const Link& link, double d0, cons
   const double base = d0 + cf.distance_m - cf.other_distance_m - w;
   int32_t best = -1;
   double best_gap = kNoGap;
-  auto consider = [&](int32_t foe, double back) {
-    if (back > foe_end) return;
-    const double g = std::max(base + back, t.sumo_min_gap_m);
-    if (g < best_gap) best_gap = g, best = foe;
-  };
-  const int32_t lane = c.net.links[cf.other_link].to_lane;
-  for (int32_t k = c.lane_begin(lane); k < c.lane_end(lane); ++k) {
-    const int32_t foe = c.s.lane_order[k];
-    consider(foe, c.s.pos_m[foe] - c.length(foe));
-  }
-  // Fronts already past the junction lane whose backs are still on it.
-  const int32_t next = c.successor(lane);
-  if (next >= 0) {
-    const double len = c.net.lanes[lane].length_m;
-    for (int32_t k = c.lane_begin(next); k < c.lane_end(next); ++k) {
-      const int32_t foe = c.s.lane_order[k];
-      const double back = len + c.s.pos_m[foe] - c.length(foe);
-      if (back >= len) break;  // ascending positions
-      consider(foe, back);
-    }
-  }
+  for_each_back_on_lane(c, c.net.links[cf.other_link].to_lane,
+                        [&](int32_t foe, double back, bool /*front_on_lane*/) {
+                          if (back > foe_end) return;
+                          const double g = std::max(base + back, t.sumo_cf.min_gap_m);
+                          if (g < best_gap) best_gap = g, best = foe;
+                        });
   if (best < 0 || best_gap >= c.s.gap_m[id]) return;
   // The route leader it replaces still bounds the speed.
   const int32_t old = c.s.leader[id];
@@ -338,38 +343,25 @@ void link_leader_cap(const Ctx& c, int32_t id, const Link& link, double d0, cons
   const bool on_junction = d0 <= 0.0;
   const double foe_start = cf.other_distance_m - 0.5 * w;
   double stop_v = -1.0;  // computed on the first foe
-  auto consider = [&](int32_t foe, double back, bool front_on_lane) {
-    const double back_to_start = foe_start - back;
-    if (foe == id || back_to_start + w < 0.0) return;  // itself (a far link) or past the area
-    if (on_junction && front_on_lane && !entered_first(c, foe, id, link, cf)) return;
-    if (stop_v < 0.0) {
-      const double to_stop = std::max(0.0, to_area - t.sumo_cf.min_gap_m);
-      stop_v = std::min(sumo_idm_stop_speed(t.sumo_cf, v0, v, to_stop, b, dt, n),
-                        safe_speed(to_stop, 0.0, b, b, dt));
-    }
-    const double gap = to_area - back_to_start - w;
-    const double u = c.s.speed_mps[foe];
-    const double fb = c.params.types[c.s.type[foe]].safe_decel_mps2;
-    const double follow =
-        gap <= 0.0 ? 0.0
-                   : std::min(sumo_idm_speed(t.sumo_cf, v0, v, u, gap, true, true, dt, n),
-                              safe_speed(gap, u, b, fb, dt));
-    c.s.speed_cap_mps[id] = std::min(c.s.speed_cap_mps[id], std::max(follow, stop_v));
-  };
-  const int32_t lane = c.net.links[cf.other_link].to_lane;
-  for (int32_t k = c.lane_begin(lane); k < c.lane_end(lane); ++k) {
-    const int32_t foe = c.s.lane_order[k];
-    consider(foe, c.s.pos_m[foe] - c.length(foe), true);
-  }
-  const int32_t next = c.successor(lane);  // fronts past the junction lane, backs on it
-  if (next < 0) return;
-  const double len = c.net.lanes[lane].length_m;
-  for (int32_t k = c.lane_begin(next); k < c.lane_end(next); ++k) {
-    const int32_t foe = c.s.lane_order[k];
-    const double back = len + c.s.pos_m[foe] - c.length(foe);
-    if (back >= len) break;  // ascending positions
-    consider(foe, back, false);
-  }
+  for_each_back_on_lane(
+      c, c.net.links[cf.other_link].to_lane, [&](int32_t foe, double back, bool front_on_lane) {
+        const double back_to_start = foe_start - back;
+        if (foe == id || back_to_start + w < 0.0) return;  // itself (a far link) or past the area
+        if (on_junction && front_on_lane && !entered_first(c, foe, id, link, cf)) return;
+        if (stop_v < 0.0) {
+          const double to_stop = std::max(0.0, to_area - t.sumo_cf.min_gap_m);
+          stop_v = std::min(sumo_idm_stop_speed(t.sumo_cf, v0, v, to_stop, b, dt, n),
+                            safe_speed(to_stop, 0.0, b, b, dt));
+        }
+        const double gap = to_area - back_to_start - w;
+        const double u = c.s.speed_mps[foe];
+        const double fb = c.params.types[c.s.type[foe]].safe_decel_mps2;
+        const double follow =
+            gap <= 0.0 ? 0.0
+                       : std::min(sumo_idm_speed(t.sumo_cf, v0, v, u, gap, true, true, dt, n),
+                                  safe_speed(gap, u, b, fb, dt));
+        c.s.speed_cap_mps[id] = std::min(c.s.speed_cap_mps[id], std::max(follow, stop_v));
+      });
 }
 
 // SUMO's follow speed behind the route leader caps FLOW's command (speed mode bit 0).

@@ -46,14 +46,15 @@ struct VehicleType {
   // approaching a crossing with nothing ahead up to the end of its junction lane, the
   // vehicle follows a foe on the crossing's other junction lane, superimposed on its own
   // path with the conflict points aligned, until that foe's back has left the conflict
-  // area. getLeader reports gaps below SUMO's minGap (this value) as minGap.
+  // area. getLeader reports gaps below the vType's minGap (sumo_cf.min_gap_m) as minGap.
   bool crossing_leaders = false;
-  double sumo_min_gap_m = 2.5;
   // FLOW's commands reach SUMO under speed mode 1 (figure eight): SUMO's own car-following
   // model (sumo_cf, the vType's IDM) caps them behind the leader, replaces mtc's
   // occupancy stop at crossings by SUMO's link-leader speed (first on the junction goes
   // first), and drives the vehicle on junction-internal lanes, where FLOW leaves it to SUMO.
   bool sumo_caps = false;
+  // The vType's IDM as SUMO runs it: sumo_caps' car-following model, and the minGap of
+  // crossing_leaders' gaps.
   IdmParams sumo_cf;
 };
 
