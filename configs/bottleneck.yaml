@@ -21,6 +21,8 @@ observation:
     mask: true  # zero pixels outside the circle
     fixed: false  # fixed view at the junction centre
     anchor: center  # centre the view on the RV's centre or its front bumper (reference)
+  history_frames: 1  # each view as its last K frames, newest first (paper: 1)
+  history_stride_steps: 1  # steps between the frames of the history
   precise_outflow_window_s: 20  # precise observation's outflow window: paper 20 s, reference 10 s
 reward:
   outflow_window_s: 10  # paper 10 s, reference 5 s

@@ -20,5 +20,7 @@ observation:
     mask: false  # zero pixels outside the circle
     fixed: true  # fixed view at the junction centre
     anchor: center  # centre the view on the RV's centre or its front bumper (reference)
+  history_frames: 1  # each view as its last K frames, newest first (paper: 1)
+  history_stride_steps: 1  # steps between the frames of the history
 reward:
   stop_penalty: 0.2  # per vehicle at a standstill

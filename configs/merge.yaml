@@ -22,6 +22,8 @@ observation:
     mask: true  # zero pixels outside the circle
     fixed: false  # fixed view at the junction centre
     anchor: center  # centre the view on the RV's centre or its front bumper (reference)
+  history_frames: 1  # each view as its last K frames, newest first (paper: 1)
+  history_stride_steps: 1  # steps between the frames of the history
 reward:
   desired_velocity_mps: 20  # figure eight: paper 10, reference 20; merge 20
   headway_weight: 0.1  # alpha of the headway term

@@ -24,6 +24,8 @@ observation:
     mask: true  # zero pixels outside the circle
     fixed: false  # fixed view at the junction centre
     anchor: center  # centre the view on the RV's centre or its front bumper (reference)
+  history_frames: 1  # each view as its last K frames, newest first (paper: 1)
+  history_stride_steps: 1  # steps between the frames of the history
 reward:
   speed_weight: 1  # paper 1, reference 0.2
   accel_penalty: 4  # weight of mean |a_RV|

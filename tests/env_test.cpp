@@ -2,6 +2,7 @@
 // episode logic, and VecEnv determinism across thread counts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -241,6 +242,49 @@ TEST(Env, EpisodeLogicWarmupHorizonAndNonFiniteActions) {
   EXPECT_TRUE(r.terminated);
   EXPECT_EQ(r.nonfinite_actions, 1);
   EXPECT_EQ(e.state().step, step_before);
+}
+
+// observation.history_frames K, stride S: each view's last K frames, S steps apart, newest
+// first; a new episode starts with its first frame repeated; K = 1 is the plain frame.
+TEST(Env, FrameHistoryHoldsTheLastFramesNewestFirst) {
+  env::EnvConfig c = env::default_config("ring");
+  c.warmup_steps = 50;
+  c.horizon_steps = 40;
+  env::EnvConfig h = c;
+  h.history_frames = 3;
+  h.history_stride_steps = 2;
+  env::Env plain(c, 3), hist(h, 3);
+  const size_t frame = 84 * 84;
+  ASSERT_EQ(hist.image_channels(), 3);
+  ASSERT_EQ(static_cast<size_t>(hist.image_bytes()), 3 * frame);
+  std::vector<uint8_t> p(frame), o(3 * frame);
+  std::vector<std::vector<uint8_t>> seen;  // the plain env's frames, step by step
+  plain.reset(p.data(), nullptr);
+  hist.reset(o.data(), nullptr);
+  seen.push_back(p);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_EQ(0, std::memcmp(o.data() + j * frame, p.data(), frame)) << "reset, frame " << j;
+  }
+  const float a[1] = {0.8f};
+  for (int t = 1; t <= 6; ++t) {
+    plain.step(a, p.data(), nullptr);
+    hist.step(a, o.data(), nullptr);
+    seen.push_back(p);
+    for (int j = 0; j < 3; ++j) {
+      const int at = std::max(0, t - 2 * j);  // before the episode's start: its first frame
+      EXPECT_EQ(0, std::memcmp(o.data() + j * frame, seen[at].data(), frame))
+          << "step " << t << ", frame " << j;
+    }
+  }
+  // The RV moved: the history's frames differ from each other by now.
+  EXPECT_NE(0, std::memcmp(o.data(), o.data() + 2 * frame, frame));
+  // A reset starts the history afresh.
+  hist.reset(o.data(), nullptr);
+  EXPECT_EQ(0, std::memcmp(o.data(), o.data() + 2 * frame, frame));
+  // Only image observations have a history.
+  env::EnvConfig bad = h;
+  bad.observation = "precise";
+  EXPECT_THROW(env::check(bad), std::invalid_argument);
 }
 
 TEST(Env, RingLengthIsDrawnPerResetFromTheTrainingRange) {

@@ -10,6 +10,7 @@
 #include "rl/gaussian.h"
 #include "rl/networks.h"
 #include "rl/ppo.h"
+#include "rl/shard_adam.h"
 #include "sim/rng.h"
 
 namespace mtc::rl {
@@ -195,11 +196,13 @@ TEST(Ppo, SameSeedSameWeightsForAnyThreadCountAnotherSeedOthers) {
 }
 
 // The CNN after PPO updates on a fixed random batch (2 passes of 2 minibatches, 2 shards).
-ActorCritic cnn_updated(int threads, const std::string& precision, bool fused_adam = true) {
+ActorCritic cnn_updated(int threads, const std::string& precision, bool fused_adam = true,
+                        double grad_clip = 0.0, PpoStats* stats = nullptr) {
   NetSpec spec;
   spec.model = "cnn";
   spec.channels = 2;
   TrainConfig cfg;
+  cfg.grad_clip = grad_clip;
   cfg.sgd_iters = 2;
   cfg.minibatch = 16;
   cfg.sgd_shards = 2;
@@ -216,7 +219,8 @@ ActorCritic cnn_updated(int threads, const std::string& precision, bool fused_ad
     b.logp[i] = -2.0f;
     b.actions[2 * i] = 0.3f, b.actions[2 * i + 1] = -0.2f;
   }
-  ppo.update(b, 0);
+  const PpoStats s = ppo.update(b, 0);
+  if (stats) *stats = s;
   return ppo.model();
 }
 
@@ -271,6 +275,133 @@ TEST(Checkpoint, RoundTripContinuesExactlyLikeAnUninterruptedRun) {
   EXPECT_NE(train_toy(1, 11, 2), uninterrupted);
   std::filesystem::remove(path);
   EXPECT_THROW(train_toy(1, 11, 5, "", path), std::runtime_error);
+}
+
+// --- the stability switches (train.grad_clip, kl_stop, free_log_std, log_std_min,
+// lr_schedule; docs/paper-vs-reference.md) ---
+
+TEST(Networks, FreeLogStdIsOneLearnedVectorForEveryState) {
+  NetSpec spec;
+  spec.input_dim = 3;
+  spec.hidden = 8;
+  spec.free_log_std = true;
+  ActorCritic ac = make_actor_critic(spec, 2, 1);
+  auto x = torch::randn({4, 3});
+  auto [mean, log_std] = ac->policy(x);
+  EXPECT_EQ(mean.sizes(), (std::vector<int64_t>{4, 2}));
+  EXPECT_EQ(log_std.sizes(), (std::vector<int64_t>{4, 2}));
+  EXPECT_EQ(log_std.abs().max().item<float>(), 0.0f);  // std 1 at the start
+  // The policy head has the means only; the log-std is a parameter of its own.
+  int64_t log_std_params = 0;
+  for (const auto& item : ac->named_parameters()) {
+    if (item.key() == "log_std") log_std_params += item.value().numel();
+  }
+  EXPECT_EQ(log_std_params, 2);
+  EXPECT_GT((mean.select(0, 0) - mean.select(0, 1)).abs().max().item<float>(), 0.0f);
+}
+
+TEST(Networks, LogStdFloorHoldsWhateverTheHeadSays) {
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 8;
+  spec.log_std_min = -1.5;
+  ActorCritic ac = make_actor_critic(spec, 1, 1);
+  for (auto& item : ac->named_parameters()) {
+    torch::NoGradGuard no_grad;
+    if (item.key() == "pi.head.bias") item.value().fill_(-6.0);  // means and log-stds far below
+  }
+  auto [mean, log_std] = ac->policy(torch::zeros({2, 1}));
+  EXPECT_FLOAT_EQ(log_std.min().item<float>(), -1.5f);
+  EXPECT_LT(mean.max().item<float>(), -5.0f);  // the floor is on the log-std only
+}
+
+TEST(Ppo, KlStopEndsThePassesAtTheFirstMinibatchOverTheLimit) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 16;
+  TrainConfig cfg = toy_config();  // 4 passes of 4 minibatches over 256 samples
+  auto run = [&](double kl_stop) {
+    cfg.kl_stop = kl_stop;
+    Ppo ppo(make_actor_critic(spec, 1, 3), cfg, 1);
+    Toy toy = collect_toy(ppo.model(), 256, 0);
+    ppo.compute_advantages(toy.batch);
+    return ppo.update(toy.batch, 0);
+  };
+  const PpoStats all = run(0.0);
+  EXPECT_EQ(all.steps, 16);
+  EXPECT_FALSE(all.stopped_early);
+  // The first minibatch's KL is 0 (the sampling policy itself), every later one's is not.
+  const PpoStats one = run(1e-6);
+  EXPECT_EQ(one.steps, 1);
+  EXPECT_TRUE(one.stopped_early);
+}
+
+TEST(Ppo, GradClipMeasuresTheSummedNormAndBothAdamPathsAgree) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  const torch::Tensor w0 = flat_weights(make_actor_critic(spec, 2, 5));
+  PpoStats st;
+  const torch::Tensor unclipped = flat_weights(cnn_updated(2, "fp32", true, 0.0, &st));
+  EXPECT_EQ(st.grad_norm_max, 0.0);  // measured only when clipping
+  const torch::Tensor fused = flat_weights(cnn_updated(2, "fp32", true, 1e-3, &st));
+  EXPECT_GT(st.grad_norm_max, 1e-3);  // so every step was clipped
+  const torch::Tensor torch_adam = flat_weights(cnn_updated(2, "fp32", false, 1e-3));
+  const double moved = (torch_adam - w0).abs().max().item<double>();
+  EXPECT_GT(moved, 1e-5);
+  EXPECT_LT((fused - torch_adam).abs().max().item<double>(), 1e-3 * moved);
+  // Adam divides the scale out of its first step, but not out of later ones.
+  EXPECT_GT((fused - unclipped).abs().max().item<double>(), 1e-3 * moved);
+  ActorCritic bf16_1 = cnn_updated(1, "bf16", true, 1e-3);
+  ActorCritic bf16_2 = cnn_updated(2, "bf16", true, 1e-3);
+  EXPECT_EQ(weights_digest(bf16_1), weights_digest(bf16_2));
+}
+
+TEST(Ppo, SummedGradNormIsTheNormOfTheShardsSum) {
+  auto a = torch::tensor({1.0f, 2.0f}), b = torch::tensor({3.0f, -1.0f});
+  auto c = torch::tensor({0.5f}), d = torch::tensor({1.5f});
+  a.mutable_grad() = torch::tensor({1.0f, 2.0f}), b.mutable_grad() = torch::tensor({3.0f, -1.0f});
+  c.mutable_grad() = torch::tensor({0.5f}), d.mutable_grad() = torch::tensor({1.5f});
+  // parameters {x (2 elements), y (1)} on two shards: sums (4, 1) and (2).
+  const double n = summed_grad_norm({{a, c}, {b, d}});
+  EXPECT_DOUBLE_EQ(n, std::sqrt(16.0 + 1.0 + 4.0));
+}
+
+TEST(Ppo, SwitchesKeepSameSeedSameWeightsForAnyThreadCount) {
+  at::set_num_threads(1);
+  auto train = [](int threads) {
+    NetSpec spec;
+    spec.input_dim = 1;
+    spec.hidden = 16;
+    spec.free_log_std = true;
+    spec.log_std_min = -2.0;
+    TrainConfig cfg = toy_config();
+    cfg.grad_clip = 0.5;
+    cfg.kl_stop = 0.05;
+    Ppo ppo(make_actor_critic(spec, 1, 4), cfg, threads);
+    for (int it = 0; it < 3; ++it) {
+      Toy toy = collect_toy(ppo.model(), 256, it);
+      ppo.compute_advantages(toy.batch);
+      ppo.set_lr(scheduled_lr(cfg, it));
+      ppo.update(toy.batch, it);
+    }
+    return weights_digest(ppo.model());
+  };
+  EXPECT_EQ(train(1), train(2));
+}
+
+TEST(TrainConfig, LinearScheduleFallsFromLrToZero) {
+  TrainConfig t;
+  t.lr = 1e-3;
+  t.iterations = 4;
+  EXPECT_DOUBLE_EQ(scheduled_lr(t, 2), 1e-3);  // constant by default (the reference)
+  t.lr_schedule = "linear";
+  EXPECT_DOUBLE_EQ(scheduled_lr(t, 0), 1e-3);
+  EXPECT_DOUBLE_EQ(scheduled_lr(t, 2), 0.5e-3);
+  EXPECT_DOUBLE_EQ(scheduled_lr(t, 4), 0.0);
+  EXPECT_DOUBLE_EQ(scheduled_lr(t, 9), 0.0);  // a resumed run past its end
 }
 
 }  // namespace

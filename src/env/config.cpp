@@ -101,6 +101,10 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
       "fixed view at the junction centre");
   add("observation.camera.anchor", T::kChoice, &c.camera_anchor, 0, 0,
       "centre the view on the RV's centre or its front bumper (reference)", {"center", "front"});
+  add("observation.history_frames", T::kInt, &c.history_frames, 1, 16,
+      "each view as its last K frames, newest first (paper: 1)");
+  add("observation.history_stride_steps", T::kInt, &c.history_stride_steps, 1, 1000,
+      "steps between the frames of the history");
   if (e == "bottleneck") {
     add("observation.precise_outflow_window_s", T::kDouble, &c.precise_outflow_window_s, 0.1, 10000,
         "precise observation's outflow window: paper 20 s, reference 10 s");
@@ -146,6 +150,10 @@ void check(const EnvConfig& c) {
   }
   if (c.action_kind == "speed_cap" && c.action_range[0] <= 0.0) {
     throw std::invalid_argument("a speed cap range must be positive");
+  }
+  if (c.observation != "image" && (c.history_frames != 1 || c.history_stride_steps != 1)) {
+    throw std::invalid_argument(
+        "observation.history_frames and history_stride_steps apply to image observations only");
   }
   if (c.ring_length_range_m[0] * 1.0 / 22 <= 5.0) {
     throw std::invalid_argument("ring length range too short for 22 vehicles");

@@ -42,6 +42,11 @@ struct EnvConfig {
   bool camera_mask = true;
   bool camera_fixed = false;             // intersection: a fixed square at the junction centre
   std::string camera_anchor = "center";  // center of the RV | front bumper (reference crops)
+  // Frame history: each view as its last K frames, `history_stride_steps` steps apart (newest
+  // first). The paper's observation is one frame (K = 1); a still frame does not show the RV's
+  // own speed, the change between frames does (issue 13).
+  int history_frames = 1;
+  int history_stride_steps = 1;
 
   // --- rewards ---
   double reward_speed_weight = 1.0;  // ring: w mean(v) - c mean|a|  (reference w = 0.2)

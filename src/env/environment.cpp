@@ -30,6 +30,11 @@ Env::Env(EnvConfig config, uint64_t seed)
   const double longest_s = std::max({cfg_.outflow_window_s, cfg_.precise_outflow_window_s, 1.0});
   arrivals_.assign(static_cast<size_t>(std::ceil(longest_s / cfg_.dt_s)) + 2, 0);
   clipped_.assign(static_cast<size_t>(cfg_.slots), 0.0f);
+  if (image_observation() && cfg_.history_frames > 1) {
+    history_depth_ = (cfg_.history_frames - 1) * cfg_.history_stride_steps + 1;
+    history_.assign(static_cast<size_t>(views()) * history_depth_ * kImageSize * kImageSize, 0);
+    history_vehicle_.assign(static_cast<size_t>(views()), -2);
+  }
   // Build episode 0's scenario (so sizes are known) without simulating its warm-up; the
   // caller's reset() starts episode 0 for real.
   start_episode(0);
@@ -39,7 +44,7 @@ Env::~Env() = default;
 Env::Env(Env&&) noexcept = default;
 Env& Env::operator=(Env&&) noexcept = default;
 
-int32_t Env::image_channels() const { return cfg_.camera_fixed ? 1 : cfg_.slots; }
+int32_t Env::image_channels() const { return views() * cfg_.history_frames; }
 
 void Env::start_episode(int64_t episode) {
   const uint64_t episode_seed = mix(seed_ ^ mix(static_cast<uint64_t>(episode)));
@@ -96,6 +101,8 @@ void Env::reset(uint8_t* image, float* vec) {
     arrivals_[static_cast<size_t>(s_.step) % arrivals_.size()] = s_.arrivals;
   }
   slots_->update(s_);
+  // A new episode's history starts from its first frame (the warm-up is not recorded).
+  std::fill(history_vehicle_.begin(), history_vehicle_.end(), -2);
   observe(image, vec);
 }
 
@@ -156,26 +163,56 @@ StepResult Env::step(const float* actions, uint8_t* image, float* vec) {
   return r;
 }
 
+void Env::render_view(int32_t k, uint8_t* out) {
+  if (cfg_.camera_fixed) {
+    renderer_->render(sc_->params, s_, slots_->controlled(), sim::Vec2{0.0, 0.0}, out);
+    return;
+  }
+  const int32_t id = slots_->vehicle(k);
+  if (id < 0) {
+    std::fill(out, out + kImageSize * kImageSize, uint8_t{0});  // empty slot: all black
+    return;
+  }
+  const sim::Vec2 c = cfg_.camera_anchor == "front"
+                          ? sc_->network.position(s_.lane[id], s_.pos_m[id])
+                          : render::vehicle_center(sc_->network, sc_->params, s_, id);
+  renderer_->render(sc_->params, s_, slots_->controlled(), c, out);
+}
+
+void Env::observe_history(uint8_t* image) {
+  const size_t frame = static_cast<size_t>(kImageSize) * kImageSize;
+  const int32_t depth = history_depth_;
+  history_newest_ = (history_newest_ + 1) % depth;
+  for (int32_t k = 0; k < views(); ++k) {
+    uint8_t* ring = history_.data() + static_cast<size_t>(k) * depth * frame;
+    uint8_t* newest = ring + static_cast<size_t>(history_newest_) * frame;
+    render_view(k, newest);
+    const int32_t who = cfg_.camera_fixed ? -1 : slots_->vehicle(k);
+    if (who != history_vehicle_[k]) {
+      // No past frames of this view yet: the current one stands in for them.
+      for (int32_t d = 0; d < depth; ++d) {
+        if (d != history_newest_) std::copy_n(newest, frame, ring + static_cast<size_t>(d) * frame);
+      }
+      history_vehicle_[k] = who;
+    }
+    if (!image) continue;
+    for (int32_t j = 0; j < cfg_.history_frames; ++j) {
+      const int32_t d = ((history_newest_ - j * cfg_.history_stride_steps) % depth + depth) % depth;
+      std::copy_n(ring + static_cast<size_t>(d) * frame, frame,
+                  image + (static_cast<size_t>(k) * cfg_.history_frames + j) * frame);
+    }
+  }
+}
+
 void Env::observe(uint8_t* image, float* vec) {
   if (image_observation()) {
-    if (!image) return;
-    const int32_t frame = kImageSize * kImageSize;
-    if (cfg_.camera_fixed) {
-      renderer_->render(sc_->params, s_, slots_->controlled(), sim::Vec2{0.0, 0.0}, image);
+    if (cfg_.history_frames > 1) {
+      observe_history(image);
       return;
     }
-    for (int32_t k = 0; k < cfg_.slots; ++k) {
-      uint8_t* out = image + k * frame;
-      const int32_t id = slots_->vehicle(k);
-      if (id < 0) {
-        std::fill(out, out + frame, uint8_t{0});  // empty slot: all black
-        continue;
-      }
-      const sim::Vec2 c = cfg_.camera_anchor == "front"
-                              ? sc_->network.position(s_.lane[id], s_.pos_m[id])
-                              : render::vehicle_center(sc_->network, sc_->params, s_, id);
-      renderer_->render(sc_->params, s_, slots_->controlled(), c, out);
-    }
+    if (!image) return;
+    const int32_t frame = kImageSize * kImageSize;
+    for (int32_t k = 0; k < views(); ++k) render_view(k, image + k * frame);
     return;
   }
   if (vec) {

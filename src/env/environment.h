@@ -38,7 +38,8 @@ class Env {
   const EnvConfig& config() const { return cfg_; }
   bool image_observation() const { return cfg_.observation == "image"; }
   int32_t num_slots() const { return cfg_.slots; }
-  // Image: channels of 84x84 bytes (one per slot; one for the fixed junction view).
+  // Image: channels of 84x84 bytes: per view (one per slot; one for the fixed junction
+  // view) its observation.history_frames frames, newest first.
   int32_t image_channels() const;
   int32_t image_bytes() const { return image_channels() * kImageSize * kImageSize; }
   int32_t vector_dim() const { return vector_dim_; }
@@ -66,11 +67,18 @@ class Env {
   const sim::State& state() const { return s_; }
   const RvSlots& slots() const { return *slots_; }
 
-  // Writes the current observation (used by reset/step; public for the renderer CLI).
+  // Writes the current observation (used by reset/step; public for the renderer CLI). With
+  // a frame history, each call also records the current frames as the newest.
   void observe(uint8_t* image, float* vec);
 
  private:
   double outflow_vph(double window_s) const;
+  int32_t views() const { return cfg_.camera_fixed ? 1 : cfg_.slots; }
+  // Renders view k (slot k's RV, or the fixed view) into out.
+  void render_view(int32_t k, uint8_t* out);
+  // observe() with observation.history_frames > 1: records the current frames in the
+  // history ring and writes each view's last K frames.
+  void observe_history(uint8_t* image);
   // Builds episode `episode`'s scenario, slots, renderer and recorder (no simulation).
   void start_episode(int64_t episode);
 
@@ -91,6 +99,12 @@ class Env {
   PreciseScratch scratch_;
   std::vector<int64_t> arrivals_;  // cumulative arrivals of the last steps (ring buffer)
   std::vector<float> clipped_;
+  // Frame history: depth = (K - 1) x stride + 1 frames per view in a ring; a view whose
+  // vehicle changed (and every view after a reset) starts with its current frame repeated.
+  std::vector<uint8_t> history_;
+  int32_t history_depth_ = 1;
+  int32_t history_newest_ = 0;
+  std::vector<int32_t> history_vehicle_;  // per view: whose frames the ring holds (-2: none)
 };
 
 }  // namespace mtc::env

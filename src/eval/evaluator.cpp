@@ -46,14 +46,8 @@ std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::
              : " (best.pt needs train.eval_every > 0; checkpoint.pt is the last iteration)"));
   }
   const env::Env probe(cfg.env, 0);
-  rl::NetSpec spec;
-  spec.model = rl::resolved_model(cfg);
-  spec.hidden = cfg.train.mlp_hidden;
-  if (probe.image_observation()) {
-    spec.channels = probe.image_bytes() / (env::kImageSize * env::kImageSize);
-  } else {
-    spec.input_dim = probe.vector_dim();
-  }
+  const rl::NetSpec spec =
+      rl::net_spec(cfg, probe.image_observation() ? probe.image_bytes() : 0, probe.vector_dim());
   auto p = std::make_shared<Policy>();
   p->model = rl::make_actor_critic(spec, probe.num_slots(), 0);
   const rl::CheckpointMeta meta = rl::load_weights(path, p->model);
@@ -169,6 +163,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
     outflow.push_back(rr.outflow_vph);
     ret.push_back(rr.episode_return);
     r.terminated += rr.terminated;
+    r.stalled += rr.mean_speed_mps < kStalledMps;
     r.collisions += rr.collisions;
     stopped.resize(rr.stopped.size());
     for (size_t k = 0; k < rr.stopped.size(); ++k) stopped[k].push_back(rr.stopped[k].second);

@@ -51,6 +51,10 @@ struct EvalOptions {
   double sample_every_s = 0.5;      // time-space sampling period
 };
 
+// A rollout whose mean speed over the metric's window is below this stalled: the RV held
+// traffic still (a deterministic policy's fixed point; results/training/README.md).
+inline constexpr double kStalledMps = 0.5;
+
 struct RolloutResult {
   uint64_t seed = 0;
   double metric = 0.0, mean_speed_mps = 0.0, outflow_vph = 0.0, episode_return = 0.0;
@@ -71,6 +75,7 @@ struct EvalResult {
   env::Moments metric, mean_speed, outflow, episode_return;
   std::vector<std::pair<std::string, env::Moments>> stopped;
   int32_t terminated = 0;
+  int32_t stalled = 0;  // rollouts whose mean speed stayed below kStalledMps (e.g. a stopped ring)
   int64_t collisions = 0;
   // rollout 0, when recorded
   std::vector<io::TimeSpaceSample> time_space;

@@ -39,6 +39,8 @@ nlohmann::json to_json(const EvalResult& r) {
                       {"network_length_m", r.network_length_m},
                       {"density_veh_per_km", r.density_veh_per_km},
                       {"terminated", r.terminated},
+                      {"stalled", r.stalled},
+                      {"stalled_below_mps", kStalledMps},
                       {"collisions", r.collisions}};
   nlohmann::json stopped = nlohmann::json::object();
   for (const auto& [g, m] : r.stopped) stopped[g] = moments_json(m);
@@ -72,6 +74,10 @@ std::string summary_line(const EvalResult& r) {
   const env::Moments ew = east_west_queue(r, &q);
   if (q) s += fmt::format(", E/W stopped at the end {:.1f} ± {:.1f}", ew.mean, ew.std);
   if (r.terminated > 0) s += fmt::format(", {} rollouts ended early (crash)", r.terminated);
+  if (r.stalled > 0) {
+    s += fmt::format(", {} of {} rollouts stalled (mean speed below {} m/s)", r.stalled,
+                     r.rollouts.size(), kStalledMps);
+  }
   return s;
 }
 
@@ -94,18 +100,21 @@ std::vector<SweepRow> run_sweep(
 std::string sweep_csv(const std::vector<SweepRow>& rows) {
   std::string csv =
       "env,observation,setting,x,density_veh_per_km,paper_metric,policy_mean,policy_std,hv_mean,"
-      "hv_std,gain_pct,policy_terminated,policy_ew_queue,hv_ew_queue\n";
+      "hv_std,gain_pct,policy_terminated,policy_ew_queue,hv_ew_queue,policy_stalled,hv_stalled,"
+      "rollouts\n";
   for (const SweepRow& r : rows) {
     bool q = false;
     const env::Moments pq = east_west_queue(r.policy, &q), hq = east_west_queue(r.hv, nullptr);
     const double gain =
         r.hv.metric.mean != 0 ? 100.0 * (r.policy.metric.mean / r.hv.metric.mean - 1.0) : 0.0;
-    csv += fmt::format("{},{},{},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{},{},{}\n",
+    csv += fmt::format(
+        "{},{},{},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{},{},{},{},{},{}\n",
                        r.policy.env, r.policy.observation, r.setting.label, r.setting.x,
                        r.policy.density_veh_per_km, r.policy.paper_metric, r.policy.metric.mean,
                        r.policy.metric.std, r.hv.metric.mean, r.hv.metric.std, gain,
                        r.policy.terminated, q ? fmt::format("{:.2f}", pq.mean) : "",
-                       q ? fmt::format("{:.2f}", hq.mean) : "");
+                       q ? fmt::format("{:.2f}", hq.mean) : "", r.policy.stalled, r.hv.stalled,
+                       r.policy.rollouts.size());
   }
   return csv;
 }

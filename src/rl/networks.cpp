@@ -68,16 +68,42 @@ torch::Tensor NetImpl::forward(const torch::Tensor& x) {
 
 ActorCriticImpl::ActorCriticImpl(const NetSpec& spec, int64_t action_dim)
     : spec_(spec), action_dim_(action_dim) {
-  pi_ = register_module("pi", Net(spec, 2 * action_dim, 0.01));
+  pi_ = register_module("pi", Net(spec, spec.free_log_std ? action_dim : 2 * action_dim, 0.01));
   vf_ = register_module("vf", Net(spec, 1, 0.01));
+  // Initial std 1 in the normalised action units, as the state-dependent head's near-zero
+  // initial outputs give.
+  if (spec.free_log_std) log_std_ = register_parameter("log_std", torch::zeros({action_dim}));
 }
 
 std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::policy(const torch::Tensor& x) {
   auto out = pi_->forward(x);
-  return {out.narrow(1, 0, action_dim_), out.narrow(1, action_dim_, action_dim_)};
+  torch::Tensor mean, log_std;
+  if (spec_.free_log_std) {
+    mean = out;
+    log_std = log_std_.unsqueeze(0).expand({out.size(0), action_dim_});
+  } else {
+    mean = out.narrow(1, 0, action_dim_);
+    log_std = out.narrow(1, action_dim_, action_dim_);
+  }
+  if (spec_.log_std_min > kNoLogStdFloor) log_std = torch::clamp_min(log_std, spec_.log_std_min);
+  return {mean, log_std};
 }
 
 torch::Tensor ActorCriticImpl::value(const torch::Tensor& x) { return vf_->forward(x).squeeze(1); }
+
+NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim) {
+  NetSpec spec;
+  spec.model = resolved_model(r);
+  spec.hidden = r.train.mlp_hidden;
+  if (image_bytes > 0) {
+    spec.channels = frame_channels(image_bytes);
+  } else {
+    spec.input_dim = vector_dim;
+  }
+  spec.free_log_std = r.train.free_log_std;
+  spec.log_std_min = r.train.log_std_min;
+  return spec;
+}
 
 ActorCritic make_actor_critic(const NetSpec& spec, int64_t action_dim, uint64_t seed) {
   torch::manual_seed(seed);

@@ -9,6 +9,8 @@
 
 #include <string>
 
+#include "rl/train_config.h"
+
 namespace mtc::rl {
 
 struct NetSpec {
@@ -19,7 +21,15 @@ struct NetSpec {
   // cnn: convolutions in channels-last layout (oneDNN's fast fp32 path on this CPU; the
   // bf16 path is faster in the default layout). Changes rounding, not the function.
   bool channels_last = false;
+  // Policy log-std: false (the reference, RLlib's free_log_std False): an output of the
+  // policy network, per state; true: one learned parameter per action (CleanRL), the same in
+  // every state, so a rare image cannot make the policy near-deterministic there.
+  bool free_log_std = false;
+  // A floor under the log-std (train.log_std_min; <= kNoLogStdFloor: none). Bounds how
+  // sharply the policy can peak, and so the KL a small change of the mean can cause.
+  double log_std_min = -20.0;
 };
+inline constexpr double kNoLogStdFloor = -20.0;
 
 // One trunk + linear head with `outputs` units.
 class NetImpl : public torch::nn::Module {
@@ -36,7 +46,8 @@ class NetImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Net);
 
-// Policy (2A outputs: means then log-stds) and value (1 output) networks.
+// Policy (2A outputs: means then log-stds; A means and a free log-std parameter with
+// spec.free_log_std) and value (1 output) networks.
 class ActorCriticImpl : public torch::nn::Module {
  public:
   ActorCriticImpl(const NetSpec& spec, int64_t action_dim);
@@ -50,8 +61,13 @@ class ActorCriticImpl : public torch::nn::Module {
   NetSpec spec_;
   int64_t action_dim_;
   Net pi_{nullptr}, vf_{nullptr};
+  torch::Tensor log_std_;  // [A], with spec.free_log_std
 };
 TORCH_MODULE(ActorCritic);
+
+// The networks a run's config asks for, over observations of image_bytes (images) or
+// vector_dim floats (precise).
+NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim);
 
 // Initial weights are a pure function of the seed (torch's generator is seeded here).
 ActorCritic make_actor_critic(const NetSpec& spec, int64_t action_dim, uint64_t seed);

@@ -176,6 +176,10 @@ void Ppo::torch_adam_step(const std::vector<torch::Tensor>& params,
   broadcast_weights(params, replica_params);
 }
 
+void Ppo::set_lr(double lr) {
+  for (auto& g : opt_->param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
+}
+
 PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
   PpoStats stats;
   stats.kl_coeff = kl_.coeff();
@@ -188,11 +192,14 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
   for (auto& r : replicas_) replica_params.push_back(r->parameters());
   // The master weights may have changed since the last update (construction, a checkpoint).
   broadcast_weights(params, replica_params);
-  for (int pass = 0; pass < cfg_.sgd_iters; ++pass) {
+  // The statistics are those of the last pass run (partial when train.kl_stop ended it).
+  PpoStats pass_stats;
+  bool stop = false;
+  for (int pass = 0; pass < cfg_.sgd_iters && !stop; ++pass) {
     const std::vector<int64_t> perm =
         permutation(n, static_cast<uint64_t>(cfg_.seed), shuffle_key, static_cast<uint32_t>(pass));
-    const bool last = pass + 1 == cfg_.sgd_iters;
-    for (int64_t m = 0; m < per_pass; ++m) {
+    pass_stats = PpoStats{};
+    for (int64_t m = 0; m < per_pass && !stop; ++m) {
       const int64_t* idx = perm.data() + m * mb;
       // Shard s holds samples [s mb / S, (s + 1) mb / S) of the minibatch.
       auto run = [&](int64_t s) {
@@ -214,20 +221,48 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
         run(s0);
         for (auto& t : pool) t.join();
       }
+      double mb_kl = 0.0;
+      for (const auto& x : sums) {
+        pass_stats.total_loss += x.total, pass_stats.policy_loss += x.policy;
+        pass_stats.vf_loss += x.vf, pass_stats.kl += x.kl, pass_stats.entropy += x.entropy;
+        mb_kl += x.kl;
+      }
+      ++pass_stats.minibatches;
+      // train.kl_stop: this minibatch's policy already moved too far from the sampling one;
+      // its step is not taken, and neither are the rest of the iteration's.
+      if (cfg_.kl_stop > 0 && mb_kl / static_cast<double>(mb) > cfg_.kl_stop) {
+        stop = true;
+        stats.stopped_early = true;
+        break;
+      }
+      float scale = 1.0f;
+      if (cfg_.grad_clip > 0) {
+        const double norm = summed_grad_norm(replica_params);
+        stats.grad_norm_max = std::max(stats.grad_norm_max, norm);
+        if (norm > cfg_.grad_clip) scale = static_cast<float>(cfg_.grad_clip / (norm + 1e-6));
+      }
       if (cfg_.fused_adam) {
-        shard_adam_step(*opt_, params, replica_params, threads_);
+        shard_adam_step(*opt_, params, replica_params, threads_, scale);
       } else {
+        if (scale != 1.0f) {
+          torch::NoGradGuard no_grad;
+          for (auto& r : replica_params) {
+            for (auto& p : r) {
+              if (p.grad().defined()) p.mutable_grad().mul_(scale);
+            }
+          }
+        }
         torch_adam_step(params, replica_params);
       }
-      if (last) {
-        for (const auto& x : sums) {
-          stats.total_loss += x.total, stats.policy_loss += x.policy, stats.vf_loss += x.vf;
-          stats.kl += x.kl, stats.entropy += x.entropy;
-        }
-        ++stats.minibatches;
-      }
+      ++stats.steps;
     }
   }
+  const int64_t steps = stats.steps;
+  const bool stopped = stats.stopped_early;
+  const double grad_norm_max = stats.grad_norm_max;
+  stats = pass_stats;
+  stats.kl_coeff = kl_.coeff();
+  stats.steps = steps, stats.stopped_early = stopped, stats.grad_norm_max = grad_norm_max;
   if (stats.minibatches > 0) {
     const double k = 1.0 / static_cast<double>(stats.minibatches * mb);
     stats.total_loss *= k, stats.policy_loss *= k, stats.vf_loss *= k;

@@ -25,7 +25,10 @@ struct PpoStats {
   double kl = 0.0;  // mean over the last pass's minibatches
   double entropy = 0.0;
   double kl_coeff = 0.0;  // the coefficient used during this update
-  int64_t minibatches = 0;
+  int64_t minibatches = 0;  // in the last pass (the statistics above are its means)
+  int64_t steps = 0;        // optimizer steps taken, all passes
+  bool stopped_early = false;  // train.kl_stop ended the passes
+  double grad_norm_max = 0.0;  // largest minibatch gradient norm (with train.grad_clip)
 };
 
 class Ppo {
@@ -37,6 +40,8 @@ class Ppo {
   void compute_advantages(SampleBatch& b) const;
   // sgd_iters passes; `shuffle_key` addresses the permutations (e.g. the iteration).
   PpoStats update(const SampleBatch& b, uint64_t shuffle_key);
+  // Adam's learning rate from now on (train.lr_schedule).
+  void set_lr(double lr);
 
   ActorCritic& model() { return model_; }
   torch::optim::Adam& optimizer() { return *opt_; }

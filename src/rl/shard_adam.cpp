@@ -14,6 +14,7 @@ constexpr size_t kMaxShards = 8;
 // Adam's constants for one parameter's step (the bias corrections depend on its step count).
 struct Hyper {
   float b1, b2, one_minus_b1, one_minus_b2, step_size, sqrt_bc2, eps;
+  float grad_scale;  // global-norm clipping (x 1.0f is exact)
 };
 
 // One contiguous stretch of one parameter: every pointer addresses the same elements.
@@ -78,8 +79,9 @@ void sum_grads(const Span& s, int64_t at, int64_t n, float* g) {
 void adam(const Hyper& h, const float* g, int64_t n, float* __restrict p, float* __restrict m,
           float* __restrict v) {
   for (int64_t i = 0; i < n; ++i) {
-    const float mi = h.b1 * m[i] + h.one_minus_b1 * g[i];
-    const float vi = h.b2 * v[i] + h.one_minus_b2 * g[i] * g[i];
+    const float gi = g[i] * h.grad_scale;
+    const float mi = h.b1 * m[i] + h.one_minus_b1 * gi;
+    const float vi = h.b2 * v[i] + h.one_minus_b2 * gi * gi;
     m[i] = mi;
     v[i] = vi;
     p[i] -= h.step_size * mi / (std::sqrt(vi) / h.sqrt_bc2 + h.eps);
@@ -123,7 +125,8 @@ torch::optim::AdamParamState& adam_state(torch::optim::Adam& opt, const torch::T
 }  // namespace
 
 void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& master,
-                     const std::vector<std::vector<torch::Tensor>>& replicas, int threads) {
+                     const std::vector<std::vector<torch::Tensor>>& replicas, int threads,
+                     float grad_scale) {
   torch::NoGradGuard no_grad;
   const size_t shards = replicas.size();
   TORCH_CHECK(shards >= 1 && shards <= kMaxShards, "shard_adam_step: 1..8 shards");
@@ -179,7 +182,7 @@ void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& 
     s.h = Hyper{static_cast<float>(b1),           static_cast<float>(b2),
                 static_cast<float>(1.0 - b1),     static_cast<float>(1.0 - b2),
                 static_cast<float>(o.lr() / bc1), static_cast<float>(std::sqrt(bc2)),
-                static_cast<float>(o.eps())};
+                static_cast<float>(o.eps()),      grad_scale};
     spans.push_back(s);
   }
 
@@ -199,6 +202,27 @@ void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& 
   work(0);
   for (auto& t : pool) t.join();
   for (const auto& [k, i] : copy_after) replicas[k][i].copy_(master[i]);
+}
+
+double summed_grad_norm(const std::vector<std::vector<torch::Tensor>>& replicas) {
+  torch::NoGradGuard no_grad;
+  double sq = 0.0;
+  std::vector<float> g;
+  for (size_t i = 0; i < replicas[0].size(); ++i) {
+    std::vector<torch::Tensor> parts;  // the shards' gradients of parameter i, as fp32
+    for (const auto& r : replicas) {
+      if (r[i].grad().defined()) parts.push_back(r[i].grad().to(torch::kFloat32).contiguous());
+    }
+    if (parts.empty()) continue;
+    const auto n = static_cast<size_t>(parts[0].numel());
+    g.assign(parts[0].data_ptr<float>(), parts[0].data_ptr<float>() + n);
+    for (size_t k = 1; k < parts.size(); ++k) {
+      const float* src = parts[k].data_ptr<float>();
+      for (size_t e = 0; e < n; ++e) g[e] += src[e];
+    }
+    for (size_t e = 0; e < n; ++e) sq += static_cast<double>(g[e]) * g[e];
+  }
+  return std::sqrt(sq);
 }
 
 void broadcast_weights(const std::vector<torch::Tensor>& master,

@@ -1,5 +1,6 @@
 #include "rl/train_config.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mtc::rl {
@@ -47,6 +48,18 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("kl_coeff", T::kDouble, &t.kl_coeff, 0, 1e9, "initial adaptive-KL coefficient");
   add("kl_target", T::kDouble, &t.kl_target, 0, 1e9, "KL target");
   add("lr", T::kDouble, &t.lr, 0, 1, "Adam learning rate");
+  add("lr_schedule", T::kChoice, &t.lr_schedule, 0, 0,
+      "constant (reference) or linear (from lr down to 0 at train.iterations)",
+      {"constant", "linear"});
+  add("grad_clip", T::kDouble, &t.grad_clip, 0, 1e9,
+      "clip each minibatch gradient's global L2 norm to this (0: off, the reference)");
+  add("kl_stop", T::kDouble, &t.kl_stop, 0, 1e9,
+      "end an iteration's SGD passes once a minibatch's mean KL exceeds this (0: off)");
+  add("free_log_std", T::kBool, &t.free_log_std, 0, 0,
+      "policy log-std: a learned vector, the same in every state (false: a network output, "
+      "the reference)");
+  add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
+      "floor under the policy's log-std in normalised action units (-20: none)");
   add("sgd_iters", T::kInt, &t.sgd_iters, 1, 1e6, "SGD passes over the batch per iteration");
   add("minibatch", T::kInt, &t.minibatch, 1, 1e7, "SGD minibatch size");
   add("precision", T::kChoice, &t.precision, 0, 0,
@@ -123,6 +136,12 @@ void apply_run_overrides(RunConfig& r, const std::vector<std::string>& key_value
 
 std::string to_yaml(RunConfig r) {
   return io::dump_yaml(run_schema(r), "# mtc run config (resolved): environment and trainer\n");
+}
+
+double scheduled_lr(const TrainConfig& t, int64_t it) {
+  if (t.lr_schedule != "linear") return t.lr;
+  const double frac = 1.0 - static_cast<double>(it) / std::max(1, t.iterations);
+  return t.lr * std::max(0.0, frac);
 }
 
 std::string resolved_model(const RunConfig& r) {

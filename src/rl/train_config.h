@@ -25,7 +25,16 @@ struct TrainConfig {
   double entropy_coeff = 0.0;
   double kl_coeff = 0.2;  // initial adaptive-KL coefficient
   double kl_target = 0.02;
-  double lr = 5e-5;    // Adam, no schedule
+  double lr = 5e-5;    // Adam
+  // Learning-rate schedule: constant (the reference) or linear from lr to 0 at
+  // train.iterations (CleanRL's anneal_lr).
+  std::string lr_schedule = "constant";
+  // Stability switches for learning's sake (docs/paper-vs-reference.md rows 29-32; all off
+  // in the reference, whose RLlib 1.5 PPO had none of them on):
+  double grad_clip = 0.0;     // > 0: clip the minibatch gradient's global L2 norm to this
+  double kl_stop = 0.0;       // > 0: end an iteration's SGD passes once a minibatch's KL exceeds it
+  bool free_log_std = false;  // the policy's log-std a learned vector, not a network output
+  double log_std_min = -20.0;  // floor under the log-std (-20: none)
   int sgd_iters = 10;  // passes over the batch per iteration
   int minibatch = 128;
   std::string precision =
@@ -73,6 +82,9 @@ RunConfig load_run_config(const std::string& path, const std::string& expected_e
 void apply_run_overrides(RunConfig& r, const std::vector<std::string>& key_values);
 std::string to_yaml(RunConfig r);
 void check(const RunConfig& r);
+
+// The learning rate of iteration `it` (0-based) under train.lr_schedule.
+double scheduled_lr(const TrainConfig& t, int64_t it);
 
 // The model a run uses ("cnn" or "mlp") once "auto" is resolved.
 std::string resolved_model(const RunConfig& r);

@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 const char* progress_csv_header() {
   return "iteration,env_steps,episodes,episode_reward_mean,paper_metric_mean,kl,kl_coeff,entropy,"
          "policy_loss,vf_loss,total_loss,eval_metric_mean,rollout_s,update_s,samples_per_s,wall_"
-         "s\n";
+         "s,sgd_steps,lr,grad_norm_max\n";
 }
 
 namespace {
@@ -38,10 +38,10 @@ std::string csv_row(const IterationLog& l) {
   const std::string eval = std::isnan(l.eval_metric) ? "" : fmt::format("{:.6g}", l.eval_metric);
   return fmt::format(
       "{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.3f},{:.3f},"
-      "{:.1f},{:.1f}\n",
+      "{:.1f},{:.1f},{},{:.6g},{:.6g}\n",
       l.iteration, l.env_steps, l.episodes, l.reward_mean, l.metric_mean, l.kl, l.kl_coeff,
       l.entropy, l.policy_loss, l.vf_loss, l.total_loss, eval, l.rollout_s, l.update_s,
-      l.samples_per_s, l.wall_s);
+      l.samples_per_s, l.wall_s, l.sgd_steps, l.lr, l.grad_norm);
 }
 
 // Keeps the header and the rows of iterations <= last (a killed run may have logged an
@@ -126,14 +126,8 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
   at::set_num_threads(1);
   env::VecEnv vec(cfg.env, cfg.train.envs, static_cast<uint64_t>(cfg.train.seed), opt.threads);
   if (cfg.train.engine != "native") vec.set_engine(0, opt.engine_factory());  // before any reset
-  NetSpec spec;
-  spec.model = resolved_model(cfg);
-  spec.hidden = cfg.train.mlp_hidden;
-  if (vec.image_observation()) {
-    spec.channels = frame_channels(vec.image_bytes());
-  } else {
-    spec.input_dim = vec.vector_dim();
-  }
+  const NetSpec spec =
+      net_spec(cfg, vec.image_observation() ? vec.image_bytes() : 0, vec.vector_dim());
   Ppo ppo(make_actor_critic(spec, vec.num_slots(), static_cast<uint64_t>(cfg.train.seed)),
           cfg.train, opt.threads);
   Rollout rollout(vec, ppo.model(), cfg.env.action_range[0], cfg.env.action_range[1],
@@ -192,6 +186,8 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
     if (kill_at && std::atoll(kill_at) == it + 1) ::kill(::getpid(), SIGKILL);
     const auto t1 = std::chrono::steady_clock::now();
     ppo.compute_advantages(batch);
+    const double lr = scheduled_lr(cfg.train, it);
+    ppo.set_lr(lr);
     const PpoStats ps = ppo.update(batch, static_cast<uint64_t>(it));
     const auto t2 = std::chrono::steady_clock::now();
 
@@ -209,6 +205,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
     l.metric_mean = l.episodes ? msum / static_cast<double>(l.episodes) : NAN;
     l.kl = ps.kl, l.kl_coeff = ps.kl_coeff, l.entropy = ps.entropy;
     l.policy_loss = ps.policy_loss, l.vf_loss = ps.vf_loss, l.total_loss = ps.total_loss;
+    l.sgd_steps = ps.steps, l.lr = lr, l.grad_norm = ps.grad_norm_max;
     if (eval_rollout && (it + 1) % cfg.train.eval_every == 0) {
       RolloutStats es;
       eval_rollout->collect(cfg.env.horizon_steps, 0, 0, true, eval_batch, es);

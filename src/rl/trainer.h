@@ -33,6 +33,9 @@ struct IterationLog {
   double policy_loss = 0.0, vf_loss = 0.0, total_loss = 0.0;
   double eval_metric = NAN;  // deterministic evaluation (iterations divisible by eval_every)
   double rollout_s = 0.0, update_s = 0.0, samples_per_s = 0.0, wall_s = 0.0;
+  int64_t sgd_steps = 0;   // optimizer steps this iteration (fewer when train.kl_stop ended it)
+  double lr = 0.0;         // Adam's learning rate this iteration (train.lr_schedule)
+  double grad_norm = 0.0;  // largest minibatch gradient norm (measured with train.grad_clip)
 };
 
 struct TrainResult {
