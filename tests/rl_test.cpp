@@ -298,6 +298,10 @@ TEST(Networks, FreeLogStdIsOneLearnedVectorForEveryState) {
   }
   EXPECT_EQ(log_std_params, 2);
   EXPECT_GT((mean.select(0, 0) - mean.select(0, 1)).abs().max().item<float>(), 0.0f);
+  spec.log_std_init = -1.25;
+  auto [m2, ls2] = make_actor_critic(spec, 2, 1)->policy(x);
+  EXPECT_FLOAT_EQ(ls2.min().item<float>(), -1.25f);
+  EXPECT_FLOAT_EQ(ls2.max().item<float>(), -1.25f);
 }
 
 TEST(Networks, LogStdFloorHoldsWhateverTheHeadSays) {

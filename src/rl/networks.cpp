@@ -70,9 +70,10 @@ ActorCriticImpl::ActorCriticImpl(const NetSpec& spec, int64_t action_dim)
     : spec_(spec), action_dim_(action_dim) {
   pi_ = register_module("pi", Net(spec, spec.free_log_std ? action_dim : 2 * action_dim, 0.01));
   vf_ = register_module("vf", Net(spec, 1, 0.01));
-  // Initial std 1 in the normalised action units, as the state-dependent head's near-zero
-  // initial outputs give.
-  if (spec.free_log_std) log_std_ = register_parameter("log_std", torch::zeros({action_dim}));
+  // Initial std exp(log_std_init) in the normalised action units (0: std 1, CleanRL's).
+  if (spec.free_log_std) {
+    log_std_ = register_parameter("log_std", torch::full({action_dim}, spec.log_std_init));
+  }
 }
 
 std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::policy(const torch::Tensor& x) {
@@ -102,6 +103,7 @@ NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim) {
   }
   spec.free_log_std = r.train.free_log_std;
   spec.log_std_min = r.train.log_std_min;
+  spec.log_std_init = r.train.log_std_init;
   return spec;
 }
 

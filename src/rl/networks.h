@@ -25,6 +25,7 @@ struct NetSpec {
   // policy network, per state; true: one learned parameter per action (CleanRL), the same in
   // every state, so a rare image cannot make the policy near-deterministic there.
   bool free_log_std = false;
+  double log_std_init = 0.0;  // its initial value (with free_log_std)
   // A floor under the log-std (train.log_std_min; <= kNoLogStdFloor: none). Bounds how
   // sharply the policy can peak, and so the KL a small change of the mean can cause.
   double log_std_min = -20.0;

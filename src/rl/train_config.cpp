@@ -58,6 +58,8 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("free_log_std", T::kBool, &t.free_log_std, 0, 0,
       "policy log-std: a learned vector, the same in every state (false: a network output, "
       "the reference)");
+  add("log_std_init", T::kDouble, &t.log_std_init, -20, 2,
+      "initial value of the free log-std (normalised action units; 0: std 1)");
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
   add("sgd_iters", T::kInt, &t.sgd_iters, 1, 1e6, "SGD passes over the batch per iteration");
@@ -100,6 +102,9 @@ void check(const RunConfig& r) {
   }
   if (resolved_shards(r) > r.train.minibatch) {
     throw std::invalid_argument("train.sgd_shards is larger than train.minibatch");
+  }
+  if (r.train.log_std_init != 0.0 && !r.train.free_log_std) {
+    throw std::invalid_argument("train.log_std_init needs train.free_log_std: true");
   }
   if (r.train.minibatch > steps_per_env(r) * r.train.envs) {
     throw std::invalid_argument("train.minibatch is larger than the train batch");

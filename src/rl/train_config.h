@@ -34,6 +34,7 @@ struct TrainConfig {
   double grad_clip = 0.0;     // > 0: clip the minibatch gradient's global L2 norm to this
   double kl_stop = 0.0;       // > 0: end an iteration's SGD passes once a minibatch's KL exceeds it
   bool free_log_std = false;  // the policy's log-std a learned vector, not a network output
+  double log_std_init = 0.0;  // its initial value (free_log_std only)
   double log_std_min = -20.0;  // floor under the log-std (-20: none)
   int sgd_iters = 10;  // passes over the batch per iteration
   int minibatch = 128;
