@@ -304,6 +304,19 @@ TEST(Networks, FreeLogStdIsOneLearnedVectorForEveryState) {
   EXPECT_FLOAT_EQ(ls2.max().item<float>(), -1.25f);
 }
 
+TEST(Networks, SmallCnnPolicyHeadStartsNearZeroMeanAndUnitStd) {
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  auto x = torch::rand({3, 2, kPaddedSide, kPaddedSide});
+  auto [m0, ls0] = make_actor_critic(spec, 2, 1)->policy(x);  // Xavier: O(0.1-1) outputs
+  spec.small_policy_head = true;
+  auto [m1, ls1] = make_actor_critic(spec, 2, 1)->policy(x);
+  EXPECT_LT(m1.abs().max().item<float>(), 0.05f);
+  EXPECT_LT(ls1.abs().max().item<float>(), 0.05f);
+  EXPECT_GT(torch::cat({m0, ls0}).abs().max().item<float>(), 0.05f);
+}
+
 TEST(Networks, LogStdFloorHoldsWhateverTheHeadSays) {
   NetSpec spec;
   spec.input_dim = 1;

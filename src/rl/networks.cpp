@@ -50,6 +50,12 @@ NetImpl::NetImpl(const NetSpec& spec, int64_t outputs, double head_init_std) : s
   }
 }
 
+void NetImpl::init_head_normc(double std) {
+  normc_(head_->weight, std);
+  torch::NoGradGuard no_grad;
+  head_->bias.zero_();
+}
+
 torch::Tensor NetImpl::forward(const torch::Tensor& x) {
   if (spec_.model == "cnn") {
     const auto layout =
@@ -70,6 +76,7 @@ ActorCriticImpl::ActorCriticImpl(const NetSpec& spec, int64_t action_dim)
     : spec_(spec), action_dim_(action_dim) {
   pi_ = register_module("pi", Net(spec, spec.free_log_std ? action_dim : 2 * action_dim, 0.01));
   vf_ = register_module("vf", Net(spec, 1, 0.01));
+  if (spec.model == "cnn" && spec.small_policy_head) pi_->init_head_normc(0.01);
   // Initial std exp(log_std_init) in the normalised action units (0: std 1, CleanRL's).
   if (spec.free_log_std) {
     log_std_ = register_parameter("log_std", torch::full({action_dim}, spec.log_std_init));
@@ -104,6 +111,7 @@ NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim) {
   spec.free_log_std = r.train.free_log_std;
   spec.log_std_min = r.train.log_std_min;
   spec.log_std_init = r.train.log_std_init;
+  spec.small_policy_head = r.train.policy_head_init == "small";
   return spec;
 }
 

@@ -26,6 +26,10 @@ struct NetSpec {
   // every state, so a rare image cannot make the policy near-deterministic there.
   bool free_log_std = false;
   double log_std_init = 0.0;  // its initial value (with free_log_std)
+  // cnn: the policy's output layer initialised as RLlib's fully connected nets do (normc,
+  // std 0.01: every state starts with mean ~0 and log-std ~0) instead of Xavier-uniform
+  // (the reference's VisionNet), whose random initial means and stds differ per seed.
+  bool small_policy_head = false;
   // A floor under the log-std (train.log_std_min; <= kNoLogStdFloor: none). Bounds how
   // sharply the policy can peak, and so the KL a small change of the mean can cause.
   double log_std_min = -20.0;
@@ -39,6 +43,8 @@ class NetImpl : public torch::nn::Module {
   // cnn: x is [N, C, 88, 88] floats in [0, 1], already zero-padded by 2 on every side
   // (conv1's "same" padding, folded into the uint8 -> float conversion); mlp: [N, D].
   torch::Tensor forward(const torch::Tensor& x);
+  // Re-initialises the output layer: normc weights of row norm `std`, zero bias.
+  void init_head_normc(double std);
 
  private:
   NetSpec spec_;

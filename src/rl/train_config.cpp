@@ -60,6 +60,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "the reference)");
   add("log_std_init", T::kDouble, &t.log_std_init, -20, 2,
       "initial value of the free log-std (normalised action units; 0: std 1)");
+  add("policy_head_init", T::kChoice, &t.policy_head_init, 0, 0,
+      "CNN policy output layer: xavier (reference) or small (normc 0.01: mean ~0, std ~1)",
+      {"xavier", "small"});
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
   add("sgd_iters", T::kInt, &t.sgd_iters, 1, 1e6, "SGD passes over the batch per iteration");

@@ -35,6 +35,9 @@ struct TrainConfig {
   double kl_stop = 0.0;       // > 0: end an iteration's SGD passes once a minibatch's KL exceeds it
   bool free_log_std = false;  // the policy's log-std a learned vector, not a network output
   double log_std_init = 0.0;  // its initial value (free_log_std only)
+  // The CNN policy's output layer: xavier (the reference) or small (normc 0.01, as RLlib's
+  // fully connected nets: initial mean ~0 and std ~1 in every state, for every seed).
+  std::string policy_head_init = "xavier";
   double log_std_min = -20.0;  // floor under the log-std (-20: none)
   int sgd_iters = 10;  // passes over the batch per iteration
   int minibatch = 128;
