@@ -45,3 +45,10 @@ add_executable(mtc_eval_tests eval_test.cpp)
 target_link_libraries(mtc_eval_tests PRIVATE mtc_eval GTest::gtest GTest::gtest_main)
 target_compile_definitions(mtc_eval_tests PRIVATE MTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mtc_eval_tests DISCOVERY_TIMEOUT 60)
+
+# Golden hashes of every environment's simulated state and observations at 1, 2 and 4
+# threads (tests/data/golden_hashes.tsv; MTC_UPDATE_GOLDEN=1 rewrites it).
+add_executable(mtc_golden_tests golden_test.cpp)
+target_link_libraries(mtc_golden_tests PRIVATE mtc_env GTest::gtest GTest::gtest_main)
+target_compile_definitions(mtc_golden_tests PRIVATE MTC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(mtc_golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS golden)

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "sim/fnv.h"
+
 namespace mtc::sim {
 
 State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64_t seed,
@@ -78,14 +80,8 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
 
 namespace {
 struct Fnv {
-  uint64_t h = 1469598103934665603ull;
-  void bytes(const void* p, size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (size_t k = 0; k < n; ++k) {
-      h ^= b[k];
-      h *= 1099511628211ull;
-    }
-  }
+  uint64_t h = kFnvOffsetBasis;
+  void bytes(const void* p, size_t n) { h = fnv1a(p, n, h); }
   template <class T>
   void vec(const std::vector<T>& v) {
     const uint64_t n = v.size();
