@@ -16,9 +16,9 @@ mtc=build/release/mtc
 if [[ -e "$out/checkpoint.pt" ]]; then
   $mtc train ring --resume --iterations "$iterations" --threads "$threads" --out "$out"
 else
-  # The reference's reward scale (docs/paper-vs-reference.md row 10) and bf16 CNN updates,
-  # as mtc reproduce --budget quick trains (docs/training.md).
-  $mtc train ring --obs image --profile fast --set reward.speed_weight=0.2 --set train.precision=bf16 \
+  # The reference's reward scale (docs/paper-vs-reference.md row 10), fp32 (bf16 pays only
+  # with AVX512-BF16 and is emulated, far slower, without it: docs/training.md).
+  $mtc train ring --obs image --profile fast --set reward.speed_weight=0.2 \
     --iterations "$iterations" --threads "$threads" --out "$out"
 fi
 # The selected policy: best.pt, the best of the deterministic evaluations during training.

@@ -139,6 +139,26 @@ TEST(EvalMetrics, MomentsAreAcrossTheRollouts) {
   EXPECT_GT(r.metric.std, 0.0);  // distinct seeds, distinct noise
 }
 
+TEST(EvalMetrics, StalledRolloutsAreThoseBelowHalfAMetrePerSecond) {
+  std::vector<eval::RolloutResult> rs(4);
+  rs[0].mean_speed_mps = 0.0, rs[1].mean_speed_mps = 0.49, rs[2].mean_speed_mps = 0.5;
+  rs[3].mean_speed_mps = 4.0;
+  EXPECT_EQ(eval::count_stalled(rs), 2);
+  // An all-HV ring never stalls, and the count reaches eval.json and the sweep CSV.
+  rl::RunConfig c = tiny_config("ring", "precise");
+  c.env.randomize_network = false;
+  eval::EvalOptions o;
+  o.rollouts = 2;
+  const eval::EvalResult r = eval::evaluate(c, c.env, nullptr, o);
+  EXPECT_EQ(r.stalled, 0);
+  EXPECT_EQ(eval::to_json(r).at("stalled").get<int>(), 0);
+  eval::SweepRow row{{"L=260", 260, {}}, r, r};
+  row.policy.stalled = 3;
+  const std::string csv = eval::sweep_csv({row});
+  EXPECT_NE(csv.find("policy_stalled,hv_stalled,rollouts"), std::string::npos);
+  EXPECT_NE(csv.find(",3,0,2\n"), std::string::npos) << csv;
+}
+
 TEST(EvalErrors, MissingRunOrCheckpoint) {
   EXPECT_THROW(
       {

@@ -58,6 +58,12 @@ std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::
   return p;
 }
 
+int32_t count_stalled(const std::vector<RolloutResult>& rollouts) {
+  int32_t n = 0;
+  for (const RolloutResult& r : rollouts) n += r.mean_speed_mps < kStalledMps;
+  return n;
+}
+
 EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const Policy* policy,
                     const EvalOptions& o) {
   if (o.rollouts < 1) throw std::invalid_argument("evaluation needs at least one rollout");
@@ -163,11 +169,11 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
     outflow.push_back(rr.outflow_vph);
     ret.push_back(rr.episode_return);
     r.terminated += rr.terminated;
-    r.stalled += rr.mean_speed_mps < kStalledMps;
     r.collisions += rr.collisions;
     stopped.resize(rr.stopped.size());
     for (size_t k = 0; k < rr.stopped.size(); ++k) stopped[k].push_back(rr.stopped[k].second);
   }
+  r.stalled = count_stalled(r.rollouts);
   r.metric = across_rollouts(metric);
   r.mean_speed = across_rollouts(speed);
   r.outflow = across_rollouts(outflow);

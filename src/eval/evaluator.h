@@ -64,6 +64,9 @@ struct RolloutResult {
   std::vector<std::pair<std::string, int32_t>> stopped;  // per lane group, last step
 };
 
+// How many of the rollouts stalled (mean speed below kStalledMps).
+int32_t count_stalled(const std::vector<RolloutResult>& rollouts);
+
 struct EvalResult {
   std::string env, observation, paper_metric;
   bool all_hv = false, stochastic = false;
