@@ -178,27 +178,46 @@ else
   echo "FAIL: tiny training run failed"; fails=$((fails+1))
 fi
 
-# mtc reproduce end to end on the ring (tiny episodes): REPORT.md and figures; a rerun with
-# --stochastic redoes the evaluations (sampled actions) but not the training.
-R=(reproduce --envs ring --iterations 1 --rollouts 1 --threads 2 --out "$TMP/repro"
-   --set sim.horizon_steps=60 --set sim.warmup_steps=20 --set train.minibatch=32)
-if "$MTC" "${R[@]}" >/dev/null 2>&1; then
-  for f in REPORT.md figures/ring_grid.png runs/ring-image/sweep.json runs/ring-precise/eval.json; do
+# mtc reproduce end to end on the ring (tiny episodes, two training seeds): REPORT.md with
+# per-seed columns and the CI, the learning-curve figure, the SUMO transfer column when SUMO
+# is built in; a rerun with --stochastic redoes the evaluations (sampled actions) but not the
+# training.
+R=(reproduce --envs ring --seeds 2 --iterations 1 --rollouts 1 --threads 2 --out "$TMP/repro"
+   --set sim.horizon_steps=60 --set sim.warmup_steps=20 --set train.minibatch=32
+   --set train.sgd_iters=1 --set train.eval_every=1 --set train.eval_envs=1)
+TR=(--transfer --transfer-rollouts 1)
+if SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" "${R[@]}" "${TR[@]}" >"$TMP/repro.log" 2>&1; then
+  for f in REPORT.md figures/ring_grid.png figures/ring_learning.png figures/ring_learning.csv \
+           figures/ring_learning.gp runs/ring-image-s0/sweep.json runs/ring-image-s1/sweep.json \
+           runs/ring-precise-s1/eval.json; do
     [[ -s "$TMP/repro/$f" ]] || { echo "FAIL: reproduce did not write $f"; fails=$((fails+1)); }
   done
+  grep -q '^  seed: 1\b' "$TMP/repro/runs/ring-image-s1/config.yaml" \
+    || { echo "FAIL: ring-image-s1 was not trained with train.seed 1"; fails=$((fails+1)); }
   grep -q "policy mean actions" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md lacks its protocol"; fails=$((fails+1)); }
-  cp "$TMP/repro/runs/ring-precise/summary.json" "$TMP/summary-before.json"
+  grep -q "| seed 0 | seed 1 | mean | 95 % CI |" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md lacks per-seed columns"; fails=$((fails+1)); }
+  grep -Eq "\| [0-9.]+ \[[0-9.-]+, [0-9.-]+\] \|" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md lacks a mean [CI] cell"; fails=$((fails+1)); }
+  grep -q "figures/ring_learning.png" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md lacks the learning curve"; fails=$((fails+1)); }
+  grep -q "1000000007" "$TMP/repro/runs/ring-precise-s0/eval.json" || { echo "FAIL: eval.json lacks the evaluation seed base"; fails=$((fails+1)); }
+  if grep -q "SUMO transfer skipped" "$TMP/repro.log"; then
+    grep -q "SUMO transfer skipped" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md does not say the transfer was skipped"; fails=$((fails+1)); }
+  else
+    [[ -s "$TMP/repro/runs/ring-image-s1/eval_sumo.json" ]] || { echo "FAIL: reproduce --transfer did not write eval_sumo.json"; fails=$((fails+1)); }
+    grep -q "native engine and SUMO" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md lacks the transfer table"; fails=$((fails+1)); }
+  fi
+  cp "$TMP/repro/runs/ring-precise-s1/summary.json" "$TMP/summary-before.json"
   if "$MTC" "${R[@]}" --stochastic >/dev/null 2>&1; then
-    grep -q '"stochastic": true' "$TMP/repro/runs/ring-precise/eval.json" || { echo "FAIL: reproduce --stochastic kept the old evaluation"; fails=$((fails+1)); }
-    cmp -s "$TMP/summary-before.json" "$TMP/repro/runs/ring-precise/summary.json" || { echo "FAIL: reproduce --stochastic retrained"; fails=$((fails+1)); }
+    grep -q '"stochastic": true' "$TMP/repro/runs/ring-precise-s1/eval.json" || { echo "FAIL: reproduce --stochastic kept the old evaluation"; fails=$((fails+1)); }
+    cmp -s "$TMP/summary-before.json" "$TMP/repro/runs/ring-precise-s1/summary.json" || { echo "FAIL: reproduce --stochastic retrained"; fails=$((fails+1)); }
     grep -q "sampled policy actions" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md does not say sampled actions"; fails=$((fails+1)); }
-    echo "ok: reproduce wrote REPORT.md and figures; --stochastic re-evaluated without retraining"
+    echo "ok: reproduce --seeds 2 wrote REPORT.md (per seed, CI, learning curve); --stochastic re-evaluated without retraining"
   else
     echo "FAIL: reproduce --stochastic"; fails=$((fails+1))
   fi
 else
-  echo "FAIL: reproduce"; fails=$((fails+1))
+  echo "FAIL: reproduce"; tail -20 "$TMP/repro.log"; fails=$((fails+1))
 fi
+expect_error "budget" reproduce --budget huge --out "$TMP/repro-bad"
 
 if [[ $fails -ne 0 ]]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -9,12 +9,19 @@
 #include <fstream>
 #include <set>
 
+#include "env/config.h"
+#include "env/vec_env.h"
 #include "eval/evaluator.h"
 #include "eval/figures.h"
 #include "eval/protocol.h"
+#include "eval/recipes.h"
+#include "eval/report.h"
 #include "eval/reproduce.h"
 #include "eval/results.h"
+#include "eval/seeds.h"
+#include "io/config.h"
 #include "rl/trainer.h"
+#include "sim/state.h"
 
 namespace mtc {
 namespace {
@@ -84,6 +91,50 @@ TEST(EvalProtocol, RolloutSeedsAreDistinct) {
   for (int k = 0; k < 100; ++k) seeds.insert(eval::rollout_seed(0, k));
   for (int k = 0; k < 100; ++k) seeds.insert(eval::rollout_seed(1, k));
   EXPECT_EQ(seeds.size(), 200u);
+}
+
+// VecEnv's seed of env i (src/env/vec_env.cpp keeps it private); checked against a VecEnv
+// below, so that the disjointness test follows the real derivation.
+uint64_t vec_env_seed(uint64_t seed, int32_t i) {
+  uint64_t x = seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(i) + 1;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+uint64_t first_state_hash(env::VecEnv& v) {
+  std::vector<float> vec(static_cast<size_t>(v.size() * v.vector_dim())), rew(v.size());
+  std::vector<uint8_t> term(v.size()), trunc(v.size());
+  v.reset({nullptr, vec.data(), rew.data(), term.data(), trunc.data()});
+  return sim::hash(v.env(0).state());
+}
+
+TEST(EvalProtocol, ReproduceEvalSeedsAreDisjointFromTrainingSeeds) {
+  env::EnvConfig c = env::default_config("ring");
+  c.observation = "precise";
+  c.warmup_steps = 5;
+  {  // the mirror above is VecEnv's derivation
+    env::VecEnv by_seed(c, 3, 7, 1), by_list(c, std::vector<uint64_t>{vec_env_seed(7, 0)}, 1);
+    EXPECT_EQ(first_state_hash(by_seed), first_state_hash(by_list));
+  }
+  // Training seed s (0..9) seeds its rollout VecEnv with s and its in-training evaluation
+  // with s + 1000003 (rl::train); each VecEnv's env i gets vec_env_seed(base, i).
+  std::set<uint64_t> training;
+  for (uint64_t s = 0; s < 10; ++s) {
+    for (uint64_t base : {s, s + eval::kTrainEvalSeedOffset}) {
+      EXPECT_NE(base, eval::kReproduceEvalSeed);
+      for (int32_t i = 0; i < 256; ++i) training.insert(vec_env_seed(base, i));
+    }
+  }
+  // reproduce's evaluations: rollout k's env seed rollout_seed(base, k), its action noise
+  // rollout_seed(base, -1 - g). None is a training env's seed.
+  for (int32_t k = -1000; k < 1000; ++k) {
+    EXPECT_EQ(training.count(eval::rollout_seed(eval::kReproduceEvalSeed, k)), 0u) << k;
+  }
+  env::VecEnv eval_env(c, std::vector<uint64_t>{eval::rollout_seed(eval::kReproduceEvalSeed, 0)},
+                       1);
+  env::VecEnv train_env(c, 1, 0, 1);
+  EXPECT_NE(first_state_hash(eval_env), first_state_hash(train_env));
 }
 
 // The paper's windows: ring last 100 s, merge the RL period, bottleneck last 500 s.
@@ -164,20 +215,152 @@ TEST(EvalErrors, MissingRunOrCheckpoint) {
   fs::remove_all(d);
 }
 
-TEST(EvalReproduce, RecipeOverridesApplyWhereTheyShould) {
-  auto has = [](const std::vector<std::string>& v, const std::string& x) {
-    return std::find(v.begin(), v.end(), x) != v.end();
+std::string recipes_in_tree() { return std::string(MTC_SOURCE_DIR) + "/configs/recipes"; }
+
+rl::RunConfig fast_config(const std::string& env, const std::string& obs) {
+  rl::RunConfig c = rl::load_run_config(env::default_config_path(env), env);
+  rl::apply_profile(c.train, "fast");
+  c.env.observation = obs;
+  return c;
+}
+
+TEST(EvalRecipes, EveryRecipeFileLoads) {
+  std::vector<fs::path> files;
+  for (const auto& f : fs::directory_iterator(recipes_in_tree())) {
+    if (f.path().extension() == ".yaml") files.push_back(f.path());
+  }
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& f : files) {
+    const std::string stem = f.stem().string();
+    const size_t dash = stem.rfind('-');
+    ASSERT_NE(dash, std::string::npos) << f;
+    const std::string env = stem.substr(0, dash), obs = stem.substr(dash + 1);
+    rl::RunConfig c = fast_config(env, obs);
+    std::vector<std::string> keys;
+    EXPECT_NO_THROW(keys = eval::apply_recipe(c, f.string())) << f;
+    EXPECT_FALSE(keys.empty()) << f;
+    EXPECT_EQ(c.env.observation, obs) << f;
+    EXPECT_EQ(c.train.profile, "fast") << f;  // the budget's profile stays
+  }
+}
+
+TEST(EvalRecipes, TodaysDeviations) {
+  // Every ring recipe: the reference's speed scale; every image recipe: bf16 CNN updates.
+  for (const std::string obs : {"image", "precise", "position"}) {
+    rl::RunConfig c = fast_config("ring", obs);
+    eval::apply_recipe(c, eval::recipe_path("ring", obs, recipes_in_tree()));
+    EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.2) << obs;
+    EXPECT_EQ(c.train.precision, obs == "image" ? "bf16" : "fp32") << obs;
+  }
+  for (const std::string env : {"figure_eight", "intersection", "merge", "bottleneck"}) {
+    rl::RunConfig c = fast_config(env, "image");
+    eval::apply_recipe(c, eval::recipe_path(env, "image", recipes_in_tree()));
+    EXPECT_EQ(c.train.precision, "bf16") << env;
+    // No precise recipe: no deviation.
+    EXPECT_FALSE(fs::exists(eval::recipe_path(env, "precise", recipes_in_tree())));
+  }
+  rl::RunConfig c = fast_config("merge", "precise");
+  EXPECT_TRUE(eval::apply_recipe(c, "/nonexistent/merge-precise.yaml").empty());
+}
+
+TEST(EvalRecipes, BadKeysFailWithFileAndLine) {
+  const fs::path d = fs::temp_directory_path() / ("mtc_recipes_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  const fs::path f = d / "ring-image.yaml";
+  auto expect_error = [&](const std::string& text, const std::string& needle) {
+    std::ofstream(f) << text;
+    rl::RunConfig c = fast_config("ring", "image");
+    try {
+      eval::apply_recipe(c, f.string());
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const io::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
   };
-  const auto ring_precise = eval::recipe_overrides("ring", "precise", "quick");
-  EXPECT_TRUE(has(ring_precise, "reward.speed_weight=0.2"));
-  EXPECT_FALSE(has(ring_precise, "train.precision=bf16"));  // bf16 is for the CNN only
-  EXPECT_TRUE(has(eval::recipe_overrides("merge", "image", "quick"), "train.precision=bf16"));
-  EXPECT_TRUE(eval::recipe_overrides("merge", "image", "paper").empty());
-  // Every override is a valid key of the run schema (a typo would throw here).
-  rl::RunConfig c = rl::load_run_config(env::default_config_path("ring"), "ring");
-  EXPECT_NO_THROW(rl::apply_run_overrides(c, eval::recipe_overrides("ring", "image", "quick")));
-  EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.2);
+  expect_error("env: ring\nreward:\n  speed_wieght: 0.2  # typo\n", f.string() + ":3:");
+  expect_error("env: ring\ntrain:\n  lr: 7  # out of range\n", f.string() + ":3:");
+  expect_error("env: merge\n", "is for merge, not ring");
+  expect_error("env: ring\ntrain:\n  iterations: 5\n", "'train.iterations' is set by");
+  fs::remove_all(d);
+}
+
+TEST(EvalReproduce, RunConfigOrderProfileRecipeSet) {
+  eval::ReproduceOptions o;
+  o.recipes = recipes_in_tree();
+  rl::RunConfig c = eval::reproduce_run_config(o, "ring", "image", 2);
+  EXPECT_EQ(c.train.profile, "fast");
+  EXPECT_DOUBLE_EQ(c.train.lr, 2e-4);                // the fast profile
+  EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.2);  // the recipe
   EXPECT_EQ(c.train.precision, "bf16");
+  EXPECT_EQ(c.train.seed, 2);
+  EXPECT_EQ(c.train.iterations, eval::quick_iterations("ring"));
+  o.budget = "standard";
+  EXPECT_EQ(eval::reproduce_run_config(o, "ring", "image", 0).train.iterations,
+            2 * eval::quick_iterations("ring"));
+  o.budget = "paper";
+  c = eval::reproduce_run_config(o, "merge", "image", 0);
+  EXPECT_EQ(c.train.profile, "paper");
+  EXPECT_EQ(c.train.iterations, 200);
+  EXPECT_EQ(c.train.precision, "bf16");  // every budget now
+  o.set = {"reward.speed_weight=0.5", "train.precision=fp32"};  // --set wins over the recipe
+  c = eval::reproduce_run_config(o, "ring", "image", 0);
+  EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.5);
+  EXPECT_EQ(c.train.precision, "fp32");
+  EXPECT_EQ(eval::budget_seeds("quick"), 1);
+  EXPECT_EQ(eval::budget_seeds("standard"), 3);
+  EXPECT_EQ(eval::budget_seeds("paper"), 3);
+  EXPECT_TRUE(eval::budget_transfer("standard"));
+  EXPECT_FALSE(eval::budget_transfer("quick"));
+}
+
+TEST(EvalSeeds, MeanAndStudentTInterval) {
+  const eval::SeedStats s = eval::seed_stats({1.0, 2.0, 3.0});
+  EXPECT_DOUBLE_EQ(s.mean, 2.0);
+  ASSERT_TRUE(s.has_ci());
+  EXPECT_NEAR(s.hi - s.mean, 4.303 * 1.0 / std::sqrt(3.0), 1e-9);  // t(0.975, 2) s / sqrt(n)
+  EXPECT_NEAR(s.mean - s.lo, s.hi - s.mean, 1e-12);
+  const eval::SeedStats one = eval::seed_stats({4.2});
+  EXPECT_DOUBLE_EQ(one.mean, 4.2);
+  EXPECT_FALSE(one.has_ci());
+  EXPECT_DOUBLE_EQ(eval::student_t95(1), 12.706);
+  EXPECT_DOUBLE_EQ(eval::student_t95(4), 2.776);
+  EXPECT_DOUBLE_EQ(eval::student_t95(100), 1.960);
+  EXPECT_EQ(eval::seed_run_name("ring", "image", 2), "ring-image-s2");
+}
+
+TEST(EvalSeeds, GoalNeedsTheMeanAndNoSeedBelowAllHv) {
+  // The mean is above all-HV (3) but one seed is below it: the goal does not hold.
+  EXPECT_FALSE(eval::goal_holds(eval::seed_stats({5.0, 6.0, 2.0}), 3.0, true, 3.0));
+  EXPECT_TRUE(eval::goal_holds(eval::seed_stats({5.0, 6.0, 3.5}), 3.0, true, 3.0));
+  // 98 % of precise (5.0): mean 4.9 meets it, every seed above all-HV.
+  EXPECT_TRUE(eval::goal_holds(eval::seed_stats({4.8, 5.0}), 0.98 * 5.0, false, 3.0));
+  EXPECT_FALSE(eval::goal_holds(eval::seed_stats({4.0, 5.0}), 0.98 * 5.0, false, 3.0));
+  EXPECT_FALSE(eval::goal_holds(eval::seed_stats({}), 1.0, true, 0.0));
+}
+
+TEST(EvalSeeds, ProgressCsvByHeaderNameOldAndNew) {
+  const fs::path d = fs::temp_directory_path() / ("mtc_progress_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  // Old files end at wall_s; new ones have sgd_steps, lr, grad_norm_max after it.
+  std::ofstream(d / "old.csv") << "iteration,env_steps,eval_metric_mean,wall_s\n"
+                                  "1,100,,1.0\n2,200,3.5,2.0\n3,300,,3.0\n4,400,4.5,4.0\n";
+  std::ofstream(d / "new.csv")
+      << "iteration,env_steps,episodes,eval_metric_mean,wall_s,sgd_steps,lr,grad_norm_max\n"
+         "1,100,6,,1.0,5,0.0002,1.5\n2,200,6,2.5,2.0,10,0.0002,1.2\n4,400,6,5.5,4,20,0.0002,\n";
+  const eval::ProgressCurve a = eval::read_eval_curve((d / "old.csv").string());
+  const eval::ProgressCurve b = eval::read_eval_curve((d / "new.csv").string());
+  ASSERT_EQ(a.metric.size(), 2u);
+  EXPECT_DOUBLE_EQ(a.env_steps[1], 400.0);
+  EXPECT_DOUBLE_EQ(a.metric[1], 4.5);
+  ASSERT_EQ(b.metric.size(), 2u);
+  const eval::BandCurve band = eval::band_over_seeds("image", {a, b});
+  ASSERT_EQ(band.x.size(), 2u);
+  EXPECT_DOUBLE_EQ(band.mean[0], 3.0);
+  EXPECT_DOUBLE_EQ(band.lo[1], 4.5);
+  EXPECT_DOUBLE_EQ(band.hi[1], 5.5);
+  std::ofstream(d / "bad.csv") << "iteration,env_steps\n1,100\n";
+  EXPECT_THROW(eval::read_eval_curve((d / "bad.csv").string()), std::runtime_error);
+  fs::remove_all(d);
 }
 
 TEST(EvalReproduce, EvaluatesBestPtWhenTrainingKeptOne) {

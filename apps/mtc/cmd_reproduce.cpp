@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "engine_flag.h"
 #include "eval/reproduce.h"
 
 namespace mtc::app {
@@ -25,9 +26,13 @@ void run_reproduce(eval::ReproduceOptions o) {
   cmd += fmt::format(" --threads {}", o.threads);
   if (o.rollouts != 10) cmd += fmt::format(" --rollouts {}", o.rollouts);
   if (o.stochastic) cmd += " --stochastic";
+  if (o.seeds > 0) cmd += fmt::format(" --seeds {}", o.seeds);
+  if (o.transfer >= 0) cmd += o.transfer ? " --transfer" : " --no-transfer";
+  if (o.transfer_rollouts != 3) cmd += fmt::format(" --transfer-rollouts {}", o.transfer_rollouts);
   if (o.iterations > 0) cmd += fmt::format(" --iterations {}", o.iterations);
   for (const std::string& s : o.set) cmd += " --set " + s;
   o.command = cmd;
+  if (sumo_built()) o.sumo_engine = [] { return make_engine("sumo"); };
   eval::reproduce(o);
 }
 
@@ -38,8 +43,23 @@ void add_reproduce_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "reproduce",
       "train, evaluate and sweep image and precise policies, write figures and REPORT.md");
-  cmd->add_option("--budget", o->budget, "quick (fast profile, sized for two cores) or paper")
-      ->check(CLI::IsMember({"quick", "paper"}));
+  cmd->add_option("--budget", o->budget,
+                  "quick (fast profile, sized for two cores, 1 seed), standard (fast profile, "
+                  "longer, 3 seeds, SUMO transfer) or paper (paper profile, 200 iterations, 3 "
+                  "seeds)")
+      ->check(CLI::IsMember({"quick", "standard", "paper"}));
+  cmd->add_option("--seeds", o->seeds,
+                  "training seeds per environment and observation, train.seed 0..N-1 (default: "
+                  "quick 1, standard 3, paper 3)")
+      ->check(CLI::Range(1, 100));
+  auto transfer = std::make_shared<bool>(false), no_transfer = std::make_shared<bool>(false);
+  cmd->add_flag("--transfer", *transfer,
+                "also evaluate every policy on SUMO at the environment's evaluation setting "
+                "(eval_sumo.json; default on for --budget standard)");
+  cmd->add_flag("--no-transfer", *no_transfer, "no SUMO transfer evaluation (even for standard)");
+  cmd->add_option("--transfer-rollouts", o->transfer_rollouts,
+                  "rollouts of each SUMO transfer evaluation")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--out", o->out, "results folder (default results)");
   cmd->add_option("--envs", o->envs, "environments, comma separated (default all five)")
       ->delimiter(',');
@@ -54,7 +74,11 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--iterations", o->iterations, "training iterations of every run (smoke tests)")
       ->group("");
   cmd->add_option("--set", o->set, "config override for every run (smoke tests)")->group("");
-  cmd->callback([o] { run_reproduce(*o); });
+  cmd->callback([o, transfer, no_transfer] {
+    if (*transfer && *no_transfer) throw CLI::ValidationError("--transfer and --no-transfer");
+    if (*transfer || *no_transfer) o->transfer = *transfer ? 1 : 0;
+    run_reproduce(*o);
+  });
 }
 
 }  // namespace mtc::app

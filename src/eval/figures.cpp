@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -114,6 +115,71 @@ std::string write_bar_figure(const std::string& dir, const std::string& stem,
                           k ? ", \\\n     " : "", stem, 2 + 2 * k, 3 + 2 * k, k ? "" : ":xtic(1)",
                           series[k].style, io::gnuplot_escape(series[k].name));
   }
+  script += "\n";
+  io::write_file_atomic((fs::path(dir) / (stem + ".gp")).string(), script);
+  return finish(dir, stem, warning);
+}
+
+std::string write_band_figure(const std::string& dir, const std::string& stem,
+                              const std::string& title, const std::string& xlabel,
+                              const std::string& ylabel, const std::vector<BandSeries>& bands,
+                              const std::vector<HLine>& lines, std::string* warning) {
+  double x0 = INFINITY, x1 = -INFINITY;
+  for (const BandSeries& b : bands) {
+    for (double x : b.x) x0 = std::min(x0, x), x1 = std::max(x1, x);
+  }
+  if (!(x0 <= x1)) x0 = 0.0, x1 = 1.0;
+  // Long form: column 1 numbers the series, so that gnuplot picks one series per plot
+  // clause (rows of the others are undefined there and drawn as nothing).
+  std::string csv = "series_index,series,x,mean,lo,hi\n";
+  size_t index = 0;
+  for (const BandSeries& b : bands) {
+    for (size_t i = 0; i < b.x.size(); ++i) {
+      csv += fmt::format("{},{},{:.1f},{},{},{}\n", index, column_name(b.name), b.x[i],
+                         cell(b.mean[i]), cell(b.lo[i]), cell(b.hi[i]));
+    }
+    ++index;
+  }
+  for (const HLine& l : lines) {
+    for (double x : {x0, x1}) {
+      csv += fmt::format("{},{},{:.1f},{},{},{}\n", index, column_name(l.name), x, cell(l.y),
+                         cell(l.y), cell(l.y));
+    }
+    ++index;
+  }
+  io::write_file_atomic((fs::path(dir) / (stem + ".csv")).string(), csv);
+  std::string script = fmt::format(
+      "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
+      "set terminal pngcairo size 900,600 font 'Sans,12'\n"
+      "set output '{stem}.png'\n"
+      "set datafile separator ','\n"
+      "set title '{title}' noenhanced\n"
+      "set xlabel '{xl}' noenhanced\nset ylabel '{yl}' noenhanced\n"
+      "set grid\nset key bottom right\nset style fill transparent solid 0.2 noborder\n"
+      "plot ",
+      fmt::arg("stem", stem), fmt::arg("title", io::gnuplot_escape(title)),
+      fmt::arg("xl", io::gnuplot_escape(xlabel)), fmt::arg("yl", io::gnuplot_escape(ylabel)));
+  std::vector<std::string> clauses;
+  index = 0;
+  for (const BandSeries& b : bands) {
+    clauses.push_back(fmt::format(
+        "'{0}.csv' every ::1 using 3:($1=={1} ? $5 : 1/0):6 with filledcurves lc rgb '{2}' "
+        "notitle",
+        stem, index, b.colour));
+    clauses.push_back(fmt::format(
+        "'{0}.csv' every ::1 using 3:($1=={1} ? $4 : 1/0) with linespoints lw 2 pt 7 lc rgb "
+        "'{2}' title '{3}' noenhanced",
+        stem, index, b.colour, io::gnuplot_escape(b.name)));
+    ++index;
+  }
+  for (const HLine& l : lines) {
+    clauses.push_back(fmt::format(
+        "'{0}.csv' every ::1 using 3:($1=={1} ? $4 : 1/0) with lines lw 2 dt 2 lc rgb '{2}' "
+        "title '{3}' noenhanced",
+        stem, index, l.colour, io::gnuplot_escape(l.name)));
+    ++index;
+  }
+  for (size_t k = 0; k < clauses.size(); ++k) script += (k ? ", \\\n     " : "") + clauses[k];
   script += "\n";
   io::write_file_atomic((fs::path(dir) / (stem + ".gp")).string(), script);
   return finish(dir, stem, warning);

@@ -23,6 +23,15 @@ std::vector<double> paper_ring_lengths_m();
 // training envs' seeds (a different derivation salt).
 uint64_t rollout_seed(uint64_t eval_seed, int32_t k);
 
+// The evaluation seed (EvalOptions::seed) of every `mtc reproduce` evaluation. Training
+// seeds its VecEnv with train.seed (0..N-1) and its in-training evaluation with
+// train.seed + 1000003; this base is far from both for any seed count below 10^9, and the
+// rollouts' env seeds are rollout_seed(base, k) (a different derivation from VecEnv's), so
+// no evaluation episode is a training episode (tested for training seeds 0..9).
+inline constexpr uint64_t kReproduceEvalSeed = 1'000'000'007;
+// The seed offset of rl::train's in-training evaluation envs (src/rl/trainer.cpp).
+inline constexpr uint64_t kTrainEvalSeedOffset = 1'000'003;
+
 // The settings `mtc sweep` evaluates for env: the ring at the paper's seven densities, the
 // other environments' "eval" grid from env::paper_grids (figure eight r 18..32, the
 // intersection's single setting, the five merge pairs, bottleneck F 2300 / 2500).

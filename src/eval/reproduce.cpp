@@ -5,13 +5,16 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
+#include <stdexcept>
 
 #include "env/config.h"
 #include "eval/figures.h"
 #include "eval/protocol.h"
+#include "eval/recipes.h"
+#include "eval/report.h"
+#include "eval/seeds.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
 #include "rl/trainer.h"
@@ -35,38 +38,10 @@ std::string style_for(const std::string& name, bool bars = false) {
   return fmt::format("lc rgb '{}'{}", colour, bars ? "" : marks);
 }
 
-// The paper's numbers (Table I / II, ENVIRONMENTS.md): {all-HV, image, precise} per setting.
-struct PaperRow {
-  env::Moments hv, image, precise;
-};
-std::optional<PaperRow> paper_numbers(const std::string& env, const std::string& label) {
-  if (env == "intersection") return PaperRow{{3.50, 0.00}, {4.75, 0.02}, {5.90, 0.23}};
-  if (env == "bottleneck" && label == "F=2300") {
-    return PaperRow{{1448.64, 23.40}, {1497.60, 26.94}, {1528.56, 49.26}};
-  }
-  if (env == "bottleneck" && label == "F=2500") {
-    return PaperRow{{1447.20, 14.04}, {1506.96, 29.17}, {1513.44, 24.90}};
-  }
-  return std::nullopt;
-}
-// Merge: the paper's image-vs-precise comparison per inflow pair.
-std::string paper_merge_gap(const std::string& label) {
-  if (label == "F=1100/M=200") return "+7 %";
-  if (label == "F=1300/M=100") return "worse";
-  if (label == "F=1300/M=200") return "+8 % (+1.29 m/s)";
-  if (label == "F=1500/M=200") return "+3 %";
-  if (label == "F=1500/M=300") return "similar";
-  return "";
-}
-
-std::optional<nlohmann::json> read_json(const fs::path& p) {
-  if (!fs::exists(p)) return std::nullopt;
-  std::ifstream in(p);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+std::string colour_for(const std::string& obs) {
+  if (obs == "image") return "#d62728";
+  if (obs == "precise") return "#1f77b4";
+  return "#2ca02c";
 }
 
 // True when `product` exists and is at least as new as every input.
@@ -76,16 +51,6 @@ bool up_to_date(const fs::path& product, const std::vector<fs::path>& inputs) {
     if (!fs::exists(in) || fs::last_write_time(in) > fs::last_write_time(product)) return false;
   }
   return true;
-}
-
-std::string fmt_m(const env::Moments& m, bool outflow) {
-  return outflow ? fmt::format("{:.1f} ± {:.1f}", m.mean, m.std)
-                 : fmt::format("{:.2f} ± {:.2f}", m.mean, m.std);
-}
-
-std::string pct(double a, double b) {
-  if (!(std::abs(b) > 0)) return "—";
-  return fmt::format("{:+.1f} %", 100.0 * (a / b - 1.0));
 }
 
 }  // namespace
@@ -101,17 +66,40 @@ int quick_iterations(const std::string& env) {
   return 20;
 }
 
-std::vector<std::string> recipe_overrides(const std::string& env, const std::string& obs,
-                                          const std::string& budget) {
-  std::vector<std::string> set;
-  // The ring's reward with the reference's speed scale (0.2): with the paper's printed 1 the
-  // precise policy settles near all-HV (docs/paper-vs-reference.md row 10, measured in
-  // results/training/README.md). --set on the command line comes after and wins.
-  if (env == "ring") set.emplace_back("reward.speed_weight=0.2");
-  // The quick budget's CNN updates in bfloat16 (about 3x the fp32 samples/s here; the ring
-  // pixel policy learned as in fp32, docs/training.md).
-  if (budget == "quick" && obs == "image") set.emplace_back("train.precision=bf16");
-  return set;
+int standard_iterations(const std::string& env) {
+  // Twice quick's for now; the training experiments of issue 13 tune them.
+  return 2 * quick_iterations(env);
+}
+
+int budget_iterations(const std::string& budget, const std::string& env) {
+  if (budget == "paper") return 200;
+  if (budget == "standard") return standard_iterations(env);
+  return quick_iterations(env);
+}
+
+std::string budget_profile(const std::string& budget) {
+  return budget == "paper" ? "paper" : "fast";
+}
+
+int budget_seeds(const std::string& budget) { return budget == "quick" ? 1 : 3; }
+
+bool budget_transfer(const std::string& budget) { return budget == "standard"; }
+
+std::vector<std::string> observations_for(const std::string& env) {
+  if (env == "ring") return {"image", "precise", "position"};
+  return {"image", "precise"};
+}
+
+rl::RunConfig reproduce_run_config(const ReproduceOptions& o, const std::string& env,
+                                   const std::string& obs, int seed) {
+  rl::RunConfig cfg = rl::load_run_config(env::default_config_path(env), env);
+  rl::apply_profile(cfg.train, budget_profile(o.budget));
+  cfg.env.observation = obs;
+  apply_recipe(cfg, recipe_path(env, obs, o.recipes));
+  cfg.train.iterations = o.iterations > 0 ? o.iterations : budget_iterations(o.budget, env);
+  cfg.train.seed = seed;
+  rl::apply_run_overrides(cfg, o.set);
+  return cfg;
 }
 
 std::string policy_checkpoint(const fs::path& run_dir) {
@@ -213,18 +201,13 @@ std::string sweep_table(const std::vector<SweepRow>& rows) {
     md += fmt::format(
         "| {} | {} | {} | {} | {} |\n", r.setting.label,
         r.policy.density_veh_per_km > 0 ? fmt::format("{:.1f}", r.policy.density_veh_per_km) : "—",
-        fmt_m(r.policy.metric, outflow), fmt_m(r.hv.metric, outflow),
-        pct(r.policy.metric.mean, r.hv.metric.mean));
+        fmt_moments(r.policy.metric, outflow), fmt_moments(r.hv.metric, outflow),
+        pct_change(r.policy.metric.mean, r.hv.metric.mean));
   }
   return md;
 }
 
 namespace {
-
-std::vector<std::string> observations_for(const std::string& env) {
-  if (env == "ring") return {"image", "precise", "position"};
-  return {"image", "precise"};
-}
 
 struct Stage {
   int k = 0, n = 0;
@@ -234,285 +217,352 @@ struct Stage {
   }
 };
 
+// What every stage needs: the options resolved (seeds, transfer) and the folders.
+struct Pipeline {
+  const ReproduceOptions& o;
+  fs::path out, figs, runs;
+  int seeds = 1;
+  bool transfer = false;
+  Stage st;
+};
+
 EvalOptions eval_options(const ReproduceOptions& o) {
   EvalOptions e;
   e.rollouts = o.rollouts;
   e.threads = o.threads;
   e.stochastic = o.stochastic;
+  e.seed = kReproduceEvalSeed;  // disjoint from every training seed (protocol.h)
   return e;
 }
 
-// An evaluation file made with this protocol (files without the key: mean actions).
-bool same_protocol(const fs::path& file, const ReproduceOptions& o) {
-  const auto j = read_json(file);
-  if (!j || !j->contains("protocol")) return false;
-  return j->at("protocol").value("stochastic", false) == o.stochastic &&
-         j->at("protocol").value("rollouts", 0) == o.rollouts;
+nlohmann::json protocol_json(const ReproduceOptions& o, const std::string& engine, int rollouts) {
+  return {{"rollouts", rollouts},
+          {"stochastic", o.stochastic},
+          {"engine", engine},
+          {"seed", kReproduceEvalSeed},
+          {"randomize_network", false}};
 }
 
-}  // namespace
+// An evaluation file made with this protocol (older files lack keys and are redone).
+bool same_protocol(const fs::path& file, const ReproduceOptions& o,
+                   const std::string& engine = "native", int rollouts = -1) {
+  const auto j = read_json_file(file);
+  if (!j || !j->contains("protocol")) return false;
+  const nlohmann::json& p = j->at("protocol");
+  return p.value("stochastic", false) == o.stochastic &&
+         p.value("rollouts", 0) == (rollouts > 0 ? rollouts : o.rollouts) &&
+         p.value("seed", uint64_t{0}) == kReproduceEvalSeed &&
+         p.value("engine", std::string("native")) == engine;
+}
 
-void reproduce(const ReproduceOptions& o) {
-  if (o.budget != "quick" && o.budget != "paper") {
-    throw std::invalid_argument("unknown budget '" + o.budget + "' (quick or paper)");
+std::string ew_queue_note(const EvalResult& r) {
+  for (const auto& [g, n] : r.rollouts[0].stopped) {
+    if (g == "east_west_approaches") return fmt::format(" (E/W vehicles stopped: {})", n);
   }
+  return "";
+}
+
+void warn(const std::string& warning) {
+  if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
+}
+
+// runs/<env>-<obs>-s<seed>; seed 0 takes over a legacy runs/<env>-<obs> trained with seed 0.
+fs::path run_dir(const fs::path& runs, const std::string& e, const std::string& obs, int seed) {
+  const fs::path dir = runs / seed_run_name(e, obs, seed), legacy = runs / (e + "-" + obs);
+  if (seed != 0 || fs::exists(dir) || !fs::exists(legacy / "config.yaml")) return dir;
+  try {
+    if (load_run(legacy.string()).train.seed != 0) return dir;
+  } catch (const std::exception&) {
+    return dir;  // an unreadable legacy config: train anew
+  }
+  fs::rename(legacy, dir);
+  fmt::print(stderr, "reproduce: renamed the seed-0 run {} to {}\n", legacy.string(),
+             dir.string());
+  return dir;
+}
+
+// Trains (or continues, or skips) one training seed of (env, obs).
+void train_run(Pipeline& p, const std::string& e, const std::string& obs, int seed,
+               const fs::path& dir) {
+  const rl::RunConfig cfg = reproduce_run_config(p.o, e, obs, seed);
+  const auto summary = read_json_file(dir / "summary.json");
+  const bool trained = summary && summary->value("iterations", 0) >= cfg.train.iterations;
+  p.st.say(fmt::format("train {} {} seed {} ({} iterations, {} profile){}", e, obs, seed,
+                       cfg.train.iterations, cfg.train.profile, trained ? ": done, skipped" : ""));
+  if (trained) return;
+  rl::TrainOptions t;
+  t.out = dir.string();
+  t.resume = fs::exists(dir / "config.yaml");
+  t.threads = p.o.threads;
+  rl::train(cfg, t);
+}
+
+// The figures drawn from one run's evaluation at the config's setting (seed 0 only).
+struct RunFigures {
+  bool time_space = false, final_frame = false;
+  fs::path ts_png, frame_png;
+};
+RunFigures run_figures(const Pipeline& p, const std::string& e, const std::string& obs,
+                       int seed) {
+  RunFigures f;
+  f.time_space = seed == 0 && e == "ring" && obs != "precise";
+  f.final_frame = seed == 0 && e == "intersection" && obs == "image";
+  f.ts_png = p.figs / fmt::format("ring_time_space_{}.png", obs);
+  f.frame_png = p.figs / "intersection_final_image.png";
+  return f;
+}
+
+void draw_run_figures(const Pipeline& p, const std::string& obs, const RunFigures& f,
+                      const rl::RunConfig& run, const EvalResult& r) {
+  std::string warning;
+  if (f.time_space) {
+    write_time_space_figure(
+        p.figs.string(), f.ts_png.stem().string(),
+        fmt::format("Ring, {} policy (rollout 0, {:.0f} m)", obs, r.time_space_road_m), r,
+        run.env.warmup_steps * run.env.dt_s, &warning);
+  }
+  if (f.final_frame) {
+    write_final_frame_figure(p.figs.string(), f.frame_png.stem().string(),
+                             "Intersection, image policy, end of the episode" + ew_queue_note(r),
+                             r, &warning);
+  }
+  warn(warning);
+}
+
+// eval.json (the config's setting) and sweep.json/.csv (the paper's grid) of one run.
+void evaluate_run(Pipeline& p, const std::string& e, const std::string& obs, int seed,
+                  const fs::path& dir) {
+  const std::string ckpt_name = policy_checkpoint(dir);
+  const fs::path ckpt = dir / ckpt_name;
+  const RunFigures f = run_figures(p, e, obs, seed);
+  const bool done = up_to_date(dir / "sweep.json", {ckpt}) &&
+                    up_to_date(dir / "eval.json", {ckpt}) &&
+                    same_protocol(dir / "sweep.json", p.o) && same_protocol(dir / "eval.json", p.o) &&
+                    (!f.time_space || fs::exists(f.ts_png)) &&
+                    (!f.final_frame || fs::exists(f.frame_png));
+  p.st.say(fmt::format("evaluate and sweep {} {} seed {}{}", e, obs, seed,
+                       done ? ": done, skipped" : ""));
+  if (done) return;
+  const rl::RunConfig run = load_run(dir.string());
+  const auto policy = load_policy(dir.string(), run, ckpt_name);
+  EvalOptions eo = eval_options(p.o);
+  eo.record_time_space = f.time_space;
+  eo.record_final_frame = f.final_frame;
+  env::EnvConfig at = run.env;
+  at.randomize_network = false;
+  const EvalResult r = evaluate(run, at, policy.get(), eo);
+  nlohmann::json j = to_json(r);
+  j["run"] = dir.string();
+  j["checkpoint"] = ckpt_name;
+  j["protocol"] = protocol_json(p.o, "native", p.o.rollouts);
+  j["git_rev"] = io::git_revision();
+  io::write_file_atomic((dir / "eval.json").string(), j.dump(2) + "\n");
+  fmt::print(stderr, "  {}\n", summary_line(r));
+  draw_run_figures(p, obs, f, run, r);
+  const auto rows =
+      run_sweep(run, *policy, eval_options(p.o), [&](size_t k, size_t n, const std::string& l) {
+        fmt::print(stderr, "  sweep {}/{}: {}\n", k + 1, n, l);
+      });
+  const nlohmann::json sj = {{"run", dir.string()},
+                             {"env", e},
+                             {"observation", obs},
+                             {"training_seed", seed},
+                             {"checkpoint", ckpt_name},
+                             {"protocol", protocol_json(p.o, "native", p.o.rollouts)},
+                             {"git_rev", io::git_revision()},
+                             {"rows", sweep_json(rows)}};
+  io::write_file_atomic((dir / "sweep.json").string(), sj.dump(2) + "\n");
+  io::write_file_atomic((dir / "sweep.csv").string(), sweep_csv(rows));
+}
+
+// eval_sumo.json: the run's selected policy on SUMO at the config's setting.
+void transfer_run(Pipeline& p, const std::string& e, const std::string& obs, int seed,
+                  const fs::path& dir) {
+  const std::string ckpt_name = policy_checkpoint(dir);
+  const fs::path file = dir / "eval_sumo.json";
+  const bool done = up_to_date(file, {dir / ckpt_name}) &&
+                    same_protocol(file, p.o, "sumo", p.o.transfer_rollouts);
+  p.st.say(fmt::format("evaluate {} {} seed {} on SUMO{}", e, obs, seed,
+                       done ? ": done, skipped" : ""));
+  if (done) return;
+  const rl::RunConfig run = load_run(dir.string());
+  const auto policy = load_policy(dir.string(), run, ckpt_name);
+  EvalOptions eo = eval_options(p.o);
+  eo.rollouts = p.o.transfer_rollouts;
+  eo.threads = 1;
+  eo.engine_factory = p.o.sumo_engine;
+  eo.one_per_process = true;  // libsumo: one simulation at a time
+  env::EnvConfig at = run.env;
+  at.randomize_network = false;
+  const EvalResult r = evaluate(run, at, policy.get(), eo);
+  nlohmann::json j = to_json(r);
+  j["run"] = dir.string();
+  j["checkpoint"] = ckpt_name;
+  j["protocol"] = protocol_json(p.o, "sumo", p.o.transfer_rollouts);
+  j["git_rev"] = io::git_revision();
+  io::write_file_atomic(file.string(), j.dump(2) + "\n");
+  fmt::print(stderr, "  sumo: {}\n", summary_line(r));
+}
+
+// figures/<env>_eval_all_hv.json: all-HV at the config's setting, same protocol and seeds
+// (the learning curve's line; ring and intersection: the all-HV figures too).
+void all_hv_at_setting(Pipeline& p, const std::string& e) {
+  const fs::path file = p.figs / (e + "_eval_all_hv.json");
+  const bool ts = e == "ring", frame = e == "intersection";
+  if (same_protocol(file, p.o) && (!ts || fs::exists(p.figs / "ring_time_space_all_hv.png")) &&
+      (!frame || fs::exists(p.figs / "intersection_final_all_hv.png"))) {
+    return;
+  }
+  const rl::RunConfig run = load_run((p.runs / seed_run_name(e, "image", 0)).string());
+  EvalOptions eo = eval_options(p.o);
+  eo.record_time_space = ts;
+  eo.record_final_frame = frame;
+  env::EnvConfig at = run.env;
+  at.randomize_network = false;
+  const EvalResult r = evaluate(run, at, nullptr, eo);
+  nlohmann::json j = to_json(r);
+  j["protocol"] = protocol_json(p.o, "native", p.o.rollouts);
+  io::write_file_atomic(file.string(), j.dump(2) + "\n");
+  std::string warning;
+  if (ts) {
+    write_time_space_figure(
+        p.figs.string(), "ring_time_space_all_hv",
+        fmt::format("Ring, all HVs (rollout 0, {:.0f} m)", r.time_space_road_m), r,
+        run.env.warmup_steps * run.env.dt_s, &warning);
+  }
+  if (frame) {
+    write_final_frame_figure(p.figs.string(), "intersection_final_all_hv",
+                             "Intersection, all HVs, end of the episode" + ew_queue_note(r), r,
+                             &warning);
+  }
+  warn(warning);
+}
+
+// One grid curve per observation: the seeds' mean per setting. Error bars: the std across
+// rollouts with one seed, the std across the seeds' means (ddof 1) with several.
+std::vector<GridCurve> seed_curves(const Pipeline& p, const std::string& e) {
+  std::vector<GridCurve> curves;
+  for (const std::string& obs : observations_for(e)) {
+    std::vector<GridCurve> per_seed;
+    for (int s = 0; s < p.seeds; ++s) {
+      if (const auto sj = read_json_file(p.runs / seed_run_name(e, obs, s) / "sweep.json")) {
+        auto [c, h] = curves_from_sweep(obs, sj->at("rows"));
+        if (curves.empty()) curves.push_back(h);
+        per_seed.push_back(c);
+      }
+    }
+    if (per_seed.empty()) continue;
+    GridCurve c = per_seed[0];
+    if (per_seed.size() > 1) {
+      for (size_t k = 0; k < c.values.size(); ++k) {
+        std::vector<double> v;
+        for (const GridCurve& g : per_seed) {
+          if (k < g.values.size()) v.push_back(g.values[k].mean);
+        }
+        const SeedStats st = seed_stats(v);
+        double ss = 0.0;
+        for (double x : v) ss += (x - st.mean) * (x - st.mean);
+        c.values[k] = {st.mean, v.size() > 1 ? std::sqrt(ss / (v.size() - 1)) : 0.0};
+      }
+      c.name = fmt::format("{} ({} seeds)", obs, per_seed.size());
+    }
+    curves.push_back(c);
+  }
+  return curves;
+}
+
+// figures/<env>_learning.png: progress.csv's eval_metric_mean vs env steps, the seeds' mean
+// with their min..max band per observation, all-HV at the same setting as a line.
+void learning_figure(const Pipeline& p, const std::string& e) {
+  std::vector<BandSeries> bands;
+  for (const std::string& obs : observations_for(e)) {
+    std::vector<ProgressCurve> runs;
+    for (int s = 0; s < p.seeds; ++s) {
+      const fs::path csv = p.runs / seed_run_name(e, obs, s) / "progress.csv";
+      if (!fs::exists(csv)) continue;
+      try {
+        runs.push_back(read_eval_curve(csv.string()));
+      } catch (const std::exception& ex) {
+        warn(ex.what());
+      }
+    }
+    if (runs.empty()) continue;
+    const BandCurve b = band_over_seeds(obs, runs);
+    const std::string name =
+        runs.size() > 1 ? fmt::format("{} (mean of {} seeds, band min..max)", obs, runs.size())
+                        : obs;
+    bands.push_back({name, b.x, b.mean, b.lo, b.hi, colour_for(obs)});
+  }
+  if (bands.empty()) return;
+  std::vector<HLine> lines;
+  std::string ylabel = "mean speed (m/s)";
+  if (const auto hv = read_json_file(p.figs / (e + "_eval_all_hv.json"))) {
+    lines.push_back({"all-HV (evaluation setting)", hv->at("metric_mean").get<double>(),
+                     "#555555"});
+    if (hv->value("paper_metric", std::string()) == "outflow") ylabel = "outflow (veh/h)";
+  }
+  std::string warning;
+  write_band_figure(p.figs.string(), e + "_learning",
+                    fmt::format("{}: deterministic evaluation during training", e),
+                    "env steps", ylabel, bands, lines, &warning);
+  warn(warning);
+}
+
+void figures_for(Pipeline& p, const std::string& e) {
+  p.st.say(fmt::format("baselines and figures for {}", e));
+  all_hv_at_setting(p, e);
+  std::string warning;
+  write_grid_figure(p.figs.string(), e + "_grid", e, seed_curves(p, e), &warning);
+  warn(warning);
+  learning_figure(p, e);
+}
+
+std::vector<std::string> chosen_envs(const ReproduceOptions& o) {
   std::vector<std::string> envs = o.envs;
   if (envs.empty()) {
     for (const auto& e : scenarios::environments()) envs.emplace_back(e.name);
   }
   for (const std::string& e : envs) scenarios::require_environment(e);
-  const fs::path out(o.out), figs = out / "figures", runs = out / "runs";
-  io::ensure_writable_dir(figs.string());
-  io::ensure_writable_dir(runs.string());
-  Stage st;
-  for (const std::string& e : envs) st.n += 2 * static_cast<int>(observations_for(e).size()) + 1;
+  return envs;
+}
 
-  for (const std::string& e : envs) {
-    std::vector<GridCurve> curves;
-    for (const std::string& obs : observations_for(e)) {
-      const fs::path dir = runs / (e + "-" + obs);
-      rl::RunConfig cfg = rl::load_run_config(env::default_config_path(e), e);
-      rl::apply_profile(cfg.train, o.budget == "paper" ? "paper" : "fast");
-      cfg.env.observation = obs;
-      rl::apply_run_overrides(cfg, recipe_overrides(e, obs, o.budget));
-      cfg.train.iterations = o.iterations > 0      ? o.iterations
-                             : o.budget == "paper" ? 200
-                                                   : quick_iterations(e);
-      rl::apply_run_overrides(cfg, o.set);
-      const auto summary = read_json(dir / "summary.json");
-      const bool trained = summary && summary->value("iterations", 0) >= cfg.train.iterations;
-      st.say(fmt::format("train {} {} ({} iterations, {} profile){}", e, obs, cfg.train.iterations,
-                         cfg.train.profile, trained ? ": done, skipped" : ""));
-      if (!trained) {
-        rl::TrainOptions t;
-        t.out = dir.string();
-        t.resume = fs::exists(dir / "config.yaml");
-        t.threads = o.threads;
-        rl::train(cfg, t);
-      }
-      const std::string ckpt_name = policy_checkpoint(dir);
-      const fs::path ckpt = dir / ckpt_name;
-      const bool ts = e == "ring" && obs != "precise";
-      const bool frame = e == "intersection" && obs == "image";
-      const fs::path ts_png = figs / fmt::format("ring_time_space_{}.png", obs);
-      const fs::path frame_png = figs / "intersection_final_image.png";
-      const bool swept =
-          up_to_date(dir / "sweep.json", {ckpt}) && up_to_date(dir / "eval.json", {ckpt}) &&
-          same_protocol(dir / "sweep.json", o) && same_protocol(dir / "eval.json", o) &&
-          (!ts || fs::exists(ts_png)) && (!frame || fs::exists(frame_png));
-      st.say(fmt::format("evaluate and sweep {} {}{}", e, obs, swept ? ": done, skipped" : ""));
-      if (!swept) {
-        const rl::RunConfig run = load_run(dir.string());
-        const auto policy = load_policy(dir.string(), run, ckpt_name);
-        EvalOptions eo = eval_options(o);
-        eo.record_time_space = ts;
-        eo.record_final_frame = frame;
-        env::EnvConfig at = run.env;
-        at.randomize_network = false;
-        const EvalResult r = evaluate(run, at, policy.get(), eo);
-        nlohmann::json j = to_json(r);
-        j["run"] = dir.string();
-        j["checkpoint"] = ckpt_name;
-        j["protocol"] = {{"rollouts", o.rollouts},
-                         {"stochastic", o.stochastic},
-                         {"engine", "native"},
-                         {"seed", 0},
-                         {"randomize_network", false}};
-        j["git_rev"] = io::git_revision();
-        io::write_file_atomic((dir / "eval.json").string(), j.dump(2) + "\n");
-        fmt::print(stderr, "  {}\n", summary_line(r));
-        std::string warning;
-        if (ts) {
-          write_time_space_figure(
-              figs.string(), ts_png.stem().string(),
-              fmt::format("Ring, {} policy (rollout 0, {:.0f} m)", obs, r.time_space_road_m), r,
-              run.env.warmup_steps * run.env.dt_s, &warning);
-        }
-        if (frame) {
-          std::string q;
-          for (const auto& [g, n] : r.rollouts[0].stopped) {
-            if (g == "east_west_approaches") q = fmt::format(" (E/W vehicles stopped: {})", n);
-          }
-          write_final_frame_figure(figs.string(), frame_png.stem().string(),
-                                   "Intersection, image policy, end of the episode" + q, r,
-                                   &warning);
-        }
-        const auto rows =
-            run_sweep(run, *policy, eval_options(o), [&](size_t k, size_t n, const std::string& l) {
-              fmt::print(stderr, "  sweep {}/{}: {}\n", k + 1, n, l);
-            });
-        nlohmann::json sj = {
-            {"run", dir.string()},
-            {"env", e},
-            {"observation", obs},
-            {"checkpoint", ckpt_name},
-            {"protocol", {{"rollouts", o.rollouts}, {"seed", 0}, {"stochastic", o.stochastic}}},
-            {"git_rev", io::git_revision()},
-            {"rows", sweep_json(rows)}};
-        io::write_file_atomic((dir / "sweep.json").string(), sj.dump(2) + "\n");
-        io::write_file_atomic((dir / "sweep.csv").string(), sweep_csv(rows));
-        if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
-      }
-      if (const auto sj = read_json(dir / "sweep.json")) {
-        auto [p, h] = curves_from_sweep(obs, sj->at("rows"));
-        if (curves.empty()) curves.push_back(h);
-        curves.push_back(p);
-      }
-    }
-    st.say(fmt::format("baselines and figures for {}", e));
-    // The all-HV side of the time-space / end-of-episode figures, same protocol and seeds.
-    const fs::path image_dir = runs / (e + "-image");
-    if ((e == "ring" && !fs::exists(figs / "ring_time_space_all_hv.png")) ||
-        (e == "intersection" && !fs::exists(figs / "intersection_final_all_hv.png"))) {
-      const rl::RunConfig run = load_run(image_dir.string());
-      EvalOptions eo = eval_options(o);
-      eo.record_time_space = e == "ring";
-      eo.record_final_frame = e == "intersection";
-      env::EnvConfig at = run.env;
-      at.randomize_network = false;
-      const EvalResult r = evaluate(run, at, nullptr, eo);
-      io::write_file_atomic((figs / (e + "_eval_all_hv.json")).string(), to_json(r).dump(2) + "\n");
-      std::string warning;
-      if (e == "ring") {
-        write_time_space_figure(
-            figs.string(), "ring_time_space_all_hv",
-            fmt::format("Ring, all HVs (rollout 0, {:.0f} m)", r.time_space_road_m), r,
-            run.env.warmup_steps * run.env.dt_s, &warning);
-      } else {
-        std::string q;
-        for (const auto& [g, n] : r.rollouts[0].stopped) {
-          if (g == "east_west_approaches") q = fmt::format(" (E/W vehicles stopped: {})", n);
-        }
-        write_final_frame_figure(figs.string(), "intersection_final_all_hv",
-                                 "Intersection, all HVs, end of the episode" + q, r, &warning);
-      }
-      if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
-    }
-    std::string warning;
-    write_grid_figure(figs.string(), e + "_grid", e, curves, &warning);
-    if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
-  }
+}  // namespace
 
-  // REPORT.md from the files on disk (so a resumed run reports everything).
-  std::string md = fmt::format(
-      "# mtc reproduce: results\n\n"
-      "- command: `{}`\n- git revision: `{}`\n- date (UTC): {}\n- machine: {}\n"
-      "- budget: {} ({} training profile{})\n"
-      "- protocol: {} rollouts per setting, {}, network randomisation off, mean "
-      "± population std across rollouts (docs/evaluation.md)\n\n",
-      o.command, io::git_revision(), io::utc_timestamp(), io::machine_name(), o.budget,
-      o.budget == "paper" ? "paper" : "fast",
-      o.iterations > 0 ? fmt::format(", {} iterations per run", o.iterations) : "", o.rollouts,
-      o.stochastic ? "sampled policy actions (--stochastic, as the reference evaluated)"
-                   : "policy mean actions");
-  md +=
-      "## Results beside the paper\n\n"
-      "Metric: ring mean speed over the last 100 s; figure eight, intersection and merge mean "
-      "speed over the RL period (m/s); bottleneck outflow over the last 500 s (veh/h). "
-      "All-HV rows use the same seeds and protocol as the policies.\n\n"
-      "| env | setting | all-HV | image | precise | position | image vs precise | image vs "
-      "all-HV | paper all-HV | paper image | paper precise | paper image vs precise |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::string runs_md =
-      "| run | iterations | env steps | train time (s) | weights |\n|---|---|---|---|---|\n";
-  std::vector<std::string> goal_notes;
+void reproduce(const ReproduceOptions& o) {
+  if (o.budget != "quick" && o.budget != "standard" && o.budget != "paper") {
+    throw std::invalid_argument("unknown budget '" + o.budget + "' (quick, standard or paper)");
+  }
+  const std::vector<std::string> envs = chosen_envs(o);
+  Pipeline p{o,
+             fs::path(o.out),
+             fs::path(o.out) / "figures",
+             fs::path(o.out) / "runs",
+             o.seeds > 0 ? o.seeds : budget_seeds(o.budget),
+             o.transfer < 0 ? budget_transfer(o.budget) : o.transfer > 0,
+             Stage{}};
+  const bool sumo = p.transfer && o.sumo_engine;
+  if (p.transfer && !sumo) {
+    fmt::print(stderr,
+               "reproduce: SUMO transfer skipped: this mtc was built without the SUMO backend "
+               "(install the Debian package 'sumo' and re-run cmake)\n");
+  }
+  io::ensure_writable_dir(p.figs.string());
+  io::ensure_writable_dir(p.runs.string());
   for (const std::string& e : envs) {
-    std::map<std::string, nlohmann::json> sweeps;
+    p.st.n += static_cast<int>(observations_for(e).size()) * p.seeds * (sumo ? 3 : 2) + 1;
+  }
+  for (const std::string& e : envs) {
     for (const std::string& obs : observations_for(e)) {
-      const fs::path dir = runs / (e + "-" + obs);
-      if (auto sj = read_json(dir / "sweep.json")) sweeps[obs] = sj->at("rows");
-      if (auto s = read_json(dir / "summary.json")) {
-        runs_md +=
-            fmt::format("| {}-{} | {} | {} | {:.0f} | `{}` |\n", e, obs, s->value("iterations", 0),
-                        s->value("env_steps", 0), s->value("train_seconds", 0.0),
-                        s->value("weights_digest", std::string()));
+      for (int s = 0; s < p.seeds; ++s) {
+        const fs::path dir = run_dir(p.runs, e, obs, s);
+        train_run(p, e, obs, s, dir);
+        evaluate_run(p, e, obs, s, dir);
+        if (sumo) transfer_run(p, e, obs, s, dir);
       }
     }
-    if (!sweeps.count("image")) continue;
-    const nlohmann::json& img = sweeps["image"];
-    const bool outflow = e == "bottleneck";
-    int within2 = 0, beats_hv = 0, n = 0;
-    for (size_t k = 0; k < img.size(); ++k) {
-      const std::string label = img[k].at("setting");
-      auto get = [&](const std::string& obs, const char* side) -> std::optional<env::Moments> {
-        if (!sweeps.count(obs) || k >= sweeps[obs].size()) return std::nullopt;
-        const auto& r = sweeps[obs][k].at(side);
-        return env::Moments{r.at("metric_mean").get<double>(), r.at("metric_std").get<double>()};
-      };
-      const auto hv = get("image", "all_hv"), im = get("image", "policy"),
-                 pr = get("precise", "policy"), po = get("position", "policy");
-      const auto paper = paper_numbers(e, label);
-      const double density = img[k].at("policy").value("density_veh_per_km", 0.0);
-      const std::string setting =
-          density > 0 ? fmt::format("{} ({:.1f} veh/km)", label, density) : label;
-      auto cellm = [&](const std::optional<env::Moments>& m) {
-        return m ? fmt_m(*m, outflow) : std::string("—");
-      };
-      std::string paper_gap = e == "merge" ? paper_merge_gap(label) : "";
-      if (paper) paper_gap = pct(paper->image.mean, paper->precise.mean);
-      if (e == "ring" || e == "figure_eight") paper_gap = "same level (figure only)";
-      md += fmt::format(
-          "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", e, setting, cellm(hv),
-          cellm(im), cellm(pr), cellm(po), im && pr ? pct(im->mean, pr->mean) : "—",
-          im && hv ? pct(im->mean, hv->mean) : "—", paper ? fmt_m(paper->hv, outflow) : "—",
-          paper ? fmt_m(paper->image, outflow) : "—", paper ? fmt_m(paper->precise, outflow) : "—",
-          paper_gap.empty() ? "—" : paper_gap);
-      if (im && pr && hv) {
-        ++n;
-        within2 += im->mean >= pr->mean * 0.98;
-        beats_hv += im->mean > hv->mean;
-      }
-      if (e == "intersection") {
-        auto queue = [&](const std::string& obs, const char* side) -> std::string {
-          if (!sweeps.count(obs)) return "—";
-          const auto& s = sweeps[obs][k].at(side).at("stopped_at_end");
-          if (!s.contains("east_west_approaches")) return "—";
-          return fmt::format("{:.1f} ± {:.1f}", s["east_west_approaches"]["mean"].get<double>(),
-                             s["east_west_approaches"]["std"].get<double>());
-        };
-        md += fmt::format(
-            "| intersection | E/W vehicles stopped at the end | {} | {} | {} | — | — "
-            "| — | 5 | 3 | 3 | — |\n",
-            queue("image", "all_hv"), queue("image", "policy"), queue("precise", "policy"));
-      }
-    }
-    if (n > 0) {
-      goal_notes.push_back(fmt::format(
-          "- {}: image at least 98 % of precise at {}/{} settings; image above all-HV at {}/{}.", e,
-          within2, n, beats_hv, n));
-    }
+    figures_for(p, e);
   }
-  md +=
-      "\n## Goals (reported, not tuned for)\n\n"
-      "The issue's goals: the pixel policy matches the precise one within 2 % in ring and "
-      "figure eight at every density and beats all-HV everywhere; intersection, merge and "
-      "bottleneck image policies beat all-HV and come within the paper's gaps of precise.\n\n";
-  for (const std::string& g : goal_notes) md += g + "\n";
-  md += "\n## Figures\n\n";
-  const std::pair<const char*, const char*> figures[] = {
-      {"ring_grid.png",
-       "Ring: mean speed vs density, image / precise / position / all-HV (Fig. 3 left)"},
-      {"ring_time_space_all_hv.png", "Ring time-space diagram, all HVs (Fig. 3 middle)"},
-      {"ring_time_space_image.png", "Ring time-space diagram, image policy (Fig. 3 right)"},
-      {"ring_time_space_position.png",
-       "Ring time-space diagram, position-only policy (Fig. 3 right)"},
-      {"figure_eight_grid.png", "Figure eight: mean speed vs density (Fig. 4 left)"},
-      {"merge_grid.png", "Merge: mean speed per inflow pair (Fig. 4 right)"},
-      {"intersection_final_all_hv.png", "Intersection at the end of an episode, all HVs (Fig. 5)"},
-      {"intersection_final_image.png",
-       "Intersection at the end of an episode, image policy (Fig. 5)"},
-      {"intersection_grid.png", "Intersection mean speed beside the paper's"},
-      {"bottleneck_grid.png", "Bottleneck outflow per inflow beside the paper's"}};
-  for (const auto& [file, caption] : figures) {
-    if (fs::exists(figs / file))
-      md += fmt::format("### {}\n\n![{}](figures/{})\n\n", caption, caption, file);
-  }
-  md += "## Runs\n\n" + runs_md +
-        "\nEach run folder (`runs/<env>-<obs>/`) holds config.yaml, progress.csv, checkpoint.pt, "
-        "summary.json, eval.json (the config's own setting) and sweep.csv/.json (the paper's "
-        "grid).\n";
-  io::write_file_atomic((out / "REPORT.md").string(), md);
-  fmt::print("wrote {}\n", (out / "REPORT.md").string());
+  write_report({&o, envs, p.seeds, p.transfer, sumo, p.out});
 }
 
 }  // namespace mtc::eval

@@ -2,14 +2,19 @@
 // `mtc reproduce`: trains image and precise (ring: also position-only) policies for the
 // chosen environments, evaluates and sweeps them beside the all-HV baseline, draws the
 // paper's figures and writes REPORT.md with one table beside the paper's numbers.
-// Resumable: finished trainings, sweeps and figures are skipped on a rerun.
+// Several training seeds per (env, obs), recipes from configs/recipes, an optional SUMO
+// transfer column. Resumable: finished trainings, sweeps and figures are skipped on a rerun.
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "env/engine.h"
 #include "eval/results.h"
+#include "rl/train_config.h"
 
 namespace mtc::eval {
 
@@ -40,22 +45,42 @@ std::string write_grid_figure(
 std::string sweep_table(const std::vector<SweepRow>& rows);
 
 struct ReproduceOptions {
-  std::string budget = "quick";  // quick | paper
+  std::string budget = "quick";  // quick | standard | paper
   std::string out = "results";
   std::vector<std::string> envs;  // empty: all five
   int32_t threads = 1;
   int32_t rollouts = 10;
-  bool stochastic = false;       // sample the policies' actions (the reference evaluated so)
+  bool stochastic = false;  // sample the policies' actions (the reference evaluated so)
+  int32_t seeds = 0;        // training seeds 0..seeds-1; 0: the budget's (budget_seeds)
+  // SUMO transfer column: each selected policy also evaluated on SUMO at the environment's
+  // evaluation setting (eval_sumo.json). -1: the budget's default (on for standard).
+  int32_t transfer = -1;
+  int32_t transfer_rollouts = 3;
+  // Makes a SUMO engine (set by the CLI when this mtc has the backend; null: transfer is
+  // skipped with a message).
+  std::function<std::unique_ptr<env::Engine>()> sumo_engine;
   int32_t iterations = -1;       // > 0: every run trains this many (smoke runs)
   std::vector<std::string> set;  // --set overrides for every run (smoke runs)
+  std::string recipes;           // recipes folder (empty: recipes_dir(), configs/recipes)
   std::string command;           // the command line, for REPORT.md
 };
 
-// The training iterations `budget` gives env (quick: sized for two cores; paper: 200).
+// Training iterations per environment: quick (sized for two cores with the fast profile),
+// standard (the fast profile, longer; tuned by the training experiments), paper (200).
 int quick_iterations(const std::string& env);
-// Config overrides a reproduce run of (env, obs) gets before --set (the training recipe).
-std::vector<std::string> recipe_overrides(const std::string& env, const std::string& obs,
-                                          const std::string& budget);
+int standard_iterations(const std::string& env);
+int budget_iterations(const std::string& budget, const std::string& env);
+// The budget's training profile (paper: paper; quick, standard: fast), default seed count
+// (quick 1, standard 3, paper 3) and whether it evaluates on SUMO too (standard).
+std::string budget_profile(const std::string& budget);
+int budget_seeds(const std::string& budget);
+bool budget_transfer(const std::string& budget);
+// Observation kinds reproduce trains for env (ring: image, precise, position).
+std::vector<std::string> observations_for(const std::string& env);
+// The run config reproduce trains (env, obs) with for training seed `seed`: the env's
+// config, the budget's profile, its iterations, the recipe file, --iterations, --set.
+rl::RunConfig reproduce_run_config(const ReproduceOptions& o, const std::string& env,
+                                   const std::string& obs, int seed);
 // The checkpoint file of a run folder that reproduce evaluates: best.pt if present.
 std::string policy_checkpoint(const std::filesystem::path& run_dir);
 

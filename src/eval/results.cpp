@@ -2,9 +2,22 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+
 #include "eval/protocol.h"
 
 namespace mtc::eval {
+
+std::optional<nlohmann::json> read_json_file(const std::filesystem::path& p) {
+  if (!std::filesystem::exists(p)) return std::nullopt;
+  std::ifstream in(p);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 namespace {
 
 nlohmann::json moments_json(const env::Moments& m) { return {{"mean", m.mean}, {"std", m.std}}; }

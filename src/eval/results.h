@@ -1,7 +1,9 @@
 #pragma once
 // Evaluation results as files: eval.json, the sweep's CSV/JSON, one-line summaries.
+#include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +11,9 @@
 #include "eval/evaluator.h"
 
 namespace mtc::eval {
+
+// A JSON file's content; nullopt when it is missing or does not parse.
+std::optional<nlohmann::json> read_json_file(const std::filesystem::path& p);
 
 // Everything in an EvalResult but the recorded time-space samples and final frame.
 // Deterministic: no timings or dates, so equal inputs give equal files.

@@ -1,0 +1,8 @@
+# configs/recipes/ring-image.yaml: where `mtc reproduce` trains ring/image differently from the
+# paper (applied after the budget's training profile, before --set; docs/evaluation.md).
+# Every key says why it deviates. A missing recipe file means no deviation.
+env: ring
+reward:
+  speed_weight: 0.2  # the reference's speed scale: with the paper's printed 1 the precise policy settles near all-HV (docs/paper-vs-reference.md row 10, results/training/README.md)
+train:
+  precision: bf16  # CNN updates in bfloat16: about 3x the fp32 samples/s on two cores; the ring pixel policy learned as in fp32 (docs/training.md)
