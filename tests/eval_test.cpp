@@ -245,22 +245,21 @@ TEST(EvalRecipes, EveryRecipeFileLoads) {
 }
 
 TEST(EvalRecipes, TodaysDeviations) {
-  // Every ring recipe: the reference's speed scale; every image recipe: bf16 CNN updates.
+  // Every ring recipe: the reference's speed scale. Precision stays fp32 (bf16 is emulated,
+  // and far slower, on CPUs without AVX512: docs/training.md).
   for (const std::string obs : {"image", "precise", "position"}) {
     rl::RunConfig c = fast_config("ring", obs);
     eval::apply_recipe(c, eval::recipe_path("ring", obs, recipes_in_tree()));
     EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.2) << obs;
-    EXPECT_EQ(c.train.precision, obs == "image" ? "bf16" : "fp32") << obs;
+    EXPECT_EQ(c.train.precision, "fp32") << obs;
   }
+  // The other environments train as the paper (no recipe file: no deviation).
   for (const std::string env : {"figure_eight", "intersection", "merge", "bottleneck"}) {
-    rl::RunConfig c = fast_config(env, "image");
-    eval::apply_recipe(c, eval::recipe_path(env, "image", recipes_in_tree()));
-    EXPECT_EQ(c.train.precision, "bf16") << env;
-    // No precise recipe: no deviation.
-    EXPECT_FALSE(fs::exists(eval::recipe_path(env, "precise", recipes_in_tree())));
+    for (const std::string obs : {"image", "precise"}) {
+      rl::RunConfig c = fast_config(env, obs);
+      EXPECT_TRUE(eval::apply_recipe(c, eval::recipe_path(env, obs, recipes_in_tree())).empty());
+    }
   }
-  rl::RunConfig c = fast_config("merge", "precise");
-  EXPECT_TRUE(eval::apply_recipe(c, "/nonexistent/merge-precise.yaml").empty());
 }
 
 TEST(EvalRecipes, BadKeysFailWithFileAndLine) {
@@ -291,7 +290,6 @@ TEST(EvalReproduce, RunConfigOrderProfileRecipeSet) {
   EXPECT_EQ(c.train.profile, "fast");
   EXPECT_DOUBLE_EQ(c.train.lr, 2e-4);                // the fast profile
   EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.2);  // the recipe
-  EXPECT_EQ(c.train.precision, "bf16");
   EXPECT_EQ(c.train.seed, 2);
   EXPECT_EQ(c.train.iterations, eval::quick_iterations("ring"));
   o.budget = "standard";
@@ -301,11 +299,11 @@ TEST(EvalReproduce, RunConfigOrderProfileRecipeSet) {
   c = eval::reproduce_run_config(o, "merge", "image", 0);
   EXPECT_EQ(c.train.profile, "paper");
   EXPECT_EQ(c.train.iterations, 200);
-  EXPECT_EQ(c.train.precision, "bf16");  // every budget now
-  o.set = {"reward.speed_weight=0.5", "train.precision=fp32"};  // --set wins over the recipe
+  EXPECT_DOUBLE_EQ(eval::reproduce_run_config(o, "ring", "precise", 0).env.reward_speed_weight,
+                   0.2);  // recipes apply in every budget
+  o.set = {"reward.speed_weight=0.5"};  // --set wins over the recipe
   c = eval::reproduce_run_config(o, "ring", "image", 0);
   EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.5);
-  EXPECT_EQ(c.train.precision, "fp32");
   EXPECT_EQ(eval::budget_seeds("quick"), 1);
   EXPECT_EQ(eval::budget_seeds("standard"), 3);
   EXPECT_EQ(eval::budget_seeds("paper"), 3);

@@ -4,5 +4,3 @@
 env: ring
 reward:
   speed_weight: 0.2  # the reference's speed scale: with the paper's printed 1 the precise policy settles near all-HV (docs/paper-vs-reference.md row 10, results/training/README.md)
-train:
-  precision: bf16  # CNN updates in bfloat16: about 3x the fp32 samples/s on two cores; the ring pixel policy learned as in fp32 (docs/training.md)
