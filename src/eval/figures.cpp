@@ -20,6 +20,14 @@ std::string column_name(const std::string& s) {
   return out;
 }
 
+// A name as one CSV cell (no separators or quotes).
+std::string csv_text(std::string s) {
+  for (char& c : s) {
+    if (c == ',' || c == '"' || c == '\n') c = ';';
+  }
+  return s;
+}
+
 std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) : ""; }
 
 std::string header(const std::string& first, const std::vector<Series>& series) {
@@ -135,14 +143,14 @@ std::string write_band_figure(const std::string& dir, const std::string& stem,
   size_t index = 0;
   for (const BandSeries& b : bands) {
     for (size_t i = 0; i < b.x.size(); ++i) {
-      csv += fmt::format("{},{},{:.1f},{},{},{}\n", index, column_name(b.name), b.x[i],
+      csv += fmt::format("{},{},{:.1f},{},{},{}\n", index, csv_text(b.name), b.x[i],
                          cell(b.mean[i]), cell(b.lo[i]), cell(b.hi[i]));
     }
     ++index;
   }
   for (const HLine& l : lines) {
     for (double x : {x0, x1}) {
-      csv += fmt::format("{},{},{:.1f},{},{},{}\n", index, column_name(l.name), x, cell(l.y),
+      csv += fmt::format("{},{},{:.1f},{},{},{}\n", index, csv_text(l.name), x, cell(l.y),
                          cell(l.y), cell(l.y));
     }
     ++index;
@@ -155,7 +163,7 @@ std::string write_band_figure(const std::string& dir, const std::string& stem,
       "set datafile separator ','\n"
       "set title '{title}' noenhanced\n"
       "set xlabel '{xl}' noenhanced\nset ylabel '{yl}' noenhanced\n"
-      "set grid\nset key bottom right\nset style fill transparent solid 0.2 noborder\n"
+      "set grid\nset key below\nset style fill transparent solid 0.2 noborder\n"
       "plot ",
       fmt::arg("stem", stem), fmt::arg("title", io::gnuplot_escape(title)),
       fmt::arg("xl", io::gnuplot_escape(xlabel)), fmt::arg("yl", io::gnuplot_escape(ylabel)));
