@@ -203,7 +203,10 @@ TEST(EvalMetrics, StalledRolloutsAreThoseBelowHalfAMetrePerSecond) {
   const eval::EvalResult r = eval::evaluate(c, c.env, nullptr, o);
   EXPECT_EQ(r.stalled, 0);
   EXPECT_EQ(eval::to_json(r).at("stalled").get<int>(), 0);
-  eval::SweepRow row{{"L=260", 260, {}}, r, r};
+  eval::SweepRow row;
+  row.setting.label = "L=260";
+  row.setting.x = 260;
+  row.policy = r, row.hv = r;
   row.policy.stalled = 3;
   const std::string csv = eval::sweep_csv({row});
   EXPECT_NE(csv.find("policy_stalled,hv_stalled,rollouts"), std::string::npos);
