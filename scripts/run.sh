@@ -3,34 +3,34 @@
 # quick budget (the fast PPO profile), evaluate it with the paper's protocol beside the
 # all-HV baseline at the paper's densities, and write the figures. Progress is shown the
 # whole time; an interrupted run continues where it stopped when started again.
-#   bash scripts/run.sh [OUT] [ITERATIONS]     (default out/ring-image, 20 iterations)
+#   bash scripts/run.sh [OUT] [ITERATIONS]     (default out/ring-image, 8 iterations)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release -j "$(nproc)"
 out="${1:-out/ring-image}"
-iterations="${2:-20}"
+iterations="${2:-8}"
 threads=$(nproc)
 mtc=build/release/mtc
 if [[ -e "$out/checkpoint.pt" ]]; then
   $mtc train ring --resume --iterations "$iterations" --threads "$threads" --out "$out"
 else
-  # The reference's reward scale (docs/paper-vs-reference.md row 10), fp32 (bf16 pays only
-  # with AVX512-BF16 and is emulated, far slower, without it: docs/training.md).
-  $mtc train ring --obs image --profile fast --set reward.speed_weight=0.2 \
+  # The ring/image recipe (configs/recipes/ring-image.yaml: two frames 0.5 s apart, a small
+  # initial policy head, the paper's reward), fp32 (bf16 pays only with AVX512-BF16 and is
+  # emulated, far slower, without it: docs/training.md).
+  $mtc train ring --obs image --profile fast --config configs/recipes/ring-image.yaml \
     --iterations "$iterations" --threads "$threads" --out "$out"
 fi
 # The selected policy: best.pt, the best of the deterministic evaluations during training.
 ckpt=checkpoint.pt
 [[ -e "$out/best.pt" ]] && ckpt=best.pt
 # Fixed-length evaluation (L = 260 m): policy and all-HV baseline, with time-space diagrams.
-# Sampled actions, as the reference evaluated (explore on): a one-frame pixel policy cannot
-# see its own speed, and its mean action can hold a stopped RV still (results/training).
-$mtc eval "$out" --checkpoint "$ckpt" --stochastic --rollouts 10 --threads "$threads" --time-space
-$mtc eval "$out" --rollouts 10 --threads "$threads" --time-space --all-hv
+# Mean (deterministic) actions, the issue's protocol; evaluation seed 1000 (never used in training).
+$mtc eval "$out" --checkpoint "$ckpt" --rollouts 10 --seed 1000 --threads "$threads" --time-space
+$mtc eval "$out" --rollouts 10 --seed 1000 --threads "$threads" --time-space --all-hv
 # The paper's density sweep (76..104.5 veh/km) with the baseline beside, and its figure.
-$mtc sweep "$out" --checkpoint "$ckpt" --rollouts 10 --threads "$threads" --stochastic
+$mtc sweep "$out" --checkpoint "$ckpt" --rollouts 10 --seed 1000 --threads "$threads"
 echo "run folder:   $out (progress.csv, TensorBoard events, checkpoint.pt, best.pt)"
 echo "evaluation:   $out/eval.json, $out/eval_all_hv.json"
 echo "sweep:        $out/sweep.csv"

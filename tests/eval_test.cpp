@@ -268,14 +268,22 @@ TEST(EvalRecipes, EveryRecipeFileLoads) {
 }
 
 TEST(EvalRecipes, TodaysDeviations) {
-  // Every ring recipe: the reference's speed scale. Precision stays fp32 (bf16 is emulated,
-  // and far slower, on CPUs without AVX512: docs/training.md).
+  // Ring precise and position: the reference's speed scale. Ring image: the paper's reward,
+  // two frames 0.5 s apart, the small policy head and the log-std floor
+  // (results/learning/README.md). Precision stays fp32 (bf16 is emulated, and far slower, on
+  // CPUs without AVX512: docs/training.md).
   for (const std::string obs : {"image", "precise", "position"}) {
     rl::RunConfig c = fast_config("ring", obs);
     eval::apply_recipe(c, eval::recipe_path("ring", obs, recipes_in_tree()));
-    EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.2) << obs;
+    EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, obs == "image" ? 1.0 : 0.2) << obs;
     EXPECT_EQ(c.train.precision, "fp32") << obs;
   }
+  rl::RunConfig img = fast_config("ring", "image");
+  eval::apply_recipe(img, eval::recipe_path("ring", "image", recipes_in_tree()));
+  EXPECT_EQ(img.env.history_frames, 2);
+  EXPECT_EQ(img.env.history_stride_steps, 5);
+  EXPECT_EQ(img.train.policy_head_init, "small");
+  EXPECT_DOUBLE_EQ(img.train.log_std_min, -1.0);
   // The other environments train as the paper (no recipe file: no deviation).
   for (const std::string env : {"figure_eight", "intersection", "merge", "bottleneck"}) {
     for (const std::string obs : {"image", "precise"}) {

@@ -1,6 +1,14 @@
-# configs/recipes/ring-image.yaml: where `mtc reproduce` trains ring/image differently from the
-# paper (applied after the budget's training profile, before --set; docs/evaluation.md).
-# Every key says why it deviates. A missing recipe file means no deviation.
+# configs/recipes/ring-image.yaml: where `mtc reproduce` (and scripts/run.sh, through
+# `mtc train --config`) trains ring/image differently from the paper (applied after the
+# budget's training profile, before --set; docs/evaluation.md). Every key says why it
+# deviates. Measured in results/learning/README.md (3 seeds each).
 env: ring
-reward:
-  speed_weight: 0.2  # the reference's speed scale: with the paper's printed 1 the precise policy settles near all-HV (docs/paper-vs-reference.md row 10, results/training/README.md)
+# reward.speed_weight stays the paper's 1: with the reference's 0.2 the noisy pixel policy
+# fell into a standstill in 2 of 3 seeds (its acceleration penalty on the exploration noise
+# outweighs the speed term), with 1 it did not.
+observation:
+  history_frames: 2  # two frames 0.5 s apart: a still frame does not show the RV's own speed
+  history_stride_steps: 5
+train:
+  policy_head_init: small  # mean ~0 and std ~1 in every state at the start, for every seed (Xavier: the initial std differed per seed)
+  log_std_min: -1  # std >= 0.37; kept as trained (it did not prevent the late collapses, best.pt comes before them)
