@@ -320,7 +320,7 @@ TEST(EvalReproduce, RunConfigOrderProfileRecipeSet) {
   rl::RunConfig c = eval::reproduce_run_config(o, "ring", "image", 2);
   EXPECT_EQ(c.train.profile, "fast");
   EXPECT_DOUBLE_EQ(c.train.lr, 2e-4);                // the fast profile
-  EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.2);  // the recipe
+  EXPECT_EQ(c.env.history_frames, 2);  // the recipe
   EXPECT_EQ(c.train.seed, 2);
   EXPECT_EQ(c.train.iterations, eval::quick_iterations("ring"));
   o.budget = "standard";
@@ -331,7 +331,7 @@ TEST(EvalReproduce, RunConfigOrderProfileRecipeSet) {
   EXPECT_EQ(c.train.profile, "paper");
   EXPECT_EQ(c.train.iterations, 200);
   EXPECT_DOUBLE_EQ(eval::reproduce_run_config(o, "ring", "precise", 0).env.reward_speed_weight,
-                   0.2);  // recipes apply in every budget
+                   0.2);                // recipes apply in every budget
   o.set = {"reward.speed_weight=0.5"};  // --set wins over the recipe
   c = eval::reproduce_run_config(o, "ring", "image", 0);
   EXPECT_DOUBLE_EQ(c.env.reward_speed_weight, 0.5);

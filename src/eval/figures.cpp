@@ -14,6 +14,24 @@ namespace mtc::eval {
 namespace fs = std::filesystem;
 namespace {
 
+// The gnuplot script's common head (terminal, output, CSV, title, axes, grid), then `extra`
+// and the start of the plot command.
+std::string plot_header(const std::string& stem, const std::string& title,
+                        const std::string& xlabel, const std::string& ylabel,
+                        const std::string& extra) {
+  return fmt::format(
+      "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
+      "set terminal pngcairo size 900,600 font 'Sans,12'\n"
+      "set output '{stem}.png'\n"
+      "set datafile separator ','\n"
+      "set title '{title}' noenhanced\n"
+      "set xlabel '{xl}' noenhanced\nset ylabel '{yl}' noenhanced\n"
+      "set grid\n{extra}plot ",
+      fmt::arg("stem", stem), fmt::arg("title", io::gnuplot_escape(title)),
+      fmt::arg("xl", io::gnuplot_escape(xlabel)), fmt::arg("yl", io::gnuplot_escape(ylabel)),
+      fmt::arg("extra", extra));
+}
+
 std::string column_name(const std::string& s) {
   std::string out;
   for (char c : s) out.push_back(std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
@@ -76,17 +94,9 @@ std::string write_line_figure(const std::string& dir, const std::string& stem,
   std::vector<std::string> rows;
   for (double v : x) rows.push_back(fmt::format("{:.4f}", v));
   write_series_csv(dir, stem, "x", rows, series);
-  std::string script = fmt::format(
-      "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
-      "set terminal pngcairo size 900,600 font 'Sans,12'\n"
-      "set output '{stem}.png'\n"
-      "set datafile separator ','\n"
-      "set title '{title}' noenhanced\n"
-      "set xlabel '{xl}' noenhanced\nset ylabel '{yl}' noenhanced\n"
-      "set grid\nset key top right\nset offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n"
-      "plot ",
-      fmt::arg("stem", stem), fmt::arg("title", io::gnuplot_escape(title)),
-      fmt::arg("xl", io::gnuplot_escape(xlabel)), fmt::arg("yl", io::gnuplot_escape(ylabel)));
+  std::string script = plot_header(
+      stem, title, xlabel, ylabel,
+      "set key top right\nset offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n");
   for (size_t k = 0; k < series.size(); ++k) {
     script += fmt::format(
         "{}'{}.csv' every ::1 using 1:{}:{} with yerrorlines lw 2 {} title '{}' noenhanced",
@@ -156,17 +166,9 @@ std::string write_band_figure(const std::string& dir, const std::string& stem,
     ++index;
   }
   io::write_file_atomic((fs::path(dir) / (stem + ".csv")).string(), csv);
-  std::string script = fmt::format(
-      "# Written by mtc; re-render with: gnuplot {stem}.gp (data: {stem}.csv)\n"
-      "set terminal pngcairo size 900,600 font 'Sans,12'\n"
-      "set output '{stem}.png'\n"
-      "set datafile separator ','\n"
-      "set title '{title}' noenhanced\n"
-      "set xlabel '{xl}' noenhanced\nset ylabel '{yl}' noenhanced\n"
-      "set grid\nset key below\nset style fill transparent solid 0.2 noborder\n"
-      "plot ",
-      fmt::arg("stem", stem), fmt::arg("title", io::gnuplot_escape(title)),
-      fmt::arg("xl", io::gnuplot_escape(xlabel)), fmt::arg("yl", io::gnuplot_escape(ylabel)));
+  std::string script =
+      plot_header(stem, title, xlabel, ylabel,
+                  "set key below\nset style fill transparent solid 0.2 noborder\n");
   std::vector<std::string> clauses;
   index = 0;
   for (const BandSeries& b : bands) {

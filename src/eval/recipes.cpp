@@ -22,7 +22,8 @@ std::vector<std::string> apply_recipe(rl::RunConfig& cfg, const std::string& pat
   env::read_env_name(path, cfg.env.env);  // "is for merge, not ring" / "must start with env:"
   const rl::RunConfig before = cfg;
   const std::vector<std::string> keys = io::load_yaml(path, rl::run_schema(cfg));
-  for (const char* owned : {"train.profile", "train.iterations", "train.seed", "observation.kind"}) {
+  for (const char* owned :
+       {"train.profile", "train.iterations", "train.seed", "observation.kind"}) {
     if (std::find(keys.begin(), keys.end(), owned) != keys.end()) {
       cfg = before;
       throw io::ConfigError(path + ": '" + owned +

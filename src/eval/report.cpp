@@ -202,12 +202,11 @@ EnvRows beside_paper(const EnvFiles& f) {
     const double density = row.at("policy").value("density_veh_per_km", 0.0);
     const SeedStats im = f.at("image", k), pr = f.at("precise", k),
                     po = f.sweep.count("position") ? f.at("position", k) : seed_stats({});
-    out.md += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", f.env,
-        density > 0 ? fmt::format("{} ({:.1f} veh/km)", label, density) : label,
-        num(hv, f.outflow), mean_ci(im, f.outflow), mean_ci(pr, f.outflow),
-        mean_ci(po, f.outflow), pct_change(im.mean, pr.mean), pct_change(im.mean, hv),
-        paper_cells(f.env, label, f.outflow));
+    out.md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", f.env,
+                          density > 0 ? fmt::format("{} ({:.1f} veh/km)", label, density) : label,
+                          num(hv, f.outflow), mean_ci(im, f.outflow), mean_ci(pr, f.outflow),
+                          mean_ci(po, f.outflow), pct_change(im.mean, pr.mean),
+                          pct_change(im.mean, hv), paper_cells(f.env, label, f.outflow));
     if (f.env == "intersection") {
       out.md += fmt::format(
           "| intersection | E/W vehicles stopped at the end | {} | {} | {} | — | — | — | 5 | 3 "
@@ -301,16 +300,19 @@ std::string transfer_md(const ReportInputs& in, const std::vector<EnvFiles>& fil
       "\n## Evaluation setting: native engine and SUMO (transfer)\n\n"
       "Each run's selected policy at its config's setting (eval.json, native) and the same "
       "policy on SUMO 1.15 (eval_sumo.json, `--transfer`, " +
-      fmt::format("{} rollouts", in.options->transfer_rollouts) + "). Per-seed values, then the "
+      fmt::format("{} rollouts", in.options->transfer_rollouts) +
+      "). Per-seed values, then the "
       "mean over seeds [95 % CI].\n\n";
   if (in.transfer && !in.sumo_built) {
     md += "SUMO transfer skipped: this mtc was built without the SUMO backend.\n\n";
   } else if (!in.transfer) {
-    md += "SUMO transfer not run (`--transfer`, on by default for `--budget standard`); SUMO "
-          "cells show earlier eval_sumo.json files if any.\n\n";
+    md +=
+        "SUMO transfer not run (`--transfer`, on by default for `--budget standard`); SUMO "
+        "cells show earlier eval_sumo.json files if any.\n\n";
   }
-  md += "| env | observation | native per seed | native mean | SUMO per seed | SUMO mean | SUMO "
-        "vs native | stalled (native) | stalled (SUMO) |\n|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "| env | observation | native per seed | native mean | SUMO per seed | SUMO mean | SUMO "
+      "vs native | stalled (native) | stalled (SUMO) |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const EnvFiles& f : files) md += transfer_rows(f);
   return md;
 }
@@ -353,10 +355,10 @@ std::string runs_md(const std::vector<EnvFiles>& files) {
       for (size_t s = 0; s < f.summary.at(o).size(); ++s) {
         const auto& j = f.summary.at(o)[s];
         if (!j) continue;
-        md += fmt::format("| {} | {} | {} | {} | {:.0f} | `{}` |\n",
-                          seed_run_name(f.env, o, static_cast<int>(s)), s,
-                          j->value("iterations", 0), j->value("env_steps", 0),
-                          j->value("train_seconds", 0.0), j->value("weights_digest", std::string()));
+        md += fmt::format(
+            "| {} | {} | {} | {} | {:.0f} | `{}` |\n", seed_run_name(f.env, o, static_cast<int>(s)),
+            s, j->value("iterations", 0), j->value("env_steps", 0), j->value("train_seconds", 0.0),
+            j->value("weights_digest", std::string()));
       }
     }
   }
@@ -393,8 +395,9 @@ void write_report(const ReportInputs& in) {
       "it and no seed is below all-HV. Targets: above all-HV everywhere; image at least 98 % "
       "of precise on the ring and figure eight, at least precise elsewhere.\n\n";
   for (const std::string& g : goals) md += g + "\n";
-  md += "\n## Per seed\n\nEach seed: mean ± std across its rollouts. Stalled: rollouts whose "
-        "mean speed stayed below 0.5 m/s, summed over the seeds.\n\n";
+  md +=
+      "\n## Per seed\n\nEach seed: mean ± std across its rollouts. Stalled: rollouts whose "
+      "mean speed stayed below 0.5 m/s, summed over the seeds.\n\n";
   for (const EnvFiles& f : files) md += per_seed_table(f, in.seeds);
   md += transfer_md(in, files);
   md += figures_md(in.out / "figures", in.envs);

@@ -276,8 +276,7 @@ fs::path run_dir(const fs::path& runs, const std::string& e, const std::string& 
     return dir;  // an unreadable legacy config: train anew
   }
   fs::rename(legacy, dir);
-  fmt::print(stderr, "reproduce: renamed the seed-0 run {} to {}\n", legacy.string(),
-             dir.string());
+  fmt::print(stderr, "reproduce: renamed the seed-0 run {} to {}\n", legacy.string(), dir.string());
   return dir;
 }
 
@@ -302,14 +301,32 @@ struct RunFigures {
   bool time_space = false, final_frame = false;
   fs::path ts_png, frame_png;
 };
-RunFigures run_figures(const Pipeline& p, const std::string& e, const std::string& obs,
-                       int seed) {
+RunFigures run_figures(const Pipeline& p, const std::string& e, const std::string& obs, int seed) {
   RunFigures f;
   f.time_space = seed == 0 && e == "ring" && obs != "precise";
   f.final_frame = seed == 0 && e == "intersection" && obs == "image";
   f.ts_png = p.figs / fmt::format("ring_time_space_{}.png", obs);
   f.frame_png = p.figs / "intersection_final_image.png";
   return f;
+}
+
+// The run's policy at its config's own setting (network randomisation off).
+EvalResult evaluate_at_setting(const rl::RunConfig& run, const Policy& policy,
+                               const EvalOptions& eo) {
+  env::EnvConfig at = run.env;
+  at.randomize_network = false;
+  return evaluate(run, at, &policy, eo);
+}
+
+// eval.json / eval_sumo.json: the result with where it came from.
+void write_eval_json(const fs::path& file, const EvalResult& r, const fs::path& dir,
+                     const std::string& ckpt_name, const nlohmann::json& protocol) {
+  nlohmann::json j = to_json(r);
+  j["run"] = dir.string();
+  j["checkpoint"] = ckpt_name;
+  j["protocol"] = protocol;
+  j["git_rev"] = io::git_revision();
+  io::write_file_atomic(file.string(), j.dump(2) + "\n");
 }
 
 void draw_run_figures(const Pipeline& p, const std::string& obs, const RunFigures& f,
@@ -323,8 +340,8 @@ void draw_run_figures(const Pipeline& p, const std::string& obs, const RunFigure
   }
   if (f.final_frame) {
     write_final_frame_figure(p.figs.string(), f.frame_png.stem().string(),
-                             "Intersection, image policy, end of the episode" + ew_queue_note(r),
-                             r, &warning);
+                             "Intersection, image policy, end of the episode" + ew_queue_note(r), r,
+                             &warning);
   }
   warn(warning);
 }
@@ -335,11 +352,10 @@ void evaluate_run(Pipeline& p, const std::string& e, const std::string& obs, int
   const std::string ckpt_name = policy_checkpoint(dir);
   const fs::path ckpt = dir / ckpt_name;
   const RunFigures f = run_figures(p, e, obs, seed);
-  const bool done = up_to_date(dir / "sweep.json", {ckpt}) &&
-                    up_to_date(dir / "eval.json", {ckpt}) &&
-                    same_protocol(dir / "sweep.json", p.o) && same_protocol(dir / "eval.json", p.o) &&
-                    (!f.time_space || fs::exists(f.ts_png)) &&
-                    (!f.final_frame || fs::exists(f.frame_png));
+  const bool done =
+      up_to_date(dir / "sweep.json", {ckpt}) && up_to_date(dir / "eval.json", {ckpt}) &&
+      same_protocol(dir / "sweep.json", p.o) && same_protocol(dir / "eval.json", p.o) &&
+      (!f.time_space || fs::exists(f.ts_png)) && (!f.final_frame || fs::exists(f.frame_png));
   p.st.say(fmt::format("evaluate and sweep {} {} seed {}{}", e, obs, seed,
                        done ? ": done, skipped" : ""));
   if (done) return;
@@ -348,15 +364,8 @@ void evaluate_run(Pipeline& p, const std::string& e, const std::string& obs, int
   EvalOptions eo = eval_options(p.o);
   eo.record_time_space = f.time_space;
   eo.record_final_frame = f.final_frame;
-  env::EnvConfig at = run.env;
-  at.randomize_network = false;
-  const EvalResult r = evaluate(run, at, policy.get(), eo);
-  nlohmann::json j = to_json(r);
-  j["run"] = dir.string();
-  j["checkpoint"] = ckpt_name;
-  j["protocol"] = protocol_json(p.o, "native", p.o.rollouts);
-  j["git_rev"] = io::git_revision();
-  io::write_file_atomic((dir / "eval.json").string(), j.dump(2) + "\n");
+  const EvalResult r = evaluate_at_setting(run, *policy, eo);
+  write_eval_json(dir / "eval.json", r, dir, ckpt_name, protocol_json(p.o, "native", p.o.rollouts));
   fmt::print(stderr, "  {}\n", summary_line(r));
   draw_run_figures(p, obs, f, run, r);
   const auto rows =
@@ -382,8 +391,8 @@ void transfer_run(Pipeline& p, const std::string& e, const std::string& obs, int
   const fs::path file = dir / "eval_sumo.json";
   const bool done = up_to_date(file, {dir / ckpt_name}) &&
                     same_protocol(file, p.o, "sumo", p.o.transfer_rollouts);
-  p.st.say(fmt::format("evaluate {} {} seed {} on SUMO{}", e, obs, seed,
-                       done ? ": done, skipped" : ""));
+  p.st.say(
+      fmt::format("evaluate {} {} seed {} on SUMO{}", e, obs, seed, done ? ": done, skipped" : ""));
   if (done) return;
   const rl::RunConfig run = load_run(dir.string());
   const auto policy = load_policy(dir.string(), run, ckpt_name);
@@ -392,15 +401,8 @@ void transfer_run(Pipeline& p, const std::string& e, const std::string& obs, int
   eo.threads = 1;
   eo.engine_factory = p.o.sumo_engine;
   eo.one_per_process = true;  // libsumo: one simulation at a time
-  env::EnvConfig at = run.env;
-  at.randomize_network = false;
-  const EvalResult r = evaluate(run, at, policy.get(), eo);
-  nlohmann::json j = to_json(r);
-  j["run"] = dir.string();
-  j["checkpoint"] = ckpt_name;
-  j["protocol"] = protocol_json(p.o, "sumo", p.o.transfer_rollouts);
-  j["git_rev"] = io::git_revision();
-  io::write_file_atomic(file.string(), j.dump(2) + "\n");
+  const EvalResult r = evaluate_at_setting(run, *policy, eo);
+  write_eval_json(file, r, dir, ckpt_name, protocol_json(p.o, "sumo", p.o.transfer_rollouts));
   fmt::print(stderr, "  sumo: {}\n", summary_line(r));
 }
 
@@ -425,10 +427,9 @@ void all_hv_at_setting(Pipeline& p, const std::string& e) {
   io::write_file_atomic(file.string(), j.dump(2) + "\n");
   std::string warning;
   if (ts) {
-    write_time_space_figure(
-        p.figs.string(), "ring_time_space_all_hv",
-        fmt::format("Ring, all HVs (rollout 0, {:.0f} m)", r.time_space_road_m), r,
-        run.env.warmup_steps * run.env.dt_s, &warning);
+    write_time_space_figure(p.figs.string(), "ring_time_space_all_hv",
+                            fmt::format("Ring, all HVs (rollout 0, {:.0f} m)", r.time_space_road_m),
+                            r, run.env.warmup_steps * run.env.dt_s, &warning);
   }
   if (frame) {
     write_final_frame_figure(p.figs.string(), "intersection_final_all_hv",
@@ -497,14 +498,14 @@ void learning_figure(const Pipeline& p, const std::string& e) {
   std::vector<HLine> lines;
   std::string ylabel = "mean speed (m/s)";
   if (const auto hv = read_json_file(p.figs / (e + "_eval_all_hv.json"))) {
-    lines.push_back({"all-HV (evaluation setting)", hv->at("metric_mean").get<double>(),
-                     "#555555"});
+    lines.push_back(
+        {"all-HV (evaluation setting)", hv->at("metric_mean").get<double>(), "#555555"});
     if (hv->value("paper_metric", std::string()) == "outflow") ylabel = "outflow (veh/h)";
   }
   std::string warning;
   write_band_figure(p.figs.string(), e + "_learning",
-                    fmt::format("{}: deterministic evaluation during training", e),
-                    "env steps", ylabel, bands, lines, &warning);
+                    fmt::format("{}: deterministic evaluation during training", e), "env steps",
+                    ylabel, bands, lines, &warning);
   warn(warning);
 }
 

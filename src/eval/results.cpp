@@ -122,12 +122,11 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
         r.hv.metric.mean != 0 ? 100.0 * (r.policy.metric.mean / r.hv.metric.mean - 1.0) : 0.0;
     csv += fmt::format(
         "{},{},{},{:.4f},{:.3f},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{},{},{},{},{},{}\n",
-                       r.policy.env, r.policy.observation, r.setting.label, r.setting.x,
-                       r.policy.density_veh_per_km, r.policy.paper_metric, r.policy.metric.mean,
-                       r.policy.metric.std, r.hv.metric.mean, r.hv.metric.std, gain,
-                       r.policy.terminated, q ? fmt::format("{:.2f}", pq.mean) : "",
-                       q ? fmt::format("{:.2f}", hq.mean) : "", r.policy.stalled, r.hv.stalled,
-                       r.policy.rollouts.size());
+        r.policy.env, r.policy.observation, r.setting.label, r.setting.x,
+        r.policy.density_veh_per_km, r.policy.paper_metric, r.policy.metric.mean,
+        r.policy.metric.std, r.hv.metric.mean, r.hv.metric.std, gain, r.policy.terminated,
+        q ? fmt::format("{:.2f}", pq.mean) : "", q ? fmt::format("{:.2f}", hq.mean) : "",
+        r.policy.stalled, r.hv.stalled, r.policy.rollouts.size());
   }
   return csv;
 }

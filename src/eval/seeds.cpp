@@ -17,10 +17,9 @@ std::string seed_run_name(const std::string& env, const std::string& obs, int se
 
 double student_t95(int df) {
   // t_{0.975, df}; beyond 30 degrees of freedom the normal quantile is within 2 %.
-  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
-                             2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
-                             2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-                             2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                             2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                             2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   if (df < 1) throw std::invalid_argument("student_t95 needs df >= 1");
   return df <= 30 ? t[df - 1] : 1.960;
 }

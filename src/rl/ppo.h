@@ -24,9 +24,9 @@ struct PpoStats {
   double total_loss = 0.0, policy_loss = 0.0, vf_loss = 0.0;
   double kl = 0.0;  // mean over the last pass's minibatches
   double entropy = 0.0;
-  double kl_coeff = 0.0;  // the coefficient used during this update
-  int64_t minibatches = 0;  // in the last pass (the statistics above are its means)
-  int64_t steps = 0;        // optimizer steps taken, all passes
+  double kl_coeff = 0.0;       // the coefficient used during this update
+  int64_t minibatches = 0;     // in the last pass (the statistics above are its means)
+  int64_t steps = 0;           // optimizer steps taken, all passes
   bool stopped_early = false;  // train.kl_stop ended the passes
   double grad_norm_max = 0.0;  // largest minibatch gradient norm (with train.grad_clip)
 };

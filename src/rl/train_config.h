@@ -25,7 +25,7 @@ struct TrainConfig {
   double entropy_coeff = 0.0;
   double kl_coeff = 0.2;  // initial adaptive-KL coefficient
   double kl_target = 0.02;
-  double lr = 5e-5;    // Adam
+  double lr = 5e-5;  // Adam
   // Learning-rate schedule: constant (the reference) or linear from lr to 0 at
   // train.iterations (CleanRL's anneal_lr).
   std::string lr_schedule = "constant";
@@ -39,7 +39,7 @@ struct TrainConfig {
   // fully connected nets: initial mean ~0 and std ~1 in every state, for every seed).
   std::string policy_head_init = "xavier";
   double log_std_min = -20.0;  // floor under the log-std (-20: none)
-  int sgd_iters = 10;  // passes over the batch per iteration
+  int sgd_iters = 10;          // passes over the batch per iteration
   int minibatch = 128;
   std::string precision =
       "fp32";  // fp32 | bf16: the SGD shards compute in bfloat16 (fp32 master weights)
