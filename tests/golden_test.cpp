@@ -118,8 +118,11 @@ float fixed_action(const env::EnvConfig& c, int32_t slot, int t) {
 }
 
 std::vector<std::string> observation_kinds(const std::string& env) {
-  // "position" exists only for the ring (env::check rejects it elsewhere).
-  if (env == "ring") return {"image", "precise", "position"};
+  // "position" exists only for the ring (env::check rejects it elsewhere). "image-h3s2": the
+  // image with a frame history (observation.history_frames 3, history_stride_steps 2), on the
+  // ring (one slot) and the bottleneck (15 slots whose RVs come and go).
+  if (env == "ring") return {"image", "image-h3s2", "precise", "position"};
+  if (env == "bottleneck") return {"image", "image-h3s2", "precise"};
   return {"image", "precise"};
 }
 
@@ -131,6 +134,11 @@ Table obs_hashes(int threads, std::vector<std::string>* copy_mismatches) {
     for (const std::string& kind : observation_kinds(env)) {
       env::EnvConfig c = env::default_config(env);
       c.observation = kind;
+      if (kind == "image-h3s2") {
+        c.observation = "image";
+        c.history_frames = 3;
+        c.history_stride_steps = 2;
+      }
       c.warmup_steps = kObsWarmup;
       std::vector<uint64_t> seeds(std::begin(kSeeds), std::end(kSeeds));
       seeds.insert(seeds.end(), std::begin(kSeeds), std::end(kSeeds));
