@@ -319,7 +319,7 @@ TEST(EvalReproduce, RunConfigOrderProfileRecipeSet) {
   o.recipes = recipes_in_tree();
   rl::RunConfig c = eval::reproduce_run_config(o, "ring", "image", 2);
   EXPECT_EQ(c.train.profile, "fast");
-  EXPECT_DOUBLE_EQ(c.train.lr, 2e-4);                // the fast profile
+  EXPECT_DOUBLE_EQ(c.train.lr, 2e-4);  // the fast profile
   EXPECT_EQ(c.env.history_frames, 2);  // the recipe
   EXPECT_EQ(c.train.seed, 2);
   EXPECT_EQ(c.train.iterations, eval::quick_iterations("ring"));
