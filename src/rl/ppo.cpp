@@ -181,8 +181,6 @@ void Ppo::set_lr(double lr) {
 }
 
 PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
-  PpoStats stats;
-  stats.kl_coeff = kl_.coeff();
   const int64_t n = b.size(), mb = cfg_.minibatch;
   const int64_t per_pass = n / mb;
   const auto shards = static_cast<int64_t>(replicas_.size());
@@ -192,14 +190,17 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
   for (auto& r : replicas_) replica_params.push_back(r->parameters());
   // The master weights may have changed since the last update (construction, a checkpoint).
   broadcast_weights(params, replica_params);
-  // The statistics are those of the last pass run (partial when train.kl_stop ended it).
+  // The statistics are those of the last pass run (partial when train.kl_stop ended it);
+  // steps, stopped and grad_norm_max cover all passes.
   PpoStats pass_stats;
-  bool stop = false;
-  for (int pass = 0; pass < cfg_.sgd_iters && !stop; ++pass) {
+  int64_t steps = 0;
+  bool stopped = false;
+  double grad_norm_max = 0.0;
+  for (int pass = 0; pass < cfg_.sgd_iters && !stopped; ++pass) {
     const std::vector<int64_t> perm =
         permutation(n, static_cast<uint64_t>(cfg_.seed), shuffle_key, static_cast<uint32_t>(pass));
     pass_stats = PpoStats{};
-    for (int64_t m = 0; m < per_pass && !stop; ++m) {
+    for (int64_t m = 0; m < per_pass; ++m) {
       const int64_t* idx = perm.data() + m * mb;
       // Shard s holds samples [s mb / S, (s + 1) mb / S) of the minibatch.
       auto run = [&](int64_t s) {
@@ -231,14 +232,13 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
       // train.kl_stop: this minibatch's policy already moved too far from the sampling one;
       // its step is not taken, and neither are the rest of the iteration's.
       if (cfg_.kl_stop > 0 && mb_kl / static_cast<double>(mb) > cfg_.kl_stop) {
-        stop = true;
-        stats.stopped_early = true;
+        stopped = true;
         break;
       }
       float scale = 1.0f;
       if (cfg_.grad_clip > 0) {
         const double norm = summed_grad_norm(replica_params);
-        stats.grad_norm_max = std::max(stats.grad_norm_max, norm);
+        grad_norm_max = std::max(grad_norm_max, norm);
         if (norm > cfg_.grad_clip) scale = static_cast<float>(cfg_.grad_clip / (norm + 1e-6));
       }
       if (cfg_.fused_adam) {
@@ -254,13 +254,10 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
         }
         torch_adam_step(params, replica_params);
       }
-      ++stats.steps;
+      ++steps;
     }
   }
-  const int64_t steps = stats.steps;
-  const bool stopped = stats.stopped_early;
-  const double grad_norm_max = stats.grad_norm_max;
-  stats = pass_stats;
+  PpoStats stats = pass_stats;
   stats.kl_coeff = kl_.coeff();
   stats.steps = steps, stats.stopped_early = stopped, stats.grad_norm_max = grad_norm_max;
   if (stats.minibatches > 0) {
