@@ -380,3 +380,42 @@ TEST(VecEnv, AutoResetReportsFinishedEpisodes) {
 
 }  // namespace
 }  // namespace mtc
+
+namespace mtc {
+namespace {
+
+// A speed-cap action (a deviation for learning's sake outside the bottleneck): the driver
+// model drives the RV under the commanded cap, so a cap near 0 stops it and a high cap
+// lets it drive on; the ring refuses it (its reward penalises the commanded acceleration).
+TEST(SpeedCapAction, StopsAndReleasesTheFigureEightRv) {
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";
+  c.randomize_network = false;
+  c.action_kind = "speed_cap";
+  c.action_range[0] = 0.01;
+  c.action_range[1] = 15.0;
+  env::check(c);
+  env::Env e(c, 7);
+  std::vector<float> obs(e.vector_dim());
+  e.reset(nullptr, obs.data());
+  const int32_t rv = e.slots().vehicle(0);
+  ASSERT_GE(rv, 0);
+  const float stop = 0.0f, go = 15.0f;  // 0 is clipped to the range's 0.01
+  for (int i = 0; i < 200; ++i) e.step(&stop, nullptr, obs.data());
+  EXPECT_LT(e.state().speed_mps[rv], 0.05);
+  double fastest = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    e.step(&go, nullptr, obs.data());
+    fastest = std::max(fastest, e.state().speed_mps[rv]);
+  }
+  EXPECT_GT(fastest, 2.0);
+  EXPECT_LE(fastest, 15.0 + 1e-9);
+
+  env::EnvConfig ring = env::default_config("ring");
+  ring.action_kind = "speed_cap";
+  ring.action_range[0] = 0.01;
+  EXPECT_THROW(env::check(ring), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mtc

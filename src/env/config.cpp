@@ -145,8 +145,12 @@ void check(const EnvConfig& c) {
   if (c.env == "bottleneck" && c.action_kind != "speed_cap") {
     throw std::invalid_argument("the bottleneck's action is a speed cap (action.kind: speed_cap)");
   }
-  if (c.env != "bottleneck" && c.action_kind != "accel") {
-    throw std::invalid_argument("action.kind speed_cap exists only for the bottleneck");
+  // The ring's reward penalises the commanded acceleration, so its action must be one. The
+  // other environments' rewards do not read the action: a speed cap there is a deviation
+  // for learning's sake (docs/paper-vs-reference.md), the driver model then drives the RV.
+  if (c.env == "ring" && c.action_kind != "accel") {
+    throw std::invalid_argument(
+        "the ring's action is an acceleration (its reward penalises it): action.kind accel");
   }
   if (c.action_kind == "speed_cap" && c.action_range[0] <= 0.0) {
     throw std::invalid_argument("a speed cap range must be positive");
