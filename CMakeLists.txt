@@ -66,6 +66,7 @@ else()
 endif()
 add_subdirectory(bench)  # `mtc bench` runs the same google-benchmark cases
 add_subdirectory(apps/mtc)
+add_subdirectory(tools/probes)  # hand-written controllers: bounds on what control can gain
 
 if(MTC_BUILD_TESTS)
   enable_testing()

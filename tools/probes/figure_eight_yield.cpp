@@ -1,0 +1,52 @@
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "env/config.h"
+#include "env/environment.h"
+#include "probes.h"
+
+namespace mtc::probes {
+
+ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, double stop_m,
+                               uint64_t seed) {
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";  // [v_i / 30] + [x_i / L], vehicle id order
+  c.randomize_network = false;
+  c.radius_m = radius_m;
+  env::Env e(c, seed);
+  std::vector<float> obs(e.vector_dim());
+  e.reset(nullptr, obs.data());
+  const int32_t n = e.vector_dim() / 2, me = e.slots().vehicle(0);
+  const double lap = e.scenario().loop_length_m;
+  // The crossing's centre on the route: after "bottom" (r) and half the 9.4 m crossing lane,
+  // and half a lap later on the other approach.
+  const double c1 = radius_m + 4.7, c2 = c1 + lap / 2.0;
+  auto ahead = [&](double from, double to) {
+    const double d = std::fmod(to - from, lap);
+    return d < 0.0 ? d + lap : d;
+  };
+  env::StepResult r;
+  do {
+    const double x = obs[n + me] * lap, v = obs[me] * 30.0;
+    const double d1 = ahead(x, c1), d2 = ahead(x, c2);
+    const double to_mine = std::min(d1, d2), other = d1 < d2 ? c2 : c1;
+    bool foe = false;
+    for (int32_t j = 0; j < n; ++j) {
+      if (j == me) continue;
+      const double dj = ahead(obs[n + j] * lap, other);
+      foe = foe || dj < foe_m || dj > lap - 8.0;  // approaching, or still on the crossing
+    }
+    double a = 3.0;
+    if (foe_m > 0.0 && foe && to_mine < decide_m && to_mine > stop_m - 2.0) {
+      const double rest = to_mine - stop_m;
+      a = rest > 0.3 ? -v * v / (2.0 * rest) : -3.0;
+    }
+    const float act = static_cast<float>(std::clamp(a, -3.0, 3.0));
+    r = e.step(&act, nullptr, obs.data());
+  } while (!r.terminated && !r.truncated);
+  const env::EpisodeMetrics m = e.metrics();
+  return {m.mean_speed_mps, 0, m.collisions};
+}
+
+}  // namespace mtc::probes

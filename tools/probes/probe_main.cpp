@@ -1,0 +1,61 @@
+// mtc_probe: hand-written RV controllers over the paper's evaluation grids, beside the
+// all-HV baseline with the same environment seeds, as CSV on stdout. Usage:
+//   mtc_probe figure_eight [FOE_M DECIDE_M STOP_M]    (default 30 40 6)
+//   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
+// Seeds 1000..1009 (the evaluation protocol's rollouts per setting: 10).
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "probes.h"
+
+namespace {
+
+double arg(int argc, char** argv, int i, double fallback) {
+  return argc > i ? std::atof(argv[i]) : fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace mtc::probes;
+  const std::string env = argc > 1 ? argv[1] : "";
+  const int seeds = 10;
+  if (env == "figure_eight") {
+    const double foe = arg(argc, argv, 2, 30), decide = arg(argc, argv, 3, 40),
+                 stop = arg(argc, argv, 4, 6);
+    std::printf("radius_m,never_yields_mps,yields_mps,gain_pct,collisions\n");
+    for (double r = 18; r <= 32; r += 2) {
+      double base = 0, ctl = 0;
+      long coll = 0;
+      for (int s = 0; s < seeds; ++s) {
+        base += figure_eight_yield(r, 0, 0, 0, 1000 + s).mean_speed_mps;
+        const ProbeResult p = figure_eight_yield(r, foe, decide, stop, 1000 + s);
+        ctl += p.mean_speed_mps;
+        coll += p.collisions;
+      }
+      std::printf("%.0f,%.3f,%.3f,%+.1f,%ld\n", r, base / seeds, ctl / seeds,
+                  100.0 * (ctl / base - 1.0), coll);
+    }
+    return 0;
+  }
+  if (env == "intersection") {
+    const double stop = arg(argc, argv, 2, 30), hold = arg(argc, argv, 3, 5);
+    std::printf("controller,mean_speed_mps,ew_stopped,collisions\n");
+    for (const double h : {0.0, hold}) {
+      double speed = 0, ew = 0;
+      long coll = 0;
+      for (int s = 0; s < seeds; ++s) {
+        const ProbeResult p = intersection_hold(stop, h, 1000 + s);
+        speed += p.mean_speed_mps;
+        ew += p.ew_stopped;
+        coll += p.collisions;
+      }
+      std::printf("%s,%.3f,%.1f,%ld\n", h > 0 ? "hold" : "never_holds", speed / seeds, ew / seeds,
+                  coll);
+    }
+    return 0;
+  }
+  std::fprintf(stderr, "usage: mtc_probe figure_eight|intersection [parameters]\n");
+  return 2;
+}

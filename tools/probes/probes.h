@@ -1,0 +1,26 @@
+#pragma once
+// Hand-written RV controllers on the native engine, for bounds on what control can gain.
+// Each returns the paper's metrics of one episode with the given environment seed.
+#include <cstdint>
+
+namespace mtc::probes {
+
+struct ProbeResult {
+  double mean_speed_mps = 0.0;
+  int32_t ew_stopped = 0;  // intersection: east/west vehicles stopped at the end
+  int64_t collisions = 0;
+};
+
+// Figure eight: the RV drives at full acceleration (the safe speed and crossing leaders cap
+// it) except that, within `decide_m` of its next crossing, it stops `stop_m` before it while
+// any vehicle is within `foe_m` of the crossing on the other approach (or on it): it lets
+// the whole foe platoon through instead of alternating with it. foe_m = 0: never yields.
+ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, double stop_m,
+                               uint64_t seed);
+
+// Intersection: each controlled RV on a north/south approach stops `stop_m` before the
+// junction and holds `hold_s` seconds, then drives on; hold_s = 0: never holds. All other
+// times it asks for the HV acceleration (2.6 m/s^2; the caps keep it safe).
+ProbeResult intersection_hold(double stop_m, double hold_s, uint64_t seed);
+
+}  // namespace mtc::probes
