@@ -10,6 +10,7 @@
 #include "rl/gaussian.h"
 #include "rl/networks.h"
 #include "rl/ppo.h"
+#include "rl/rollout.h"
 #include "rl/shard_adam.h"
 #include "sim/rng.h"
 
@@ -419,6 +420,42 @@ TEST(TrainConfig, LinearScheduleFallsFromLrToZero) {
   EXPECT_DOUBLE_EQ(scheduled_lr(t, 2), 0.5e-3);
   EXPECT_DOUBLE_EQ(scheduled_lr(t, 4), 0.0);
   EXPECT_DOUBLE_EQ(scheduled_lr(t, 9), 0.0);  // a resumed run past its end
+}
+
+}  // namespace
+}  // namespace mtc::rl
+
+namespace mtc::rl {
+namespace {
+
+// train.bootstrap_horizon: a step cut by the horizon bootstraps from the value of the state
+// its action was taken in (cut, not done); without it the return ends there (done), as FLOW
+// + RLlib did. A segment's last step keeps that bootstrap too.
+TEST(Rollout, HorizonCutsBootstrapOnlyWhenAskedTo) {
+  env::EnvConfig c = env::default_config("ring");
+  c.observation = "precise";
+  c.warmup_steps = 10;
+  c.horizon_steps = 20;
+  for (const bool on : {false, true}) {
+    env::VecEnv vec(c, 2, 3, 1);
+    NetSpec spec;
+    spec.input_dim = vec.vector_dim();
+    Rollout ro(vec, make_actor_critic(spec, 1, 4), c.action_range[0], c.action_range[1], 5);
+    ro.set_bootstrap_horizon(on);
+    SampleBatch b;
+    RolloutStats stats;
+    ro.collect(40, 0, 0, false, b, stats);
+    ASSERT_EQ(stats.episodes.size(), 4u);
+    for (int64_t e = 0; e < 2; ++e) {
+      for (int64_t t = 0; t < 40; ++t) {
+        const int64_t s = e * 40 + t;
+        const bool horizon = t % 20 == 19;
+        EXPECT_EQ(b.done[s], horizon && !on) << s;
+        EXPECT_EQ(b.cut[s], horizon && on) << s;
+        if (horizon && on) EXPECT_EQ(b.next_values[s], b.values[s]) << s;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -112,9 +112,11 @@ void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, 
       out.rewards[s] = rewards_[i];
       // FLOW ends an episode at the horizon with done = True, so RLlib did not bootstrap
       // there; a crash ends it too.
-      out.done[s] = terminated_[i] || truncated_[i];
-      out.cut[s] = 0;
-      out.next_values[s] = 0.0f;
+      const bool horizon_cut = bootstrap_horizon_ && truncated_[i] && !terminated_[i];
+      out.done[s] = (terminated_[i] || truncated_[i]) && !horizon_cut;
+      out.cut[s] = horizon_cut;
+      // The next observation already is the next episode's: V(s_T) ~ V(s_{T-1}), 0.1-0.5 s apart.
+      out.next_values[s] = horizon_cut ? values_[i] : 0.0f;
     }
     for (auto& f : vec_.take_finished()) stats.episodes.push_back(std::move(f));
   }
@@ -124,7 +126,7 @@ void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, 
     auto v = model_->value(input()).contiguous();
     for (int64_t i = 0; i < n_; ++i) {
       const int64_t s = i * steps + steps - 1;
-      if (!out.done[s]) {
+      if (!out.done[s] && !out.cut[s]) {
         out.cut[s] = 1;
         out.next_values[s] = v.data_ptr<float>()[i];
       }

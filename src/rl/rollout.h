@@ -39,6 +39,13 @@ class Rollout {
 
   const env::Batch& batch() const { return batch_; }
 
+  // Horizon truncations bootstrap from the value of the state the last action was taken in,
+  // instead of ending the return there as FLOW + RLlib did. The horizon is not part of the
+  // task and not in the observation, so without it the value targets depend on the unseen
+  // time left (Pardo et al. 2018, "Time limits in reinforcement learning"). Crashes still
+  // end the return.
+  void set_bootstrap_horizon(bool on) { bootstrap_horizon_ = on; }
+
  private:
   torch::Tensor input();  // the current observations as the network's input
 
@@ -46,6 +53,7 @@ class Rollout {
   ActorCritic model_;
   double low_, high_;
   uint64_t seed_;
+  bool bootstrap_horizon_ = false;
   int64_t n_, a_dim_;
   std::vector<uint8_t> images_, terminated_, truncated_;
   std::vector<float> vectors_, rewards_, env_actions_, raw_, dist_, logp_, values_;

@@ -55,6 +55,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "clip each minibatch gradient's global L2 norm to this (0: off, the reference)");
   add("kl_stop", T::kDouble, &t.kl_stop, 0, 1e9,
       "end an iteration's SGD passes once a minibatch's mean KL exceeds this (0: off)");
+  add("bootstrap_horizon", T::kBool, &t.bootstrap_horizon, 0, 0,
+      "an episode cut by the horizon bootstraps from the value of its last state (false: the "
+      "return ends there, as FLOW + RLlib did)");
   add("free_log_std", T::kBool, &t.free_log_std, 0, 0,
       "policy log-std: a learned vector, the same in every state (false: a network output, "
       "the reference)");

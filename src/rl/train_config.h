@@ -31,8 +31,11 @@ struct TrainConfig {
   std::string lr_schedule = "constant";
   // Stability switches for learning's sake (docs/paper-vs-reference.md rows 29-32; all off
   // in the reference, whose RLlib 1.5 PPO had none of them on):
-  double grad_clip = 0.0;     // > 0: clip the minibatch gradient's global L2 norm to this
-  double kl_stop = 0.0;       // > 0: end an iteration's SGD passes once a minibatch's KL exceeds it
+  double grad_clip = 0.0;  // > 0: clip the minibatch gradient's global L2 norm to this
+  double kl_stop = 0.0;    // > 0: end an iteration's SGD passes once a minibatch's KL exceeds it
+  // Horizon truncations bootstrap from the value function instead of ending the return (FLOW
+  // ends an episode at the horizon with done = True, so RLlib did not bootstrap there).
+  bool bootstrap_horizon = false;
   bool free_log_std = false;  // the policy's log-std a learned vector, not a network output
   double log_std_init = 0.0;  // its initial value (free_log_std only)
   // The CNN policy's output layer: xavier (the reference) or small (normc 0.01, as RLlib's

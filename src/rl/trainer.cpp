@@ -132,6 +132,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
           cfg.train, opt.threads);
   Rollout rollout(vec, ppo.model(), cfg.env.action_range[0], cfg.env.action_range[1],
                   static_cast<uint64_t>(cfg.train.seed));
+  rollout.set_bootstrap_horizon(cfg.train.bootstrap_horizon);
 
   // Deterministic evaluation on the environment's evaluation setting, seeds apart from
   // training's.
