@@ -419,3 +419,44 @@ TEST(SpeedCapAction, StopsAndReleasesTheFigureEightRv) {
 
 }  // namespace
 }  // namespace mtc
+
+namespace mtc {
+namespace {
+
+// action.repeat K: one RL step is K simulation steps under the same action, with their
+// rewards summed, and the episode still ends at the horizon (ceil(horizon / K) RL steps).
+TEST(ActionRepeat, IsKStepsOfTheSameActionWithTheirRewardsSummed) {
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";
+  c.randomize_network = false;
+  c.warmup_steps = 20;
+  c.horizon_steps = 95;
+  env::EnvConfig c4 = c;
+  c4.action_repeat = 4;
+  env::Env one(c, 11), four(c4, 11);
+  std::vector<float> o1(one.vector_dim()), o4(four.vector_dim());
+  one.reset(nullptr, o1.data());
+  four.reset(nullptr, o4.data());
+  int decisions = 0;
+  env::StepResult r4;
+  do {
+    const float a = decisions % 2 ? 2.0f : -1.5f;
+    r4 = four.step(&a, nullptr, o4.data());
+    double sum = 0.0;
+    env::StepResult r1;
+    for (int k = 0; k < 4 && !r1.truncated; ++k) {
+      r1 = one.step(&a, nullptr, o1.data());
+      sum += r1.reward;
+    }
+    ++decisions;
+    EXPECT_NEAR(r4.reward, sum, 1e-5);
+    EXPECT_EQ(r4.truncated, r1.truncated);
+    EXPECT_EQ(o4, o1);
+  } while (!r4.truncated && decisions < 100);
+  EXPECT_EQ(decisions, env::decisions_per_episode(c4));
+  EXPECT_EQ(decisions, 24);  // 95 steps: 23 x 4 + 3
+  EXPECT_EQ(four.metrics().mean_speed_mps, one.metrics().mean_speed_mps);
+}
+
+}  // namespace
+}  // namespace mtc

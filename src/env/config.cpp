@@ -91,6 +91,8 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
       {"accel", "speed_cap"});
   add("action.range", T::kDoubleRange, c.action_range, -100, 100, "bounds of each slot's action");
   add("action.slots", T::kInt, &c.slots, 1, 64, "controlled RVs (FIFO)");
+  add("action.repeat", T::kInt, &c.action_repeat, 1, 1000,
+      "simulation steps each action holds for; their rewards add up (1: the paper)");
   add("observation.kind", T::kChoice, &c.observation, 0, 0, "image, precise or position",
       e == "ring" ? std::vector<std::string>{"image", "precise", "position"}
                   : std::vector<std::string>{"image", "precise"});

@@ -35,6 +35,9 @@ struct EnvConfig {
   std::string action_kind = "accel";  // accel (m/s^2) | speed_cap (m/s)
   double action_range[2] = {-1.0, 1.0};
   int slots = 1;  // controlled RVs (FIFO); an RV beyond this drives and looks like an HV
+  // Simulation steps each action holds for (1: the paper); the horizon stays in simulation
+  // steps, so an episode has ceil(horizon / repeat) RL steps.
+  int action_repeat = 1;
 
   // --- observations ---
   std::string observation = "image";  // image | precise | position (ring only)
@@ -77,6 +80,10 @@ std::string read_env_name(const std::string& path, const std::string& expected_e
 // Applies "key=value" overrides (the CLI's --set) on top of c.
 void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values);
 void check(const EnvConfig& c);
+// RL steps (decisions) in an episode: the horizon over the action repeat, rounded up.
+inline int decisions_per_episode(const EnvConfig& c) {
+  return (c.horizon_steps + c.action_repeat - 1) / c.action_repeat;
+}
 
 // The resolved config as YAML (saved into run folders; loads back to the same config).
 std::string to_yaml(EnvConfig c);

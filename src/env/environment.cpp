@@ -126,14 +126,34 @@ StepResult Env::step(const float* actions, uint8_t* image, float* vec) {
     observe(image, vec);
     return r;
   }
+  for (int32_t k = 0; k < cfg_.slots; ++k) {
+    clipped_[k] = std::clamp(actions[k], static_cast<float>(cfg_.action_range[0]),
+                             static_cast<float>(cfg_.action_range[1]));
+  }
+  // action.repeat (1: the paper): the actions hold for that many simulation
+  // steps, whose rewards add up; the episode still ends at its horizon or a crash.
+  double reward = 0.0;
+  for (int32_t rep = 0; rep < cfg_.action_repeat && !r.terminated && !r.truncated; ++rep) {
+    const float step_reward = sim_step();
+    r.crashed = last_step_crashed();
+    reward += r.crashed ? 0.0 : step_reward;  // the reference gives 0 on a crash
+    r.terminated = r.crashed;
+    r.truncated = !r.terminated && t_ >= sc.horizon_steps;
+    slots_->update(s_);
+  }
+  r.reward = static_cast<float>(reward);
+  observe(image, vec);
+  return r;
+}
+
+float Env::sim_step() {
+  const scenarios::Scenario& sc = *sc_;
   const bool speed_cap = cfg_.action_kind == "speed_cap";
   for (int32_t id = 0; id < s_.capacity(); ++id) {
     // RVs outside the slots drive like HVs (the bottleneck's get the lane limit as cap).
     s_.control[id] = static_cast<uint8_t>(sim::Control::kDriver);
   }
   for (int32_t k = 0; k < cfg_.slots; ++k) {
-    clipped_[k] = std::clamp(actions[k], static_cast<float>(cfg_.action_range[0]),
-                             static_cast<float>(cfg_.action_range[1]));
     const int32_t id = slots_->vehicle(k);
     if (id < 0) continue;
     s_.control[id] =
@@ -144,23 +164,19 @@ StepResult Env::step(const float* actions, uint8_t* image, float* vec) {
   ++t_;
   recorder_->add(s_, sc.warmup_steps + t_);
   arrivals_[static_cast<size_t>(s_.step) % arrivals_.size()] = s_.arrivals;
+  return static_cast<float>(compute_reward(reward_kind_, cfg_, sc, s_, *slots_, clipped_.data(),
+                                           outflow_vph(cfg_.outflow_window_s)));
+}
 
+bool Env::last_step_crashed() const {
   // A crash of a controlled RV (as follower or as leader) terminates the episode.
-  if (s_.last_step_collisions > 0) {
-    const uint8_t* ctl = slots_->controlled();
-    for (int32_t id = 0; id < s_.capacity() && !r.crashed; ++id) {
-      if (!s_.active[id] || s_.gap_m[id] >= 0.0) continue;
-      r.crashed = ctl[id] || (s_.leader[id] >= 0 && ctl[s_.leader[id]]);
-    }
+  if (s_.last_step_collisions == 0) return false;
+  const uint8_t* ctl = slots_->controlled();
+  for (int32_t id = 0; id < s_.capacity(); ++id) {
+    if (!s_.active[id] || s_.gap_m[id] >= 0.0) continue;
+    if (ctl[id] || (s_.leader[id] >= 0 && ctl[s_.leader[id]])) return true;
   }
-  r.reward = static_cast<float>(compute_reward(reward_kind_, cfg_, sc, s_, *slots_, clipped_.data(),
-                                               outflow_vph(cfg_.outflow_window_s)));
-  if (r.crashed) r.reward = 0.0f;  // the reference gives 0 on a crash
-  r.terminated = r.crashed;
-  r.truncated = !r.terminated && t_ >= sc.horizon_steps;
-  slots_->update(s_);
-  observe(image, vec);
-  return r;
+  return false;
 }
 
 void Env::render_view(int32_t k, uint8_t* out) {

@@ -73,6 +73,10 @@ class Env {
 
  private:
   double outflow_vph(double window_s) const;
+  // One simulation step under the clipped actions of the slots' RVs; returns its reward.
+  float sim_step();
+  // Whether the last simulation step's collisions involved a controlled RV.
+  bool last_step_crashed() const;
   int32_t views() const { return cfg_.camera_fixed ? 1 : cfg_.slots; }
   // Renders view k (slot k's RV, or the fixed view) into out.
   void render_view(int32_t k, uint8_t* out);

@@ -166,7 +166,8 @@ int resolved_shards(const RunConfig& r) {
 }
 
 int64_t steps_per_env(const RunConfig& r) {
-  const int64_t total = static_cast<int64_t>(r.env.horizon_steps) * r.train.episodes_per_batch;
+  const int64_t total =
+      static_cast<int64_t>(env::decisions_per_episode(r.env)) * r.train.episodes_per_batch;
   return (total + r.train.envs - 1) / r.train.envs;
 }
 

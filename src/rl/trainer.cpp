@@ -166,7 +166,8 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
 
   const std::string metric_name = vec.env(0).scenario().paper_metric;
   const int64_t steps = steps_per_env(cfg);
-  const int64_t episodes_per_env = std::max<int64_t>(1, steps / cfg.env.horizon_steps);
+  const int64_t episodes_per_env =
+      std::max<int64_t>(1, steps / env::decisions_per_episode(cfg.env));
   const bool tty = isatty(fileno(stderr));
   // Test hook: SIGKILL this process half-way through iteration N (after its rollout), to
   // check that a resumed run ends with the weights of an uninterrupted one.
@@ -209,7 +210,7 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
     l.sgd_steps = ps.steps, l.lr = lr, l.grad_norm = ps.grad_norm_max;
     if (eval_rollout && (it + 1) % cfg.train.eval_every == 0) {
       RolloutStats es;
-      eval_rollout->collect(cfg.env.horizon_steps, 0, 0, true, eval_batch, es);
+      eval_rollout->collect(env::decisions_per_episode(cfg.env), 0, 0, true, eval_batch, es);
       double sum = 0.0;
       for (const auto& e : es.episodes) sum += e.metrics.paper_value(metric_name);
       l.eval_metric = es.episodes.empty() ? NAN : sum / static_cast<double>(es.episodes.size());
