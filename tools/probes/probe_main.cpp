@@ -2,6 +2,7 @@
 // all-HV baseline with the same environment seeds, as CSV on stdout. Usage:
 //   mtc_probe figure_eight [FOE_M DECIDE_M STOP_M]    (default 30 40 6)
 //   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
+//   mtc_probe bottleneck                              (RV speed caps 4..23 m/s)
 // Seeds 1000..1009 (the evaluation protocol's rollouts per setting: 10).
 #include <cstdio>
 #include <cstdlib>
@@ -56,6 +57,22 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  std::fprintf(stderr, "usage: mtc_probe figure_eight|intersection [parameters]\n");
+  if (env == "bottleneck") {
+    std::printf("inflow_vph,rv_cap_mps,outflow_vph,collisions\n");
+    for (const double f : {2300.0, 2500.0}) {
+      for (const double cap : {4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 18.0, 23.0}) {
+        double out = 0;
+        long coll = 0;
+        for (int s = 0; s < seeds; ++s) {
+          const ProbeResult p = bottleneck_cap(f, cap, 1000 + s);
+          out += p.mean_speed_mps;
+          coll += p.collisions;
+        }
+        std::printf("%.0f,%.0f,%.1f,%ld\n", f, cap, out / seeds, coll);
+      }
+    }
+    return 0;
+  }
+  std::fprintf(stderr, "usage: mtc_probe figure_eight|intersection|bottleneck [parameters]\n");
   return 2;
 }

@@ -23,4 +23,9 @@ ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, d
 // times it asks for the HV acceleration (2.6 m/s^2; the caps keep it safe).
 ProbeResult intersection_hold(double stop_m, double hold_s, uint64_t seed);
 
+// Bottleneck: every controlled RV capped at one speed for the whole episode (metering the
+// inflow ahead of the zipper merges); the result's mean_speed_mps field holds the outflow
+// over the paper's last 500 s (veh/h). cap_mps = 23: the lane limit, no control.
+ProbeResult bottleneck_cap(double inflow_vph, double cap_mps, uint64_t seed);
+
 }  // namespace mtc::probes
