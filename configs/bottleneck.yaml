@@ -14,6 +14,7 @@ action:
   kind: speed_cap  # accel (m/s^2) or speed_cap (m/s)
   range: [0.01, 23]  # bounds of each slot's action
   slots: 15  # controlled RVs (FIFO)
+  repeat: 1  # simulation steps each action holds for (1: the paper; a switch for learning's sake)
 observation:
   kind: image  # image, precise or position
   camera:

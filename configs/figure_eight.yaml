@@ -16,6 +16,7 @@ action:
   kind: accel  # accel (m/s^2) or speed_cap (m/s)
   range: [-3, 3]  # bounds of each slot's action
   slots: 1  # controlled RVs (FIFO)
+  repeat: 1  # simulation steps each action holds for (1: the paper; a switch for learning's sake)
 observation:
   kind: image  # image, precise or position
   camera:
@@ -26,4 +27,5 @@ observation:
   history_frames: 1  # each view as its last K frames, newest first (paper: 1)
   history_stride_steps: 1  # steps between the frames of the history
 reward:
+  kind: desired_velocity  # desired_velocity (paper) or mean_speed (the paper's metric / v_des; a switch for learning's sake)
   desired_velocity_mps: 10  # figure eight: paper 10, reference 20; merge 20

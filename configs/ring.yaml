@@ -17,6 +17,7 @@ action:
   kind: accel  # accel (m/s^2) or speed_cap (m/s)
   range: [-1, 1]  # bounds of each slot's action
   slots: 1  # controlled RVs (FIFO)
+  repeat: 1  # simulation steps each action holds for (1: the paper; a switch for learning's sake)
 observation:
   kind: image  # image, precise or position
   camera:

@@ -460,3 +460,29 @@ TEST(ActionRepeat, IsKStepsOfTheSameActionWithTheirRewardsSummed) {
 
 }  // namespace
 }  // namespace mtc
+
+namespace mtc {
+namespace {
+
+// reward.kind mean_speed (figure eight): the paper's metric per step, over v_des.
+TEST(Reward, FigureEightMeanSpeedIsTheMeanSpeedOverVdes) {
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";
+  c.reward_kind = "mean_speed";
+  env::Env e(c, 3);
+  std::vector<float> obs(e.vector_dim());
+  e.reset(nullptr, obs.data());
+  const float a = 0.5f;
+  const env::StepResult r = e.step(&a, nullptr, obs.data());
+  double v = 0.0;
+  int n = 0;
+  for (int32_t id = 0; id < e.state().capacity(); ++id) {
+    if (e.state().active[id]) v += e.state().speed_mps[id], ++n;
+  }
+  ASSERT_EQ(n, 14);
+  EXPECT_NEAR(r.reward, v / n / 10.0, 1e-6);
+  EXPECT_NE(r.reward, env::desired_velocity(e.state(), 10.0));
+}
+
+}  // namespace
+}  // namespace mtc

@@ -117,6 +117,12 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
     add("reward.accel_penalty", T::kDouble, &c.reward_accel_penalty, 0, 100,
         "weight of mean |a_RV|");
   }
+  if (e == "figure_eight") {
+    add("reward.kind", T::kChoice, &c.reward_kind, 0, 0,
+        "desired_velocity (paper) or mean_speed (the paper's metric / v_des, FLOW's evaluate "
+        "reward)",
+        {"desired_velocity", "mean_speed"});
+  }
   if (e == "figure_eight" || e == "merge") {
     add("reward.desired_velocity_mps", T::kDouble, &c.desired_velocity_mps, 0.1, 100,
         "figure eight: paper 10, reference 20; merge 20");

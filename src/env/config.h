@@ -55,7 +55,11 @@ struct EnvConfig {
   double reward_speed_weight = 1.0;  // ring: w mean(v) - c mean|a|  (reference w = 0.2)
   double reward_accel_penalty = 4.0;
   double desired_velocity_mps = 10.0;  // figure eight (paper 10, reference 20), merge 20
-  double headway_weight = 0.1;         // merge: + alpha sum_slots min(h_i - h_max, 0)
+  // Figure eight: "desired_velocity" (the paper's) or "mean_speed" (mean(v) / v_des). The
+  // paper's reward is highest for equal speeds, so it does not rank controllers by the mean
+  // speed the paper reports (results/learning/README.md); the mean speed does.
+  std::string reward_kind = "desired_velocity";
+  double headway_weight = 0.1;  // merge: + alpha sum_slots min(h_i - h_max, 0)
   double headway_max_s = 1.0;
   bool reward_clip_at_zero = true;  // merge
   double stop_penalty = 0.2;        // intersection: - 0.2 x (vehicles at a standstill)

@@ -8,7 +8,9 @@ namespace mtc::env {
 
 RewardKind reward_kind(const EnvConfig& c) {
   if (c.env == "ring") return RewardKind::kWave;
-  if (c.env == "figure_eight") return RewardKind::kDesiredVelocity;
+  if (c.env == "figure_eight") {
+    return c.reward_kind == "mean_speed" ? RewardKind::kMeanSpeed : RewardKind::kDesiredVelocity;
+  }
   if (c.env == "intersection") return RewardKind::kDelay;
   if (c.env == "merge") return RewardKind::kMergeHeadway;
   return RewardKind::kOutflow;
@@ -48,6 +50,15 @@ double compute_reward(RewardKind kind, const EnvConfig& c, const scenarios::Scen
     }
     case RewardKind::kDesiredVelocity:
       return desired_velocity(s, c.desired_velocity_mps);
+    case RewardKind::kMeanSpeed: {
+      // The paper's metric, on the desired-velocity reward's scale (1 = everyone at v_des).
+      double v = 0.0;
+      int32_t n = 0;
+      for (int32_t id = 0; id < s.capacity(); ++id) {
+        if (s.active[id]) v += s.speed_mps[id], ++n;
+      }
+      return n ? v / n / c.desired_velocity_mps : 0.0;
+    }
     case RewardKind::kDelay: {
       // -dt sum_i (Vmax - v_i)/Vmax / (n + eps) - 0.2 x (vehicles at a standstill).
       double vmax = 0.0;

@@ -7,7 +7,7 @@
 
 namespace mtc::env {
 
-enum class RewardKind { kWave, kDesiredVelocity, kDelay, kMergeHeadway, kOutflow };
+enum class RewardKind { kWave, kDesiredVelocity, kMeanSpeed, kDelay, kMergeHeadway, kOutflow };
 
 RewardKind reward_kind(const EnvConfig& c);
 
