@@ -284,8 +284,20 @@ TEST(EvalRecipes, TodaysDeviations) {
   EXPECT_EQ(img.env.history_stride_steps, 5);
   EXPECT_EQ(img.train.policy_head_init, "small");
   EXPECT_DOUBLE_EQ(img.train.log_std_min, -1.0);
+  // Intersection, both observations: a speed cap held for one second, the batch kept at
+  // 2400 samples.
+  for (const std::string obs : {"image", "precise"}) {
+    rl::RunConfig c = fast_config("intersection", obs);
+    eval::apply_recipe(c, eval::recipe_path("intersection", obs, recipes_in_tree()));
+    EXPECT_EQ(c.env.action_kind, "speed_cap") << obs;
+    EXPECT_DOUBLE_EQ(c.env.action_range[0], 0.01) << obs;
+    EXPECT_DOUBLE_EQ(c.env.action_range[1], 20.0) << obs;
+    EXPECT_EQ(c.env.action_repeat, 10) << obs;
+    EXPECT_EQ(c.train.episodes_per_batch, 60) << obs;
+    EXPECT_EQ(env::decisions_per_episode(c.env) * c.train.episodes_per_batch, 2400) << obs;
+  }
   // The other environments train as the paper (no recipe file: no deviation).
-  for (const std::string env : {"figure_eight", "intersection", "merge", "bottleneck"}) {
+  for (const std::string env : {"figure_eight", "merge", "bottleneck"}) {
     for (const std::string obs : {"image", "precise"}) {
       rl::RunConfig c = fast_config(env, obs);
       EXPECT_TRUE(eval::apply_recipe(c, eval::recipe_path(env, obs, recipes_in_tree())).empty());
