@@ -378,5 +378,69 @@ TEST(VecEnv, AutoResetReportsFinishedEpisodes) {
   EXPECT_EQ(v.env(0).rl_step(), 5);  // the new episodes are running
 }
 
+TEST(VecEnv, NextStepAutoresetKeepsTheFinalObservationThenResets) {
+  env::EnvConfig c = env::default_config("ring");
+  c.observation = "precise";
+  c.warmup_steps = 10;
+  c.horizon_steps = 20;
+  auto make_batch = [](std::vector<float>& vecs, std::vector<float>& rewards,
+                       std::vector<uint8_t>& term, std::vector<uint8_t>& trunc) {
+    return env::Batch{nullptr, vecs.data(), rewards.data(), term.data(), trunc.data()};
+  };
+  std::vector<float> va(3), ra(1), vb(3), rb(1), first(3);
+  std::vector<uint8_t> ta(1), ua(1), tb(1), ub(1);
+  env::VecEnv same(c, 1, 3, 1), next(c, 1, 3, 1);
+  next.set_autoreset(env::Autoreset::kNextStep);
+  const env::Batch a = make_batch(va, ra, ta, ua), b = make_batch(vb, rb, tb, ub);
+  same.reset(a);
+  next.reset(b);
+  std::vector<float> actions(1, 0.5f);
+  for (int t = 1; t <= 20; ++t) {
+    same.step(actions.data(), a);
+    next.step(actions.data(), b);
+    if (t < 20) EXPECT_EQ(va, vb) << t;
+  }
+  ASSERT_TRUE(ua[0] && ub[0]);
+  EXPECT_EQ(ra, rb);
+  EXPECT_NE(va, vb);  // same-step: the next episode's first observation; next-step: the last
+  first = va;
+  ASSERT_EQ(next.take_finished().size(), 1u);
+  next.step(actions.data(), b);  // the reset step: actions ignored, nothing reported
+  EXPECT_EQ(vb, first);
+  EXPECT_EQ(rb[0], 0.0f);
+  EXPECT_FALSE(tb[0] || ub[0]);
+  EXPECT_EQ(next.env(0).rl_step(), 0);
+  EXPECT_TRUE(next.take_finished().empty());
+  same.step(actions.data(), a);
+  next.step(actions.data(), b);
+  EXPECT_EQ(va, vb);  // then both run the same second episode
+  EXPECT_EQ(ra, rb);
+}
+
+TEST(PreciseBounds, EveryObservationOfEveryEnvironmentLiesWithin) {
+  for (const char* name : {"ring", "figure_eight", "intersection", "merge", "bottleneck"}) {
+    env::EnvConfig c = env::default_config(name);
+    c.observation = "precise";
+    c.horizon_steps = std::min(c.horizon_steps, 300);
+    env::Env e(c, 11);
+    const int32_t d = e.vector_dim();
+    std::vector<float> obs(d), lo(d), hi(d);
+    env::precise_bounds(env::precise_kind(c), c, e.scenario(), lo.data(), hi.data());
+    std::vector<float> actions(c.slots);
+    e.reset(nullptr, obs.data());
+    for (int t = 0; t < c.horizon_steps; ++t) {
+      for (int32_t k = 0; k < c.slots; ++k)  // bang-bang actions push speeds and gaps around
+        actions[k] = static_cast<float>((t / 25 + k) % 2 ? c.action_range[1] : c.action_range[0]);
+      const env::StepResult r = e.step(actions.data(), nullptr, obs.data());
+      for (int32_t k = 0; k < d; ++k) {
+        ASSERT_LE(lo[k], obs[k]) << name << " entry " << k << " step " << t;
+        ASSERT_GE(hi[k], obs[k]) << name << " entry " << k << " step " << t;
+      }
+      if (r.terminated || r.truncated) break;
+    }
+    for (int32_t k = 0; k < d; ++k) EXPECT_LT(lo[k], hi[k]) << name << " entry " << k;
+  }
+}
+
 }  // namespace
 }  // namespace mtc

@@ -195,10 +195,11 @@ EnvConfig load_config(const std::string& path, const std::string& expected_env) 
   return c;
 }
 
-void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values) {
+void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values,
+                     const std::string& source) {
   for (const std::string& kv : key_values) {
-    if (kv.rfind("env=", 0) == 0) throw io::ConfigError("--set cannot change the environment");
-    io::apply_key_value(kv, config_schema(c));
+    if (kv.rfind("env=", 0) == 0) throw io::ConfigError(source + " cannot change the environment");
+    io::apply_key_value(kv, config_schema(c), source);
   }
   check(c);
 }

@@ -74,8 +74,9 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c);
 EnvConfig load_config(const std::string& path, const std::string& expected_env = "");
 // The file's top-level `env:` value (checked against expected_env when one is given).
 std::string read_env_name(const std::string& path, const std::string& expected_env = "");
-// Applies "key=value" overrides (the CLI's --set) on top of c.
-void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values);
+// Applies "key=value" overrides (the CLI's --set) on top of c; `source` labels errors.
+void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values,
+                     const std::string& source = "--set");
 void check(const EnvConfig& c);
 
 // The resolved config as YAML (saved into run folders; loads back to the same config).

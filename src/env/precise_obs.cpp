@@ -59,6 +59,86 @@ int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
   return 0;
 }
 
+void precise_bounds(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc, float* lo,
+                    float* hi) {
+  const sim::Network& net = sc.network;
+  const int32_t dim = precise_dim(kind, c, sc);
+  double vmax = 0.0;
+  for (const sim::VehicleType& t : sc.params.types) vmax = std::max(vmax, t.max_speed_mps);
+  const double capacity = sc.initial.capacity();
+  auto set = [&](int32_t from, int32_t to, double a, double b) {
+    for (int32_t k = from; k < to; ++k)
+      lo[k] = static_cast<float>(a), hi[k] = static_cast<float>(b);
+  };
+  switch (kind) {
+    case PreciseKind::kRingHeadway:
+    case PreciseKind::kRingPosition: {
+      // A headway is at most one lap; the longest lap is the larger of the fixed length and
+      // the top of the training range.
+      const double norm = c.ring_length_range_m[1];
+      const double lap = std::max<double>(c.ring_length_m, c.ring_length_range_m[1]) / norm;
+      if (kind == PreciseKind::kRingPosition) {
+        set(0, 1, -lap, lap);
+        return;
+      }
+      set(0, 1, 0.0, vmax / 15.0);
+      set(1, 2, -vmax / 15.0, vmax / 15.0);
+      set(2, 3, -lap, lap);
+      return;
+    }
+    case PreciseKind::kAllVehicles: {
+      const int32_t n = sc.initial.capacity();
+      set(0, n, 0.0, vmax / 30.0);
+      set(n, 2 * n, 0.0, 1.0);  // position along the lap / lap length
+      return;
+    }
+    case PreciseKind::kApproaches: {
+      const auto& in = group(sc, "obs_incoming");
+      double longest = 0.0, shortest = 1e300;
+      for (const sim::Lane& l : net.lanes) {
+        longest = std::max(longest, l.length_m), shortest = std::min(shortest, l.length_m);
+      }
+      int32_t k = 0;
+      for (size_t lane = 0; lane < in.lanes.size(); ++lane) {
+        for (int32_t j = 0; j < 2; ++j, k += 3) {
+          set(k, k + 1, 0.0, vmax / 25.0);
+          set(k + 1, k + 2, 0.0, longest / 100.0);
+          set(k + 2, k + 3, 0.0, 1.0);
+        }
+      }
+      for (; k < dim; k += 2) {
+        set(k, k + 1, 0.0, 5.0 * capacity / shortest);
+        set(k + 1, k + 2, 0.0, vmax / 25.0);
+      }
+      return;
+    }
+    case PreciseKind::kSlotNeighbours: {
+      // Speeds over 30 m/s; a missing leader reads as one at 30 m/s; gaps over the total
+      // lane length, which no gap along a route exceeds.
+      const double v = vmax / 30.0;
+      for (int32_t k = 0; k < c.slots; ++k) {
+        float* l = lo + 5 * k;
+        float* h = hi + 5 * k;
+        const float b[5][2] = {{0.0f, static_cast<float>(v)},
+                               {static_cast<float>(-v), static_cast<float>(std::max(v, 1.0))},
+                               {-1.0f, 1.0f},
+                               {static_cast<float>(-v), static_cast<float>(v)},
+                               {-1.0f, 1.0f}};
+        for (int32_t j = 0; j < 5; ++j) l[j] = b[j][0], h[j] = b[j][1];
+      }
+      return;
+    }
+    case PreciseKind::kLaneSegments: {
+      const int32_t nseg = (dim - 1) / 4;
+      set(0, 2 * nseg, 0.0, capacity / 20.0);
+      set(2 * nseg, 4 * nseg, 0.0, vmax / 50.0);
+      // At most every vehicle arrives in one step.
+      set(4 * nseg, dim, 0.0, 3600.0 * capacity / (c.dt_s * c.outflow_scale_vph));
+      return;
+    }
+  }
+}
+
 void precise_observation(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc,
                          const sim::State& s, const RvSlots& slots, double outflow_vph,
                          PreciseScratch& scratch, float* out) {

@@ -24,6 +24,13 @@ PreciseKind precise_kind(const EnvConfig& c);
 // Number of floats of the precise observation (figure eight: 2 per initial vehicle).
 int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc);
 
+// The range each of the precise_dim floats can take (lo, hi: precise_dim floats each): the
+// observation space a Gymnasium wrapper declares. Bounds follow from the layouts below, the
+// fastest vehicle type (speeds never exceed a type's max_speed_mps), lane lengths and the
+// vehicle capacity; a crash can make a gap negative, so gaps may reach minus their scale.
+void precise_bounds(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc, float* lo,
+                    float* hi);
+
 struct PreciseScratch {
   std::vector<int32_t> follower;  // (capacity) nearest follower of each vehicle, -1 none
   std::vector<double> follower_gap;

@@ -31,6 +31,7 @@ VecEnv::VecEnv(const EnvConfig& config, const std::vector<uint64_t>& env_seeds, 
 void VecEnv::start_threads(int32_t threads) {
   const int32_t num_envs = size();
   returns_.assign(num_envs, 0.0);
+  reset_pending_.assign(num_envs, 0);
   finished_.resize(num_envs);
   const int32_t n_threads = std::clamp(threads, 1, num_envs);
   // The calling thread does the work itself when there is one thread.
@@ -54,9 +55,17 @@ void VecEnv::do_env(int32_t i, int job) {
   uint8_t* image =
       batch_.images ? batch_.images + static_cast<size_t>(i) * e.image_bytes() : nullptr;
   float* vec = batch_.vectors ? batch_.vectors + static_cast<size_t>(i) * e.vector_dim() : nullptr;
-  if (job == 0) {
+  if (job == 0 || reset_pending_[i]) {
+    // A reset, or the step after a next-step auto-reset's end of episode: the actions are
+    // ignored and the step reports the new episode's first observation with reward 0.
     e.reset(image, vec);
     returns_[i] = 0.0;
+    reset_pending_[i] = 0;
+    if (job == 1) {
+      if (batch_.rewards) batch_.rewards[i] = 0.0f;
+      if (batch_.terminated) batch_.terminated[i] = 0;
+      if (batch_.truncated) batch_.truncated[i] = 0;
+    }
     return;
   }
   const StepResult r = e.step(actions_ + static_cast<size_t>(i) * e.num_slots(), image, vec);
@@ -74,6 +83,10 @@ void VecEnv::do_env(int32_t i, int job) {
     f.nonfinite_actions = r.nonfinite_actions;
     f.metrics = e.metrics();
     finished_[i].push_back(std::move(f));
+    if (autoreset_ == Autoreset::kNextStep) {
+      reset_pending_[i] = 1;  // the slot keeps the final observation
+      return;
+    }
     e.reset(image, vec);  // auto-reset: the slot now holds the next episode's first observation
     returns_[i] = 0.0;
   }

@@ -2,9 +2,11 @@
 // N environments stepped on a thread pool, EnvPool style: the caller owns preallocated
 // batch buffers and the environments write straight into their slots. Each environment has
 // its own seed stream (derived from the VecEnv seed and its index), so results are
-// bit-identical whatever the thread count. Auto-reset: when an episode ends, the env's
-// observation slot already holds the next episode's first observation and its finished
-// episode's metrics are queued for take_finished().
+// bit-identical whatever the thread count. Auto-reset: when an episode ends, its finished
+// episode's metrics are queued for take_finished() and the env starts its next episode,
+// either within the same step (the trainer's mode: the observation slot already holds the
+// next episode's first observation) or at the next step (Gymnasium 1.x's default: the slot
+// keeps the final observation, and the next step() resets that env instead of stepping it).
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -22,6 +24,11 @@ struct Batch {
   float* rewards = nullptr;       // [N]
   uint8_t* terminated = nullptr;  // [N]
   uint8_t* truncated = nullptr;   // [N]
+};
+
+enum class Autoreset {
+  kSameStep,  // done at step t: the step's observation is the next episode's first
+  kNextStep,  // done at step t: the final observation; step t + 1 resets (reward 0, no flags)
 };
 
 struct FinishedEpisode {
@@ -54,6 +61,10 @@ class VecEnv {
   int32_t image_bytes() const { return envs_[0].image_bytes(); }
   int32_t vector_dim() const { return envs_[0].vector_dim(); }
 
+  // Takes effect from the next step; reset() clears pending next-step resets.
+  void set_autoreset(Autoreset mode) { autoreset_ = mode; }
+  Autoreset autoreset() const { return autoreset_; }
+
   void reset(const Batch& out);
   // The episode every env's next reset() starts; finished-episode queues are cleared.
   void set_next_episode(int64_t episode);
@@ -70,6 +81,8 @@ class VecEnv {
 
   std::vector<Env> envs_;
   std::vector<double> returns_;
+  Autoreset autoreset_ = Autoreset::kSameStep;
+  std::vector<uint8_t> reset_pending_;  // (N) kNextStep: the env's episode ended last step
   std::vector<std::vector<FinishedEpisode>> finished_;  // per env
   const float* actions_ = nullptr;
   Batch batch_;

@@ -249,9 +249,10 @@ std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string&
   return out;
 }
 
-void apply_key_value(const std::string& kv, const std::vector<ConfigField>& schema) {
+void apply_key_value(const std::string& kv, const std::vector<ConfigField>& schema,
+                     const std::string& source) {
   const auto eq = kv.find('=');
-  if (eq == std::string::npos) throw ConfigError("--set '" + kv + "': expected key=value");
+  if (eq == std::string::npos) throw ConfigError(source + " '" + kv + "': expected key=value");
   const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
   // Build a nested YAML mapping for the dotted key, so the file loader checks it.
   std::string yaml, indent;
@@ -266,7 +267,7 @@ void apply_key_value(const std::string& kv, const std::vector<ConfigField>& sche
     indent += "  ";
     start = dot + 1;
   }
-  load_yaml_string(yaml, "--set " + kv, schema);
+  load_yaml_string(yaml, source + " " + kv, schema);
 }
 
 }  // namespace mtc::io

@@ -33,8 +33,10 @@ std::vector<std::string> load_yaml_string(const std::string& text, const std::st
                                           const std::vector<ConfigField>& schema);
 
 // Applies one "dotted.key=value" (the CLI's --set) through the schema, with the same checks
-// and hints as a file.
-void apply_key_value(const std::string& key_value, const std::vector<ConfigField>& schema);
+// and hints as a file. `source` names where the override came from in error messages
+// (the CLI's "--set", the Python API's "overrides").
+void apply_key_value(const std::string& key_value, const std::vector<ConfigField>& schema,
+                     const std::string& source = "--set");
 
 // Every field's current value as a YAML document (the resolved config saved with runs).
 std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string& header);
