@@ -71,3 +71,32 @@ if(MTC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Optional Python API (python/, docs/python.md): a pybind11 module over the environments.
+# scripts/python-env.sh makes a virtual environment with pybind11 and the test packages and
+# passes its interpreter as Python_EXECUTABLE; without Python's headers or pybind11 the rest
+# of mtc builds unchanged.
+option(MTC_WITH_PYTHON "Build the Python module if Python and pybind11 are found" ON)
+set(MTC_HAVE_PYTHON OFF)
+if(MTC_WITH_PYTHON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir
+                    OUTPUT_VARIABLE MTC_PYBIND11_DIR OUTPUT_STRIP_TRAILING_WHITESPACE
+                    RESULT_VARIABLE MTC_PYBIND11_RC ERROR_QUIET)
+    if(MTC_PYBIND11_RC EQUAL 0)
+      set(PYBIND11_FINDPYTHON ON)  # the interpreter found above, not a second search
+      find_package(pybind11 CONFIG QUIET HINTS ${MTC_PYBIND11_DIR})
+    endif()
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(MTC_HAVE_PYTHON ON)
+    message(STATUS "Python module: ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
+    add_subdirectory(python)
+  else()
+    message(STATUS "Python module skipped: no Python ${Python_VERSION} headers or no pybind11 "
+                   "for ${Python_EXECUTABLE} (bash scripts/python-env.sh sets them up)")
+  endif()
+else()
+  message(STATUS "Python module skipped: MTC_WITH_PYTHON is OFF")
+endif()

@@ -15,6 +15,9 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev clang-format
   # figures: gnuplot renders the CSV + script pairs mtc writes
   gnuplot-nox fonts-dejavu-core
+  # the Python API (python/): headers and venv for Debian's python3; its PyPI packages go
+  # into .venv (scripts/python-env.sh)
+  python3-dev python3-venv
   # the optional SUMO backend (--engine sumo, mtc validate): libsumo, netconvert, data
   sumo
 )

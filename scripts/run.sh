@@ -7,7 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-cmake --preset release
+# The Python API's virtual environment (.venv); CMake builds the module for its interpreter.
+python=$(bash scripts/python-env.sh)
+cmake --preset release -DPython_EXECUTABLE="$python"
 cmake --build --preset release -j "$(nproc)"
 out="${1:-out/ring-image}"
 iterations="${2:-8}"
