@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numbers
 import os
+import warnings
 from collections.abc import Mapping
 from typing import Any
 
@@ -77,7 +78,9 @@ def episode_option(options: Mapping[str, Any] | None) -> int | None:
         raise TypeError("options must be a dict or None")
     unknown = set(options) - {"episode"}
     if unknown:
-        raise ValueError(f"unknown reset options {sorted(unknown)}; known: ['episode']")
+        # Other libraries pass options of their own (PettingZoo's API test does): warn, go on.
+        warnings.warn(f"reset options {sorted(unknown)} ignored; mtc knows ['episode']",
+                      stacklevel=3)
     if "episode" not in options:
         return None
     episode = options["episode"]

@@ -63,8 +63,10 @@ def test_bad_actions_seeds_and_counts():
         env.reset(seed=-1)
     with pytest.raises(TypeError):
         env.reset(seed=1.5)
-    with pytest.raises(ValueError, match="episode"):
+    with pytest.warns(UserWarning, match="'episodes'.*ignored"):
         env.reset(options={"episodes": 2})
+    with pytest.raises(ValueError, match="episode"):
+        env.reset(options={"episode": -2})
     env.step(np.zeros(5))  # float64 actions are converted
     with pytest.raises(ValueError):
         mtc.make_vec("ring", num_envs=0)

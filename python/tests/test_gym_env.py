@@ -20,8 +20,10 @@ def test_check_env_passes(env_name, obs):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         check_env(env)
-    # The checker's warnings flag API problems too (e.g. obs dtype, render output).
-    assert [str(w.message) for w in caught] == []
+    # The checker's warnings flag API problems too (e.g. obs dtype, render output). Its
+    # advice to normalise the action range does not apply: the bounds are the config's units.
+    advice = "we recommend using a symmetric and normalized space"
+    assert [str(w.message) for w in caught if advice not in str(w.message)] == []
 
 
 @pytest.mark.parametrize("env_name", mtc.ENVIRONMENTS)
@@ -130,7 +132,8 @@ def test_render_shows_network_and_observation():
     precise = mtc.make("merge", obs="precise", render_mode="rgb_array")
     precise.reset(seed=0)
     assert precise.render().shape == (336, 336, 3)
-    assert mtc.make("ring", obs="precise").render() is None
+    with pytest.warns(UserWarning, match="render_mode"):
+        assert mtc.make("ring", obs="precise").render() is None
 
 
 def test_config_file_and_overrides_reach_the_environment(tmp_yaml):

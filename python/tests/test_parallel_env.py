@@ -16,7 +16,12 @@ def test_parallel_api_test_passes(env, obs):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         parallel_api_test(par, num_cycles=400)
-    assert [str(w.message) for w in caught] == []
+    # Two warnings are expected: the API test's own reset option {"options": 1}, which mtc
+    # ignores, and, at an episode's end, that not every possible agent ran: possible_agents
+    # bounds the RVs an episode can insert, and some episodes insert fewer.
+    expected = {"reset options ['options'] ignored; mtc knows ['episode']",
+                "No agents present but not all possible_agents are terminated or truncated"}
+    assert {str(w.message) for w in caught} <= expected
 
 
 def test_agents_appear_and_leave_with_the_rvs():
