@@ -133,3 +133,24 @@ def test_gymnasium_make_vec_uses_the_vector_entry_point():
     vec = gymnasium.make_vec("mtc/ring-v0", num_envs=3, vectorization_mode="vector_entry_point",
                              obs="precise")
     assert isinstance(vec.unwrapped, mtc.MtcVectorEnv) and vec.num_envs == 3
+
+
+def test_steps_allocate_no_arrays():
+    import tracemalloc
+
+    def peak_bytes(copy):
+        vec = mtc.make_vec("ring", num_envs=64, threads=2, obs="image", overrides=SHORT,
+                           copy=copy)
+        vec.reset(seed=0)
+        actions = np.zeros((64, 1), np.float32)
+        vec.step(actions)
+        tracemalloc.start()
+        for _ in range(25):  # steps inside the episodes (their ends build the info dict)
+            vec.step(actions)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        return peak
+
+    one_observation = 64 * 84 * 84
+    assert peak_bytes(copy=False) < 8 * 1024  # measured: 1.5 KB (tuples, the info dict)
+    assert peak_bytes(copy=True) > one_observation  # the measurement sees array copies
