@@ -2,17 +2,23 @@
 package's event reader: every scalar of every iteration, equal to progress.csv."""
 
 import csv
-import math
 import os
 import subprocess
 
-import numpy as np
 import pytest
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 CLI = os.environ.get("MTC_CLI")
 TAGS = ["episode_reward_mean", "paper_metric_mean", "kl", "kl_coeff", "entropy", "policy_loss",
         "vf_loss", "total_loss", "samples_per_s", "eval_metric_mean"]
+
+
+def csv_resolution(text):
+    """Half a unit of the last digit progress.csv printed (it rounds to 6 significant
+    digits, rates to 0.1)."""
+    mantissa, _, exponent = text.lower().partition("e")
+    decimals = len(mantissa.partition(".")[2])
+    return 0.5 * 10.0 ** (-decimals + (int(exponent) if exponent else 0))
 
 
 @pytest.mark.skipif(not CLI, reason="MTC_CLI (the mtc binary) is set by ctest")
@@ -37,6 +43,7 @@ def test_every_scalar_reads_back_in_tensorboard(tmp_path):
         assert [s.step for s in scalars] == [1, 2], tag
         for s, row in zip(scalars, rows):
             want = float(row[tag])
-            # progress.csv keeps 6 significant digits, the event file a float32.
-            assert math.isclose(s.value, np.float32(want), rel_tol=2e-5, abs_tol=1e-6), tag
+            # The event file holds a float32, progress.csv the value rounded for print.
+            tol = csv_resolution(row[tag]) + 1e-6 * abs(want)
+            assert abs(s.value - want) <= tol, (tag, s.value, row[tag])
             assert s.wall_time > 1.7e9
