@@ -193,7 +193,7 @@ PYBIND11_MODULE(_mtc, m) {
         const float* p = a.data();
         py::gil_scoped_release nogil;
         const auto t0 = std::chrono::steady_clock::now();
-        for (int64_t t = 0; t < steps; ++t) c.step(p);
+        c.step_repeated(p, steps);
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       },
       "core"_a, "actions"_a, "steps"_a);

@@ -74,6 +74,13 @@ void VecCore::step(const float* actions) {
   vec_->step(actions, batch());
 }
 
+void VecCore::step_repeated(const float* actions, int64_t steps) {
+  std::unique_lock<std::mutex> lock(busy_, std::try_to_lock);
+  if (!lock) throw std::runtime_error("step() while another thread steps this environment");
+  const env::Batch b = batch();
+  for (int64_t t = 0; t < steps; ++t) vec_->step(actions, b);
+}
+
 std::vector<env::FinishedEpisode> VecCore::take_finished() { return vec_->take_finished(); }
 
 int32_t VecCore::slot_vector_dim() const {

@@ -35,6 +35,9 @@ class VecCore {
   // actions: [num_envs, num_slots]. Throws std::runtime_error when another thread is
   // inside reset or step of the same core (the buffers would be written twice at once).
   void step(const float* actions);
+  // `steps` steps with the same actions, holding the core for all of them (the benchmark's
+  // C++ loop).
+  void step_repeated(const float* actions, int64_t steps);
   std::vector<env::FinishedEpisode> take_finished();
 
   const env::EnvConfig& config() const { return cfg_; }
