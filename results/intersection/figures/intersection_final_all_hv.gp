@@ -1,0 +1,12 @@
+# Network picture written by mtc; re-render with: gnuplot intersection_final_all_hv.gp
+set terminal pngcairo size 1400,1000 font 'Sans,11'
+set output 'intersection_final_all_hv.png'
+set title 'Intersection, all HVs, end of the episode (E/W vehicles stopped: 12)' noenhanced
+set size ratio -1
+set key off
+set xlabel 'x (m)'
+set ylabel 'y (m)'
+set style fill solid 1.0 noborder
+plot 'intersection_final_all_hv.dat' index 0 with filledcurves closed fc rgb 'black', \
+     '' index 1 with filledcurves closed fc rgb '#00ffff', \
+     '' index 2 with filledcurves closed fc rgb '#ff0000'
