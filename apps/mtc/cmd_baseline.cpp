@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "seed_flag.h"
 #include "engine_flag.h"
 #include "env/baseline.h"
 #include "io/machine.h"
@@ -180,7 +181,7 @@ void add_baseline_command(CLI::App& app) {
       app.add_subcommand("baseline", "All-HV baselines on the paper's evaluation grids");
   cmd->add_option("env", o->env, "Environment name or 'all'")->required();
   cmd->add_option("--seeds", o->seeds, "Episodes per setting")->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed-base", o->seed_base, "First seed");
+  cmd->add_option("--seed-base", o->seed_base, "First seed")->check(seed_range());
   o->noise =
       cmd->add_option("--hv-noise", o->hv_noise, "Std of the HV acceleration noise (0 = reference)")
           ->check(CLI::Range(0.0, 10.0));

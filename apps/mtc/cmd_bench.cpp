@@ -15,6 +15,7 @@
 #include "engine_flag.h"
 #include "env_cases.h"
 #include "io/machine.h"
+#include "io/csv_merge.h"
 #include "io/output_dir.h"
 #include "render_cases.h"
 #include "scenarios/build.h"
@@ -25,10 +26,12 @@
 namespace mtc::app {
 namespace {
 
+constexpr const char* kAllCases = ".*";
+
 struct BenchOptions {
   bool json = false;
   std::string results_dir = "bench/results";
-  std::string filter = ".*";
+  std::string filter = kAllCases;
   double min_time_s = 1.0;
   int repetitions = 3;
   bool train = false;  // the trainer's cases (train.csv) instead of the simulator's
@@ -96,6 +99,23 @@ void run_engine_bench(const BenchOptions& o) {
   }
 }
 
+// A filtered run updates only the rows it measured (io/csv_merge.h); a run that measured
+// nothing writes nothing: a typo in --filter must not replace a results table by an empty one.
+void write_results(const std::string& path, const std::string& csv, const BenchOptions& o) {
+  std::string text = csv;
+  if (o.filter != kAllCases && std::filesystem::exists(path)) {
+    text = io::merge_csv_rows(io::read_file(path, "results table"), csv);
+  }
+  io::write_file_atomic(path, text, "results table");
+}
+
+void require_rows(size_t rows, const BenchOptions& o) {
+  if (rows == 0) {
+    throw std::invalid_argument("bench: --filter '" + o.filter +
+                                "' matched no case (nothing written)");
+  }
+}
+
 struct Row {
   std::string name;
   int64_t iterations;
@@ -160,7 +180,7 @@ void write_train_results(const std::vector<Row>& rows, const std::string& dir,
     fmt::print("{:<32} {:>10.0f} samples/s  x{:.2f}\n", r.name, r.samples_per_s, speedup);
   }
   const std::string path = (std::filesystem::path(dir) / "train.csv").string();
-  io::write_file_atomic(path, csv);
+  write_results(path, csv, o);
   fmt::print("wrote {}\n", path);
 }
 
@@ -191,6 +211,7 @@ void run_bench(const BenchOptions& o) {
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();
 
+  require_rows(collector.rows.size(), o);
   const std::string rev = io::git_revision();
   const std::string when = io::utc_timestamp();
   if (o.train) {
@@ -234,8 +255,8 @@ void run_bench(const BenchOptions& o) {
     }
   }
   const std::string path = (std::filesystem::path(dir) / "ring.csv").string();
-  io::write_file_atomic(path, csv);
-  io::write_file_atomic((std::filesystem::path(dir) / "vs_sumo.csv").string(), ratio_csv);
+  write_results(path, csv, o);
+  write_results((std::filesystem::path(dir) / "vs_sumo.csv").string(), ratio_csv, o);
   if (o.json) {
     fmt::print("{}\n", j.dump(2));
   } else {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "seed_flag.h"
 #include "engine_flag.h"
 #include "eval/evaluator.h"
 #include "eval/protocol.h"
@@ -30,12 +31,14 @@ struct EvalFlags {
 };
 
 void run_eval(const EvalFlags& f) {
-  rl::RunConfig cfg = eval::load_run(f.run);
+  const rl::RunConfig run = eval::load_run(f.run);
+  rl::RunConfig cfg = run;
   rl::apply_run_overrides(cfg, f.set);
   cfg.env.randomize_network = false;  // the paper evaluates at fixed network sizes
   rl::check(cfg);
   std::shared_ptr<const eval::Policy> policy;
-  if (!f.all_hv) policy = eval::load_policy(f.run, cfg, f.checkpoint);
+  // The policy is the run's (checked against its config.yaml); the episodes are cfg's.
+  if (!f.all_hv) policy = eval::load_policy(f.run, run, f.checkpoint);
   eval::EvalOptions o;
   o.rollouts = f.rollouts;
   o.stochastic = f.stochastic;
@@ -125,7 +128,8 @@ void add_eval_command(CLI::App& app) {
   add_engine_flag(cmd, f->engine);
   cmd->add_option("--set", f->set,
                   "override a config key, e.g. --set network.length_m=230 (repeatable)");
-  cmd->add_option("--seed", f->seed, "evaluation seed (rollout seeds derive from it)");
+  cmd->add_option("--seed", f->seed, "evaluation seed (rollout seeds derive from it)")
+      ->check(seed_range());
   cmd->add_option("--threads", f->threads, "env threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--all-hv", f->all_hv,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "seed_flag.h"
 #include "engine_flag.h"
 #include "env/config.h"
 #include "env/engine.h"
@@ -34,11 +35,25 @@ struct RenderOptions {
   int64_t frames = 0;
   std::string config;
   std::vector<std::string> set;
-  int64_t steps = -1;
+  int64_t steps = -1;  // --network: default warm-up or half the horizon; --frames: 0
   uint64_t seed = 0;
   std::string out;
   std::string engine = "native";
 };
+
+// --length, --radius, --inflow, --ramp-inflow, --hv-noise and --rv-warmup on the RL
+// environment's config: a fixed network of that size (no randomisation), that demand.
+void apply_scenario_flags(const RenderOptions& o, env::EnvConfig& c) {
+  scenarios::build_scenario(o.env, o.flags.overrides(), o.seed);  // "--length does not apply"
+  const ScenarioFlags& f = o.flags;
+  if (f.length->count()) c.ring_length_m = f.length_m, c.randomize_network = false;
+  if (f.radius->count()) c.radius_m = f.radius_m, c.randomize_network = false;
+  if (f.inflow->count()) c.inflow_vph = f.inflow_vph;
+  if (f.ramp->count()) c.ramp_inflow_vph = f.ramp_inflow_vph;
+  if (f.noise->count()) c.hv_noise = f.hv_noise;
+  if (f.warmup->count()) c.rv_warmup = f.rv_warmup;
+  env::check(c);
+}
 
 // The RL environment's observations, step by step, with RVs holding their speed.
 void render_frames(const RenderOptions& o) {
@@ -47,6 +62,7 @@ void render_frames(const RenderOptions& o) {
   env::EnvConfig c =
       env::load_config(o.config.empty() ? env::default_config_path(o.env) : o.config, o.env);
   env::apply_overrides(c, o.set);
+  apply_scenario_flags(o, c);
   c.observation = "image";
   const std::string dir = o.out.empty() ? "out/render-" + o.env : o.out;
   io::ensure_writable_dir(dir);
@@ -63,6 +79,10 @@ void render_frames(const RenderOptions& o) {
   // Hold speed: zero acceleration, or the lane limit as speed cap.
   std::vector<float> actions(
       e.num_slots(), c.action_kind == "speed_cap" ? static_cast<float>(c.action_range[1]) : 0.0f);
+  for (int64_t k = 0; k < o.steps; ++k) {  // --steps: simulated before the first frame
+    const env::StepResult r = e.step(actions.data(), obs.data(), nullptr);
+    if (r.terminated || r.truncated) e.reset(obs.data(), nullptr);
+  }
   for (int64_t k = 0; k < o.frames; ++k) {
     // Frames side by side: row y of channel ch goes to strip[y][ch * side ...].
     for (int32_t ch = 0; ch < channels; ++ch) {
@@ -89,6 +109,13 @@ void render_frames(const RenderOptions& o) {
 }
 
 void run_render(const RenderOptions& o) {
+  if (o.frames > 0 && o.network) throw std::invalid_argument("render: give --network or --frames, not both");
+  if (o.network && (!o.config.empty() || !o.set.empty())) {
+    // The picture is built from the scenario flags; a config key would be silently unused.
+    throw std::invalid_argument(
+        "render --network takes the scenario flags (--length, --inflow, ...), not --config or "
+        "--set (those configure --frames)");
+  }
   if (o.frames > 0) {
     render_frames(o);
     return;
@@ -133,7 +160,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--steps", o->steps,
                   "Steps to simulate first (default: warm-up or half the horizon)")
       ->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
-  cmd->add_option("--seed", o->seed, "Seed");
+  cmd->add_option("--seed", o->seed, "Seed")->check(seed_range());
   add_engine_flag(cmd, o->engine);
   cmd->add_option("--out", o->out,
                   "--network: PNG file (default out/network-<env>.png); --frames: folder");

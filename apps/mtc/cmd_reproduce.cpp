@@ -72,6 +72,7 @@ void add_reproduce_command(CLI::App& app) {
                 "a rerun with the other choice redoes the evaluations, not the training");
   // For smoke runs of the pipeline; not part of the paper's protocol.
   cmd->add_option("--iterations", o->iterations, "training iterations of every run (smoke tests)")
+      ->check(CLI::Range(1, 1000000000))
       ->group("");
   cmd->add_option("--set", o->set, "config override for every run (smoke tests)")->group("");
   cmd->callback([o, transfer, no_transfer] {

@@ -12,11 +12,13 @@
 #include <vector>
 
 #include "commands.h"
+#include "seed_flag.h"
 #include "engine_flag.h"
 #include "env/episode_metrics.h"
 #include "io/emission.h"
 #include "io/output_dir.h"
 #include "io/time_space.h"
+#include "io/time_space_buffer.h"
 #include "scenario_flags.h"
 #include "sim/step.h"
 
@@ -61,7 +63,7 @@ void run_simulate(const SimulateOptions& o) {
   env::EpisodeRecorder recorder(sc, steps);
   const std::vector<double> offsets = route0_offsets(sc.network);
   const double road_length = sc.loop_length_m > 0 ? sc.loop_length_m : sc.network.route_length_m(0);
-  std::vector<io::TimeSpaceSample> ts;
+  io::TimeSpaceBuffer ts;  // bounded: --steps 1e9 must not grow until bad_alloc
   const bool is_tty = isatty(fileno(stderr));
 
   double sim_seconds = 0.0;
@@ -75,13 +77,13 @@ void run_simulate(const SimulateOptions& o) {
     const double t = static_cast<double>(k) * dt;
     if (emission) emission->write(sc.network, sc.params, s, t);
     recorder.add(s, k);
-    if (k % sample_every == 0) {
+    if (k % sample_every == 0 && ts.wants(k / sample_every)) {
       for (int32_t id = 0; id < s.capacity(); ++id) {
         if (!s.active[id] || offsets[s.lane[id]] < 0) continue;
         double x = offsets[s.lane[id]] + s.pos_m[id];
         if (sc.loop_length_m > 0) x = std::fmod(x, sc.loop_length_m);
-        ts.push_back({static_cast<float>(t), static_cast<float>(x),
-                      static_cast<float>(s.speed_mps[id]), id, s.is_rv[id] != 0});
+        ts.add(k / sample_every, {static_cast<float>(t), static_cast<float>(x),
+                                  static_cast<float>(s.speed_mps[id]), id, s.is_rv[id] != 0});
       }
     }
     if (is_tty && !o.json && k % 500 == 0) {
@@ -100,7 +102,7 @@ void run_simulate(const SimulateOptions& o) {
   spec.road_length_m = road_length;
   spec.warmup_end_s = sc.warmup_steps > 0 && steps > sc.warmup_steps ? sc.warmup_steps * dt : -1.0;
   std::string warning;
-  const std::string png = io::write_time_space(out, "time_space", ts, spec, &warning);
+  const std::string png = io::write_time_space(out, "time_space", ts.samples(), spec, &warning);
   if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
 
   const env::EpisodeMetrics m = recorder.result(s);
@@ -164,7 +166,7 @@ void add_simulate_command(CLI::App& app) {
   o->flags.add_to(cmd);
   cmd->add_option("--steps", o->steps, "Steps to simulate (default: warm-up + horizon)")
       ->check(CLI::Range(int64_t{1}, int64_t{1} << 40));
-  cmd->add_option("--seed", o->seed, "Seed of every random stream");
+  cmd->add_option("--seed", o->seed, "Seed of every random stream")->check(seed_range());
   cmd->add_option("--out", o->out, "Output folder (default out/simulate-<env>)");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   cmd->add_flag("--no-emission", o->no_emission, "Skip the emission CSV");

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.h"
+#include "seed_flag.h"
 #include "eval/evaluator.h"
 #include "eval/reproduce.h"
 #include "eval/results.h"
@@ -73,7 +74,7 @@ void add_sweep_command(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--threads", f->threads, "env threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--seed", f->seed, "evaluation seed");
+  cmd->add_option("--seed", f->seed, "evaluation seed")->check(seed_range());
   cmd->add_flag("--stochastic", f->stochastic, "sample actions instead of the policy mean");
   cmd->add_option("--checkpoint", f->checkpoint,
                   "checkpoint.pt (the last iteration) or best.pt (best deterministic evaluation "

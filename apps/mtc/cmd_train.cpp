@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "engine_flag.h"
+#include "rl/run_flags.h"
 #include "rl/train_config.h"
 #include "rl/trainer.h"
 #include "scenarios/registry.h"
@@ -16,46 +17,48 @@ namespace mtc::app {
 namespace {
 
 struct TrainFlags {
-  std::string env, obs, config, out, profile;
-  std::string engine;  // empty: not given (native for a new run; a resumed run keeps its own)
-  std::vector<std::string> set;
-  int iterations = -1, envs = -1, threads = 1, seed = 0;
+  rl::RunFlags run;  // what decides the run's config (rl/run_flags.h)
+  int iterations = 0, envs = 0, seed = 0;
+  CLI::Option *iterations_opt = nullptr, *envs_opt = nullptr, *seed_opt = nullptr;
+  std::string out;
+  int threads = 1;
   bool resume = false, quiet = false;
+
+  rl::RunFlags given() const {
+    rl::RunFlags r = run;
+    if (iterations_opt->count()) r.iterations = iterations;
+    if (envs_opt->count()) r.envs = envs;
+    if (seed_opt->count()) r.seed = seed;
+    return r;
+  }
 };
 
 void run_train(const TrainFlags& f) {
-  scenarios::require_environment(f.env);
-  rl::RunConfig cfg;
-  if (f.resume) {
-    if (f.out.empty()) throw std::invalid_argument("--resume needs --out <run folder>");
-    cfg.train.iterations = f.iterations;  // may extend the run; the folder's config wins
-  } else {
-    const std::string path = f.config.empty() ? env::default_config_path(f.env) : f.config;
-    cfg = rl::load_run_config(path, f.env);
-    if (!f.profile.empty()) rl::apply_profile(cfg.train, f.profile);
-    if (!f.obs.empty()) cfg.env.observation = f.obs;
-    if (f.iterations > 0) cfg.train.iterations = f.iterations;
-    if (f.envs > 0) cfg.train.envs = f.envs;
-    cfg.train.seed = f.seed;
-    rl::apply_run_overrides(cfg, f.set);
-  }
+  scenarios::require_environment(f.run.env);
+  const rl::RunFlags flags = f.given();
   rl::TrainOptions opt;
-  opt.out =
-      f.out.empty() ? fmt::format("runs/{}-{}-s{}", f.env, cfg.env.observation, f.seed) : f.out;
   opt.resume = f.resume;
   opt.threads = f.threads;
   opt.progress = !f.quiet;
-  // The engine is part of the run (train.engine in config.yaml): a resumed run keeps its own.
-  std::string engine;
-  if (f.resume && std::filesystem::exists(opt.out + "/config.yaml")) {
-    engine = rl::load_run_config(opt.out + "/config.yaml").train.engine;
-    if (!f.engine.empty() && f.engine != engine) {
-      throw std::invalid_argument("this run trains on the " + engine + " engine, not " + f.engine);
+  rl::RunConfig cfg;
+  if (f.resume) {
+    if (f.out.empty()) throw std::invalid_argument("--resume needs --out <run folder>");
+    opt.out = f.out;
+    // Checked here for an early answer, and again by the trainer with the folder locked.
+    const std::string stored = f.out + "/config.yaml";
+    if (std::filesystem::exists(stored)) {
+      cfg = rl::resumed_run_config(rl::load_run_config(stored), flags);
     }
+    opt.resume_config = [flags](const rl::RunConfig& s) {
+      return rl::resumed_run_config(s, flags);
+    };
   } else {
-    if (!f.engine.empty()) cfg.train.engine = f.engine;  // else the config's (native)
-    engine = cfg.train.engine;
+    cfg = rl::new_run_config(flags);
+    opt.out = f.out.empty() ? fmt::format("runs/{}-{}-s{}", f.run.env, cfg.env.observation,
+                                          cfg.train.seed)
+                            : f.out;
   }
+  const std::string engine = cfg.train.engine;
   if (engine != "native") {
     make_engine(engine).reset();  // fails here, clearly, when SUMO is not built in
     opt.engine_factory = [engine] { return make_engine(engine); };
@@ -71,22 +74,27 @@ void add_train_command(CLI::App& app) {
   auto f = std::make_shared<TrainFlags>();
   auto* cmd = app.add_subcommand(
       "train", "train a PPO policy (progress.csv, TensorBoard events, checkpoints)");
-  cmd->add_option("env", f->env, "environment (mtc envs lists them)")->required();
-  cmd->add_option("--obs", f->obs, "observation: image, precise or position (ring)")
+  cmd->add_option("env", f->run.env, "environment (mtc envs lists them)")->required();
+  cmd->add_option("--obs", f->run.obs, "observation: image, precise or position (ring)")
       ->check(CLI::IsMember({"image", "precise", "position"}));
-  cmd->add_option("--config", f->config, "config file (default configs/<env>.yaml)");
-  cmd->add_option("--set", f->set, "override a key, e.g. --set train.lr=1e-4 (repeatable)");
-  cmd->add_option("--profile", f->profile, "paper (the reference's PPO values) or fast")
+  cmd->add_option("--config", f->run.config, "config file (default configs/<env>.yaml)");
+  cmd->add_option("--set", f->run.set, "override a key, e.g. --set train.lr=1e-4 (repeatable)");
+  cmd->add_option("--profile", f->run.profile, "paper (the reference's PPO values) or fast")
       ->check(CLI::IsMember({"paper", "fast"}));
-  cmd->add_option("--iterations", f->iterations, "training iterations (paper: 200)");
-  cmd->add_option("--envs", f->envs, "rollout environments");
+  f->iterations_opt =
+      cmd->add_option("--iterations", f->iterations,
+                      "training iterations (paper: 200; on --resume: the new total)")
+          ->check(CLI::Range(1, 1000000000));
+  f->envs_opt =
+      cmd->add_option("--envs", f->envs, "rollout environments")->check(CLI::Range(1, 4096));
   cmd->add_option("--threads", f->threads, "threads for envs and libtorch")
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--seed", f->seed, "seed")->check(CLI::NonNegativeNumber);
+  f->seed_opt = cmd->add_option("--seed", f->seed, "seed (0 to 2147483647)")
+                    ->check(CLI::Range(0, 2147483647));
   cmd->add_option("--out", f->out, "run folder (default runs/<env>-<obs>-s<seed>)");
   cmd->add_flag("--resume", f->resume, "continue the run in --out from its last checkpoint");
   cmd->add_flag("--quiet", f->quiet, "no progress output");
-  add_engine_flag(cmd, f->engine);
+  add_engine_flag(cmd, f->run.engine);
   cmd->callback([f] { run_train(*f); });
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "seed_flag.h"
 #include "engine_flag.h"
 #include "env/baseline.h"
 #include "io/machine.h"
@@ -236,7 +237,7 @@ void add_validate_command(CLI::App& app) {
       "validate", "All-HV baselines on the native engine and on SUMO, side by side");
   cmd->add_option("--seeds", o->seeds, "Episodes per setting and engine")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed-base", o->seed_base, "First seed");
+  cmd->add_option("--seed-base", o->seed_base, "First seed")->check(seed_range());
   cmd->add_option("--env", o->envs, "Environments (default: all)")->delimiter(',');
   cmd->add_option("--md", o->md, "Markdown report (default docs/validation.md; '' for none)");
   cmd->add_flag("--json", o->json, "Print the results as JSON");

@@ -161,20 +161,10 @@ void check(const EnvConfig& c) {
 }
 
 std::string read_env_name(const std::string& path, const std::string& expected_env) {
-  // The environment decides which keys exist, so read the top-level 'env:' line first.
-  std::ifstream in(path);
-  if (!in) throw io::ConfigError("cannot read config file '" + path + "'");
-  std::string line, env;
-  while (std::getline(in, line)) {
-    if (line.rfind("env:", 0) == 0) {
-      env = line.substr(4);
-      env.erase(0, env.find_first_not_of(" \t\"'"));
-      const auto end = env.find_first_of(" \t\"'#");
-      if (end != std::string::npos) env.erase(end);
-      break;
-    }
-  }
-  if (env.empty()) throw io::ConfigError(path + ": the config must start with 'env: <name>'");
+  // The environment decides which keys exist, so read the top-level 'env' key first (YAML
+  // itself: quoting, a byte-order mark and CRLF line ends are what the loader sees too).
+  const std::string env = io::top_level_scalar(io::read_config_text(path), path, "env");
+  if (env.empty()) throw io::ConfigError(path + ": the config must name its environment ('env: <name>')");
   if (!expected_env.empty() && env != expected_env) {
     throw io::ConfigError("config '" + path + "' is for " + env + ", not " + expected_env);
   }

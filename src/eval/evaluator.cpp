@@ -50,7 +50,9 @@ std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::
       rl::net_spec(cfg, probe.image_observation() ? probe.image_bytes() : 0, probe.vector_dim());
   auto p = std::make_shared<Policy>();
   p->model = rl::make_actor_critic(spec, probe.num_slots(), 0);
-  const rl::CheckpointMeta meta = rl::load_weights(path, p->model);
+  // The checkpoint must be this run's: same environment, observation, model and config.
+  const rl::CheckpointHeader identity = rl::run_identity(cfg, spec, probe.num_slots(), p->model);
+  const rl::CheckpointMeta meta = rl::load_weights(path, p->model, &identity);
   p->info.model = spec.model;
   p->info.iteration = meta.iteration;
   p->info.env_steps = meta.env_steps;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -214,11 +215,76 @@ std::vector<std::string> load_yaml_string(const std::string& text, const std::st
 
 std::vector<std::string> load_yaml(const std::string& path,
                                    const std::vector<ConfigField>& schema) {
-  std::ifstream in(path);
+  return load_yaml_string(read_config_text(path), path, schema);
+}
+
+std::string read_config_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot read config file '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  return load_yaml_string(ss.str(), path, schema);
+  std::string text = ss.str();
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') {
+      out += text[i];
+    } else if (i + 1 == text.size() || text[i + 1] != '\n') {
+      out += '\n';  // a lone CR (old Mac line end)
+    }
+  }
+  return out;
+}
+
+namespace {
+
+YAML::Node parse(const std::string& text, const std::string& name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(fmt::format("{}:{}:{}: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+}
+
+void flatten(const YAML::Node& n, const std::string& prefix,
+             std::vector<std::pair<std::string, std::string>>& out) {
+  if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      flatten(it->second, prefix.empty() ? it->first.Scalar() : prefix + "." + it->first.Scalar(),
+              out);
+    }
+  } else if (n.IsSequence()) {
+    std::string v = "[";
+    for (size_t i = 0; i < n.size(); ++i) v += (i ? ", " : "") + n[i].Scalar();
+    out.emplace_back(prefix, v + "]");
+  } else {
+    out.emplace_back(prefix, n.IsScalar() ? n.Scalar() : "");
+  }
+}
+
+}  // namespace
+
+std::string top_level_scalar(const std::string& text, const std::string& name,
+                             const std::string& key) {
+  const YAML::Node root = parse(text, name);
+  if (!root.IsMap()) return "";
+  const YAML::Node v = root[key];
+  return v && v.IsScalar() ? v.Scalar() : "";
+}
+
+YamlDifference first_yaml_difference(const std::string& a, const std::string& b,
+                                     const std::vector<std::string>& skip) {
+  std::vector<std::pair<std::string, std::string>> fa, fb;
+  flatten(parse(a, "config"), "", fa);
+  flatten(parse(b, "config"), "", fb);
+  for (const auto& [key, va] : fa) {
+    if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
+    for (const auto& [kb, vb] : fb) {
+      if (kb == key && vb != va) return {key, va, vb};
+    }
+  }
+  return {};
 }
 
 std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string& header) {
@@ -253,6 +319,19 @@ void apply_key_value(const std::string& kv, const std::vector<ConfigField>& sche
   const auto eq = kv.find('=');
   if (eq == std::string::npos) throw ConfigError("--set '" + kv + "': expected key=value");
   const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  // One key, one value: a newline (or any control character) would let the value smuggle
+  // in further YAML keys.
+  for (size_t i = 0; i < kv.size(); ++i) {
+    const auto c = static_cast<unsigned char>(kv[i]);
+    if (c >= 0x20 && c != 0x7f) continue;
+    throw ConfigError(i < eq ? "--set: a key contains a control character"
+                             : "--set '" + key + "=...': the value contains a control character");
+  }
+  for (const unsigned char c : key) {
+    if (!std::isalnum(c) && c != '_' && c != '.') {
+      throw ConfigError("--set '" + key + "': a key is dotted words (letters, digits, _)");
+    }
+  }
   // Build a nested YAML mapping for the dotted key, so the file loader checks it.
   std::string yaml, indent;
   size_t start = 0;

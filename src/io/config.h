@@ -39,6 +39,24 @@ void apply_key_value(const std::string& key_value, const std::vector<ConfigField
 // Every field's current value as a YAML document (the resolved config saved with runs).
 std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string& header);
 
+// A config file's text as the loader sees it: a UTF-8 byte-order mark dropped and CRLF / CR
+// line ends made LF (files saved on Windows). Throws ConfigError when it cannot be read.
+std::string read_config_text(const std::string& path);
+
+// The top-level scalar `key` of the YAML document `text` ("" when absent), whatever its
+// quoting ("env": "ring"). Throws ConfigError with name:line:col on a syntax error.
+std::string top_level_scalar(const std::string& text, const std::string& name,
+                             const std::string& key);
+
+// The first dotted key whose value differs between two YAML documents (keys only one of
+// them has are skipped: configs written before a key existed still compare), ignoring the
+// keys in `skip`. key is "" when they agree.
+struct YamlDifference {
+  std::string key, a, b;
+};
+YamlDifference first_yaml_difference(const std::string& a, const std::string& b,
+                                     const std::vector<std::string>& skip);
+
 // The schema key closest to `key` within two edits, or "".
 std::string closest_key(const std::string& key, const std::vector<ConfigField>& schema);
 

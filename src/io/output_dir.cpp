@@ -25,19 +25,4 @@ void ensure_writable_dir(const std::string& dir) {
   fs::remove(probe, ec);
 }
 
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open '" + tmp + "' for writing");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("write error on '" + tmp + "'");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
-}
-
 }  // namespace mtc::io

@@ -1,7 +1,7 @@
 # rl: the trainer. Torch-free parts (advantages, KL control, the config) are one library;
 # the networks, PPO, rollouts, checkpoints and the training loop build on libtorch.
-add_library(mtc_rl_core advantage.cpp train_config.cpp)
-target_link_libraries(mtc_rl_core PUBLIC mtc_options mtc_env mtc_io)
+add_library(mtc_rl_core advantage.cpp checkpoint_file.cpp progress_log.cpp run_flags.cpp train_config.cpp)
+target_link_libraries(mtc_rl_core PUBLIC mtc_options mtc_env mtc_io fmt::fmt nlohmann_json::nlohmann_json)
 
 add_library(mtc_rl allocator.cpp networks.cpp shard_adam.cpp ppo.cpp rollout.cpp checkpoint.cpp trainer.cpp)
 target_link_libraries(mtc_rl PUBLIC mtc_rl_core mtc_env mtc_io torch fmt::fmt nlohmann_json::nlohmann_json)

@@ -2,13 +2,16 @@
 
 #include <fmt/format.h>
 
-#include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
+
+#include "io/atomic_file.h"
 
 namespace mtc::rl {
 namespace {
 
+// Kept inside the archive too, so that its payload alone is a complete old-style checkpoint.
 void write_meta(torch::serialize::OutputArchive& ar, const CheckpointMeta& m) {
   ar.write("meta_iteration", torch::tensor(m.iteration, torch::kInt64));
   ar.write("meta_env_steps", torch::tensor(m.env_steps, torch::kInt64));
@@ -21,38 +24,107 @@ CheckpointMeta read_meta(torch::serialize::InputArchive& ar) {
   ar.read("meta_iteration", t), m.iteration = t.item<int64_t>();
   ar.read("meta_env_steps", t), m.env_steps = t.item<int64_t>();
   ar.read("meta_wall_s", t), m.wall_s = t.item<double>();
+  m.legacy = true;
   return m;
 }
 
-torch::serialize::InputArchive open(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint at '" + path + "'");
+CheckpointMeta meta_of(const CheckpointHeader& h) {
+  return {h.iteration, h.env_steps, h.wall_s, h.best_eval, h.best_iteration, false};
+}
+
+// Every parameter's and buffer's name and size: what libtorch's load must find.
+std::string shape_digest(ActorCritic& model) {
+  std::string s;
+  for (const auto& p : model->named_parameters()) {
+    s += p.key() + ":";
+    for (const int64_t d : p.value().sizes()) s += std::to_string(d) + ",";
+    s += ";";
+  }
+  return fnv1a64_hex(s);
+}
+
+// Decodes, then checks shape and run before libtorch sees a byte of the payload.
+CheckpointFile open_checked(const std::string& path, ActorCritic& model,
+                            const CheckpointHeader* expect) {
+  CheckpointFile f = read_checkpoint_file(path);
+  if (f.legacy) return f;
+  if (expect) {
+    const std::string why = checkpoint_mismatch(f.header, *expect, path);
+    if (!why.empty()) throw std::runtime_error(why);
+  } else if (f.header.shape_digest != shape_digest(model)) {
+    throw std::runtime_error("checkpoint '" + path + "' holds a " + f.header.model + " (" +
+                             f.header.shape + ") that does not fit this model");
+  }
+  return f;
+}
+
+torch::serialize::InputArchive archive_of(const CheckpointFile& f, const std::string& path) {
   torch::serialize::InputArchive ar;
   try {
-    ar.load_from(path);
-  } catch (const c10::Error& e) {
+    ar.load_from(f.payload.data(), f.payload.size());
+  } catch (const c10::Error&) {
     throw std::runtime_error("cannot read checkpoint '" + path +
                              "' (damaged or not an mtc checkpoint)");
   }
   return ar;
 }
 
-}  // namespace
-
-void save_checkpoint(const std::string& path, Ppo& ppo, const CheckpointMeta& meta) {
-  torch::serialize::OutputArchive ar;
-  ppo.model()->save(ar);
-  torch::serialize::OutputArchive opt;
-  ppo.optimizer().save(opt);
-  ar.write("optimizer", opt);
-  ar.write("kl_coeff", torch::tensor(ppo.kl().coeff(), torch::kFloat64));
-  write_meta(ar, meta);
-  const std::string tmp = path + ".tmp";
-  ar.save_to(tmp);
-  std::filesystem::rename(tmp, path);
+void check_weights(const CheckpointFile& f, ActorCritic& model, const std::string& path) {
+  if (!f.legacy && weights_digest(model) != f.header.weights_digest) {
+    throw std::runtime_error("checkpoint '" + path + "' loaded other weights than its header names");
+  }
 }
 
-CheckpointMeta load_checkpoint(const std::string& path, Ppo& ppo) {
-  auto ar = open(path);
+}  // namespace
+
+CheckpointHeader run_identity(const RunConfig& cfg, const NetSpec& spec, int64_t slots,
+                              ActorCritic& model) {
+  CheckpointHeader h;
+  h.env = cfg.env.env;
+  h.observation = cfg.env.observation;
+  h.model = spec.model;
+  h.shape = spec.model == "cnn"
+                ? fmt::format("{} frame(s) of 84x84, {} slot(s)", spec.channels, slots)
+                : fmt::format("{} inputs, {}-{} tanh, {} slot(s)", spec.input_dim, spec.hidden,
+                              spec.hidden, slots);
+  h.shape_digest = shape_digest(model);
+  h.config = to_yaml(cfg);
+  return h;
+}
+
+std::string save_checkpoint(const std::string& path, Ppo& ppo, const CheckpointMeta& meta,
+                            const CheckpointHeader& identity) {
+  std::ostringstream payload;
+  try {
+    torch::serialize::OutputArchive ar;
+    ppo.model()->save(ar);
+    torch::serialize::OutputArchive opt;
+    ppo.optimizer().save(opt);
+    ar.write("optimizer", opt);
+    ar.write("kl_coeff", torch::tensor(ppo.kl().coeff(), torch::kFloat64));
+    write_meta(ar, meta);
+    ar.save_to(payload);
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("cannot serialize checkpoint '" + path + "' (libtorch failed)");
+  }
+  CheckpointHeader h = identity;
+  if (h.shape_digest.empty()) h.shape_digest = shape_digest(ppo.model());
+  h.iteration = meta.iteration, h.env_steps = meta.env_steps, h.wall_s = meta.wall_s;
+  h.best_eval = meta.best_eval, h.best_iteration = meta.best_iteration;
+  h.weights_digest = weights_digest(ppo.model());
+  std::string bytes = encode_checkpoint(h, payload.str());
+  io::write_file_atomic(path, bytes, "checkpoint");
+  return bytes;
+}
+
+CheckpointFile read_checkpoint_file(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint at '" + path + "'");
+  return decode_checkpoint(io::read_file(path, "checkpoint"), path);
+}
+
+CheckpointMeta load_checkpoint(const std::string& path, Ppo& ppo, const CheckpointHeader* expect) {
+  const CheckpointFile f = open_checked(path, ppo.model(), expect);
+  auto ar = archive_of(f, path);
   try {
     ppo.model()->load(ar);
     torch::serialize::InputArchive opt;
@@ -61,17 +133,23 @@ CheckpointMeta load_checkpoint(const std::string& path, Ppo& ppo) {
     torch::Tensor t;
     ar.read("kl_coeff", t);
     ppo.kl().set_coeff(t.item<double>());
-    return read_meta(ar);
+    const CheckpointMeta legacy = read_meta(ar);
+    check_weights(f, ppo.model(), path);
+    return f.legacy ? legacy : meta_of(f.header);
   } catch (const c10::Error& e) {
     throw std::runtime_error("checkpoint '" + path + "' does not fit this run's model");
   }
 }
 
-CheckpointMeta load_weights(const std::string& path, ActorCritic& model) {
-  auto ar = open(path);
+CheckpointMeta load_weights(const std::string& path, ActorCritic& model,
+                            const CheckpointHeader* expect) {
+  const CheckpointFile f = open_checked(path, model, expect);
+  auto ar = archive_of(f, path);
   try {
     model->load(ar);
-    return read_meta(ar);
+    const CheckpointMeta legacy = read_meta(ar);
+    check_weights(f, model, path);
+    return f.legacy ? legacy : meta_of(f.header);
   } catch (const c10::Error& e) {
     throw std::runtime_error("checkpoint '" + path + "' does not fit this run's model");
   }

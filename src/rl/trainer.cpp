@@ -16,7 +16,10 @@
 
 #include "env/vec_env.h"
 #include "io/machine.h"
+#include "io/atomic_file.h"
+#include "io/config.h"
 #include "io/output_dir.h"
+#include "io/run_lock.h"
 #include "io/tfrecord.h"
 #include "rl/checkpoint.h"
 #include "rl/networks.h"
@@ -26,37 +29,19 @@
 namespace mtc::rl {
 namespace fs = std::filesystem;
 
-const char* progress_csv_header() {
-  return "iteration,env_steps,episodes,episode_reward_mean,paper_metric_mean,kl,kl_coeff,entropy,"
-         "policy_loss,vf_loss,total_loss,eval_metric_mean,rollout_s,update_s,samples_per_s,wall_"
-         "s,sgd_steps,lr,grad_norm_max\n";
-}
-
 namespace {
 
-std::string csv_row(const IterationLog& l) {
-  const std::string eval = std::isnan(l.eval_metric) ? "" : fmt::format("{:.6g}", l.eval_metric);
-  return fmt::format(
-      "{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.3f},{:.3f},"
-      "{:.1f},{:.1f},{},{:.6g},{:.6g}\n",
-      l.iteration, l.env_steps, l.episodes, l.reward_mean, l.metric_mean, l.kl, l.kl_coeff,
-      l.entropy, l.policy_loss, l.vf_loss, l.total_loss, eval, l.rollout_s, l.update_s,
-      l.samples_per_s, l.wall_s, l.sgd_steps, l.lr, l.grad_norm);
-}
-
-// Keeps the header and the rows of iterations <= last (a killed run may have logged an
-// iteration whose checkpoint never landed; it is redone on resume).
-void truncate_progress(const std::string& path, int64_t last) {
-  std::ifstream in(path);
-  std::string line, kept;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (header || std::atoll(line.c_str()) <= last) kept += line + "\n";
-    header = false;
-  }
-  if (kept.empty()) kept = progress_csv_header();
-  io::write_file_atomic(path, kept);
-}
+// The files of a run folder.
+struct RunFiles {
+  explicit RunFiles(const std::string& d)
+      : dir(d),
+        config(d + "/config.yaml"),
+        ckpt(d + "/checkpoint.pt"),
+        progress(d + "/progress.csv"),
+        best(d + "/best.pt"),
+        best_json(d + "/best.json") {}
+  std::string dir, config, ckpt, progress, best, best_json;
+};
 
 std::string duration(double s) {
   if (!std::isfinite(s) || s < 0) return "--";
@@ -81,45 +66,330 @@ void print_progress(const IterationLog& l, int64_t total, double eta_s, bool tty
   }
 }
 
+
+void warn(const std::string& text) { fmt::print(stderr, "mtc: warning: {}\n", text); }
+
+// The config this run uses. A new run must not land on another run's checkpoint; a resume
+// runs with the folder's config, only train.iterations may differ.
+RunConfig resolve_config(const RunConfig& cfg, const TrainOptions& opt, const RunFiles& f) {
+  if (!opt.resume) {
+    if (fs::exists(f.ckpt)) {
+      throw std::runtime_error(
+          "'" + f.dir +
+          "' already holds a run: pass --resume to continue it, or choose another --out");
+    }
+    return cfg;
+  }
+  const RunConfig stored = load_run_config(f.config);
+  RunConfig asked = stored;
+  if (opt.resume_config) {
+    asked = opt.resume_config(stored);
+  } else {
+    asked.train.iterations = std::max(stored.train.iterations, cfg.train.iterations);
+  }
+  const io::YamlDifference d =
+      io::first_yaml_difference(to_yaml(stored), to_yaml(asked), {"train.iterations"});
+  if (!d.key.empty()) {
+    throw std::invalid_argument("a resumed run keeps its config: " + d.key + " is " + d.a +
+                                " in " + f.config + ", not " + d.b);
+  }
+  return asked;
+}
+
+void check_engine(const RunConfig& cfg, const TrainOptions& opt) {
+  if (cfg.train.engine == "native") return;
+  if (!opt.engine_factory) {
+    throw std::invalid_argument("this run trains on the " + cfg.train.engine +
+                                " engine: pass --engine " + cfg.train.engine);
+  }
+  if (cfg.train.envs != 1 || cfg.train.eval_every != 0) {
+    throw std::invalid_argument(
+        "training on the " + cfg.train.engine +
+        " engine runs one simulation per process: use --envs 1 --set train.eval_every=0 (have " +
+        std::to_string(cfg.train.envs) + " envs, eval_every " +
+        std::to_string(cfg.train.eval_every) + ")");
+  }
+}
+
+std::string best_json_text(int64_t iteration, double eval, const std::string& metric) {
+  return nlohmann::json{{"iteration", iteration}, {"eval_metric_mean", eval}, {"paper_metric", metric}}
+             .dump(2) +
+         "\n";
+}
+
+// A checkpoint from before format 2 keeps its best evaluation in best.json only.
+void read_legacy_best(const RunFiles& f, CheckpointMeta& m) {
+  if (!fs::exists(f.best_json)) return;
+  try {
+    const auto j = nlohmann::json::parse(io::read_file(f.best_json, "best.json"));
+    m.best_eval = j.at("eval_metric_mean").get<double>();
+    m.best_iteration = j.at("iteration").get<int64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("cannot read '" + f.best_json + "' (" + e.what() +
+                             "): restore it, or delete best.json and best.pt to select anew");
+  }
+}
+
+// What a resume finds, read and checked before anything is written.
+struct StartState {
+  CheckpointMeta meta;
+  KeptProgress progress{progress_csv_header(), 0};
+};
+
+StartState read_start_state(const RunFiles& f, const RunConfig& cfg, const TrainOptions& opt,
+                            Ppo& ppo, const CheckpointHeader& identity) {
+  StartState st;
+  if (!opt.resume || !fs::exists(f.ckpt)) return st;
+  st.meta = load_checkpoint(f.ckpt, ppo, &identity);
+  if (st.meta.legacy) read_legacy_best(f, st.meta);
+  if (cfg.train.iterations < st.meta.iteration) {
+    throw std::invalid_argument(fmt::format(
+        "'{}' has done {} iterations, more than the {} asked (--iterations)", f.dir,
+        st.meta.iteration, cfg.train.iterations));
+  }
+  if (fs::exists(f.progress)) {
+    st.progress = keep_progress_rows(io::read_file(f.progress, "progress log"), st.meta.iteration);
+  }
+  return st;
+}
+
+// best.pt must hold the checkpoint's best iteration: a kill after checkpoint.pt and before
+// best.pt (or best.json) landed is repaired here, as that iteration is checkpoint.pt itself.
+void reconcile_best(const RunFiles& f, const CheckpointMeta& m, const std::string& metric) {
+  if (m.legacy || m.best_iteration == 0) return;
+  int64_t have = -1;  // best.pt's iteration; -1 missing or damaged, -2 from before format 2
+  try {
+    if (fs::exists(f.best)) {
+      const CheckpointFile b = read_checkpoint_file(f.best);
+      have = b.legacy ? -2 : b.header.iteration;
+    }
+  } catch (const std::exception&) {
+  }
+  if (have != m.best_iteration && m.best_iteration == m.iteration) {
+    io::write_file_atomic(f.best, io::read_file(f.ckpt, "checkpoint"), "best checkpoint");
+    have = m.best_iteration;
+  }
+  if (have != m.best_iteration) {
+    if (have != -2) warn(fmt::format("'{}' is not iteration {}, the run's best (left as it is)", f.best, m.best_iteration));
+    return;
+  }
+  const std::string text = best_json_text(m.best_iteration, m.best_eval, metric);
+  std::string old;
+  try {
+    old = io::read_file(f.best_json, "best.json");
+  } catch (const std::exception&) {
+  }
+  if (old != text) io::write_file_atomic(f.best_json, text, "best.json");
+}
+
+// The first writes of a session, once every check has passed.
+void commit_start(const RunFiles& f, const RunConfig& cfg, const StartState& st,
+                  const std::string& metric) {
+  io::write_file_atomic(f.config, to_yaml(cfg), "run config");
+  if (st.progress.dropped > 0) {
+    warn(fmt::format("{}: dropped {} line(s) that are not rows of iterations 1..{}", f.progress,
+                     st.progress.dropped, st.meta.iteration));
+  }
+  std::string old;
+  if (fs::exists(f.progress)) old = io::read_file(f.progress, "progress log");
+  if (old != st.progress.text) io::write_file_atomic(f.progress, st.progress.text, "progress log");
+  reconcile_best(f, st.meta, metric);
+}
+
 }  // namespace
 
-TrainResult train(RunConfig cfg, const TrainOptions& opt) {
-  if (opt.out.empty()) throw std::invalid_argument("train needs an output folder (--out)");
-  const std::string config_path = opt.out + "/config.yaml";
-  const std::string ckpt_path = opt.out + "/checkpoint.pt";
-  const std::string progress_path = opt.out + "/progress.csv";
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// Deterministic evaluation on the environment's evaluation setting, seeds apart from
+// training's.
+struct Evaluation {
+  std::unique_ptr<env::VecEnv> vec;
+  std::unique_ptr<Rollout> rollout;
+  SampleBatch batch;
+
+  Evaluation(const RunConfig& cfg, ActorCritic model, int threads) {
+    if (cfg.train.eval_every <= 0) return;
+    env::EnvConfig eval_env = cfg.env;
+    eval_env.randomize_network = false;
+    vec = std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
+                                        static_cast<uint64_t>(cfg.train.seed) + 1000003, threads);
+    rollout = std::make_unique<Rollout>(*vec, model, cfg.env.action_range[0],
+                                        cfg.env.action_range[1],
+                                        static_cast<uint64_t>(cfg.train.seed));
+  }
+  double run(const RunConfig& cfg, const std::string& metric) {
+    RolloutStats es;
+    rollout->collect(cfg.env.horizon_steps, 0, 0, true, batch, es);
+    double sum = 0.0;
+    for (const auto& e : es.episodes) sum += e.metrics.paper_value(metric);
+    return es.episodes.empty() ? NAN : sum / static_cast<double>(es.episodes.size());
+  }
+};
+
+// Everything one session of a run holds.
+struct Session {
+  const RunConfig& cfg;
+  const TrainOptions& opt;
+  const RunFiles& files;
+  env::VecEnv& vec;
+  Ppo& ppo;
+  Rollout& rollout;
+  Evaluation& eval;
+  const CheckpointHeader& identity;
+  std::string metric;
+  CheckpointMeta meta;
+};
+
+IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutStats& rstats) {
+  const int64_t steps = steps_per_env(s.cfg);
+  const int64_t episodes_per_env = std::max<int64_t>(1, steps / s.cfg.env.horizon_steps);
+  // Test hook: SIGKILL this process half-way through iteration N (after its rollout), to
+  // check that a resumed run ends with the weights of an uninterrupted one.
+  const char* kill_at = std::getenv("MTC_TEST_KILL_AT_ITERATION");
+  const auto t0 = std::chrono::steady_clock::now();
+  s.rollout.collect(steps, static_cast<uint64_t>(it), it * episodes_per_env, false, batch, rstats);
+  if (kill_at && std::atoll(kill_at) == it + 1) ::kill(::getpid(), SIGKILL);
+  const auto t1 = std::chrono::steady_clock::now();
+  s.ppo.compute_advantages(batch);
+  const double lr = scheduled_lr(s.cfg.train, it);
+  s.ppo.set_lr(lr);
+  const PpoStats ps = s.ppo.update(batch, static_cast<uint64_t>(it));
+  const auto t2 = std::chrono::steady_clock::now();
+
+  IterationLog l;
+  l.iteration = it + 1;
+  s.meta.env_steps += rstats.env_steps;
+  l.env_steps = s.meta.env_steps;
+  l.episodes = static_cast<int64_t>(rstats.episodes.size());
+  double rsum = 0.0, msum = 0.0;
+  for (const auto& e : rstats.episodes) {
+    rsum += e.episode_return;
+    msum += e.metrics.paper_value(s.metric);
+  }
+  l.reward_mean = l.episodes ? rsum / static_cast<double>(l.episodes) : NAN;
+  l.metric_mean = l.episodes ? msum / static_cast<double>(l.episodes) : NAN;
+  l.kl = ps.kl, l.kl_coeff = ps.kl_coeff, l.entropy = ps.entropy;
+  l.policy_loss = ps.policy_loss, l.vf_loss = ps.vf_loss, l.total_loss = ps.total_loss;
+  l.sgd_steps = ps.steps, l.lr = lr, l.grad_norm = ps.grad_norm_max;
+  if (s.eval.rollout && (it + 1) % s.cfg.train.eval_every == 0) {
+    l.eval_metric = s.eval.run(s.cfg, s.metric);
+  }
+  l.rollout_s = std::chrono::duration<double>(t1 - t0).count();
+  l.update_s = std::chrono::duration<double>(t2 - t1).count();
+  const double iter_s = l.rollout_s + l.update_s;
+  l.samples_per_s = static_cast<double>(rstats.env_steps) / iter_s;
+  s.meta.wall_s += iter_s;
+  l.wall_s = s.meta.wall_s;
+  s.meta.iteration = it + 1;
+  return l;
+}
+
+// Log first, then checkpoint, then best.pt and best.json: a kill before checkpoint.pt lands
+// redoes the iteration on resume (keep_progress_rows drops its row); a kill after it is
+// repaired by reconcile_best, as checkpoint.pt then is the best iteration itself.
+void save_iteration(Session& s, const IterationLog& l, io::AppendFile& progress,
+                    io::EventWriter& events) {
+  const bool improved = !std::isnan(l.eval_metric) && !(l.eval_metric <= s.meta.best_eval);
+  if (improved) s.meta.best_eval = l.eval_metric, s.meta.best_iteration = l.iteration;
+  progress.append(progress_csv_row(l));
+  events.add_scalars(l.iteration, now_s(),
+                     {{"episode_reward_mean", static_cast<float>(l.reward_mean)},
+                      {"paper_metric_mean", static_cast<float>(l.metric_mean)},
+                      {"kl", static_cast<float>(l.kl)},
+                      {"kl_coeff", static_cast<float>(l.kl_coeff)},
+                      {"entropy", static_cast<float>(l.entropy)},
+                      {"policy_loss", static_cast<float>(l.policy_loss)},
+                      {"vf_loss", static_cast<float>(l.vf_loss)},
+                      {"total_loss", static_cast<float>(l.total_loss)},
+                      {"samples_per_s", static_cast<float>(l.samples_per_s)}});
+  if (!std::isnan(l.eval_metric)) {
+    events.add_scalars(l.iteration, now_s(),
+                       {{"eval_metric_mean", static_cast<float>(l.eval_metric)}});
+  }
+  events.flush();
+  const std::string bytes = save_checkpoint(s.files.ckpt, s.ppo, s.meta, s.identity);
+  // best.pt: the checkpoint with the highest deterministic evaluation so far, for
+  // evaluations that want the selected policy (its iteration is in best.json too).
+  if (improved) {
+    io::write_file_atomic(s.files.best, bytes, "best checkpoint");
+    io::write_file_atomic(s.files.best_json, best_json_text(l.iteration, l.eval_metric, s.metric),
+                          "best.json");
+  }
+}
+
+TrainResult run_session(Session& s, const std::string& git_rev, const std::string& model) {
+  io::EventWriter events(s.files.dir, now_s());
+  io::AppendFile progress(s.files.progress, "progress log");
+  const bool tty = isatty(fileno(stderr));
+  SampleBatch batch;
+  RolloutStats rstats;
+  TrainResult result;
+  double session_s = 0.0;
+  int64_t session_iters = 0;
+  for (int64_t it = s.meta.iteration; it < s.cfg.train.iterations; ++it) {
+    const IterationLog l = run_iteration(s, it, batch, rstats);
+    save_iteration(s, l, progress, events);
+    session_s += l.rollout_s + l.update_s;
+    ++session_iters;
+    const double eta = session_s / static_cast<double>(session_iters) *
+                       static_cast<double>(s.cfg.train.iterations - l.iteration);
+    if (s.opt.progress) print_progress(l, s.cfg.train.iterations, eta, tty);
+    result.last = l;
+  }
+  if (s.opt.progress && tty) fmt::print(stderr, "\n");
+  result.iterations = s.meta.iteration;
+  result.weights_digest = weights_digest(s.ppo.model());
+  const RunConfig& cfg = s.cfg;
+  nlohmann::json summary = {{"env", cfg.env.env},
+                            {"observation", cfg.env.observation},
+                            {"model", model},
+                            {"profile", cfg.train.profile},
+                            {"seed", cfg.train.seed},
+                            {"iterations", s.meta.iteration},
+                            {"env_steps", s.meta.env_steps},
+                            {"train_seconds", s.meta.wall_s},
+                            {"paper_metric", s.metric},
+                            {"last_paper_metric_mean", result.last.metric_mean},
+                            {"last_episode_reward_mean", result.last.reward_mean},
+                            {"weights_digest", result.weights_digest},
+                            {"threads", s.opt.threads},
+                            {"engine", cfg.train.engine},
+                            {"git_rev", git_rev},
+                            {"machine", io::machine_name()},
+                            {"finished_utc", io::utc_timestamp()}};
+  io::write_file_atomic(s.files.dir + "/summary.json", summary.dump(2) + "\n", "summary");
+  return result;
+}
+
+// The folder exists and is locked before anything in it is read.
+std::unique_ptr<io::RunLock> lock_folder(const TrainOptions& opt, const RunFiles& f) {
   if (opt.resume) {
-    if (!fs::exists(config_path)) {
-      throw std::runtime_error("cannot resume: '" + opt.out +
+    if (!fs::is_directory(f.dir) || !fs::exists(f.config)) {
+      throw std::runtime_error("cannot resume: '" + f.dir +
                                "' has no config.yaml (not a run folder)");
     }
-    const int iterations = cfg.train.iterations;
-    cfg = load_run_config(config_path);
-    cfg.train.iterations = std::max(cfg.train.iterations, iterations);
-  } else if (fs::exists(ckpt_path)) {
-    throw std::runtime_error(
-        "'" + opt.out +
-        "' already holds a run: pass --resume to continue it, or choose another --out");
+  } else {
+    io::ensure_writable_dir(f.dir);
   }
+  return std::make_unique<io::RunLock>(f.dir);
+}
+
+}  // namespace
+
+TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
+  if (opt.out.empty()) throw std::invalid_argument("train needs an output folder (--out)");
+  const RunFiles files(opt.out);
+  const auto lock = lock_folder(opt, files);
+  RunConfig cfg = resolve_config(cfg_in, opt, files);
   check(cfg);
-  if (cfg.train.engine != "native") {
-    if (!opt.engine_factory) {
-      throw std::invalid_argument("this run trains on the " + cfg.train.engine +
-                                  " engine: pass --engine " + cfg.train.engine);
-    }
-    if (cfg.train.envs != 1 || cfg.train.eval_every != 0) {
-      throw std::invalid_argument(
-          "training on the " + cfg.train.engine +
-          " engine runs one simulation per process: use --envs 1 --set train.eval_every=0 "
-          "(have " +
-          std::to_string(cfg.train.envs) + " envs, eval_every " +
-          std::to_string(cfg.train.eval_every) + ")");
-    }
-  }
+  check_engine(cfg, opt);
   const std::string git_rev = io::git_revision();  // of the code that starts the run
   cfg.train.sgd_shards = resolved_shards(cfg);  // saved resolved: the run does not depend on "auto"
-  io::ensure_writable_dir(opt.out);
-  io::write_file_atomic(config_path, to_yaml(cfg));
 
   // libtorch itself runs single-threaded; parallelism comes from the env threads and the
   // PPO shards, whose results do not depend on the thread count.
@@ -132,157 +402,13 @@ TrainResult train(RunConfig cfg, const TrainOptions& opt) {
           cfg.train, opt.threads);
   Rollout rollout(vec, ppo.model(), cfg.env.action_range[0], cfg.env.action_range[1],
                   static_cast<uint64_t>(cfg.train.seed));
-
-  // Deterministic evaluation on the environment's evaluation setting, seeds apart from
-  // training's.
-  env::EnvConfig eval_env = cfg.env;
-  eval_env.randomize_network = false;
-  std::unique_ptr<env::VecEnv> eval_vec;
-  std::unique_ptr<Rollout> eval_rollout;
-  if (cfg.train.eval_every > 0) {
-    eval_vec =
-        std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
-                                      static_cast<uint64_t>(cfg.train.seed) + 1000003, opt.threads);
-    eval_rollout =
-        std::make_unique<Rollout>(*eval_vec, ppo.model(), cfg.env.action_range[0],
-                                  cfg.env.action_range[1], static_cast<uint64_t>(cfg.train.seed));
-  }
-  SampleBatch eval_batch;
-
-  CheckpointMeta meta;
-  if (opt.resume && fs::exists(ckpt_path)) {
-    meta = load_checkpoint(ckpt_path, ppo);
-    truncate_progress(progress_path, meta.iteration);
-  } else {
-    io::write_file_atomic(progress_path, progress_csv_header());
-  }
-  const auto now_s = [] {
-    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-        .count();
-  };
-  io::EventWriter events(opt.out, now_s());
-  std::ofstream progress(progress_path, std::ios::app);
-
-  const std::string metric_name = vec.env(0).scenario().paper_metric;
-  const int64_t steps = steps_per_env(cfg);
-  const int64_t episodes_per_env = std::max<int64_t>(1, steps / cfg.env.horizon_steps);
-  const bool tty = isatty(fileno(stderr));
-  // Test hook: SIGKILL this process half-way through iteration N (after its rollout), to
-  // check that a resumed run ends with the weights of an uninterrupted one.
-  const char* kill_at = std::getenv("MTC_TEST_KILL_AT_ITERATION");
-  SampleBatch batch;
-  RolloutStats rstats;
-  TrainResult result;
-  double best_eval = -INFINITY;
-  if (fs::exists(opt.out + "/best.json")) {
-    best_eval = nlohmann::json::parse(std::ifstream(opt.out + "/best.json"))
-                    .value("eval_metric_mean", -INFINITY);
-  }
-  double session_s = 0.0;
-  int64_t session_iters = 0;
-  for (int64_t it = meta.iteration; it < cfg.train.iterations; ++it) {
-    const auto t0 = std::chrono::steady_clock::now();
-    rollout.collect(steps, static_cast<uint64_t>(it), it * episodes_per_env, false, batch, rstats);
-    if (kill_at && std::atoll(kill_at) == it + 1) ::kill(::getpid(), SIGKILL);
-    const auto t1 = std::chrono::steady_clock::now();
-    ppo.compute_advantages(batch);
-    const double lr = scheduled_lr(cfg.train, it);
-    ppo.set_lr(lr);
-    const PpoStats ps = ppo.update(batch, static_cast<uint64_t>(it));
-    const auto t2 = std::chrono::steady_clock::now();
-
-    IterationLog l;
-    l.iteration = it + 1;
-    meta.env_steps += rstats.env_steps;
-    l.env_steps = meta.env_steps;
-    l.episodes = static_cast<int64_t>(rstats.episodes.size());
-    double rsum = 0.0, msum = 0.0;
-    for (const auto& e : rstats.episodes) {
-      rsum += e.episode_return;
-      msum += e.metrics.paper_value(metric_name);
-    }
-    l.reward_mean = l.episodes ? rsum / static_cast<double>(l.episodes) : NAN;
-    l.metric_mean = l.episodes ? msum / static_cast<double>(l.episodes) : NAN;
-    l.kl = ps.kl, l.kl_coeff = ps.kl_coeff, l.entropy = ps.entropy;
-    l.policy_loss = ps.policy_loss, l.vf_loss = ps.vf_loss, l.total_loss = ps.total_loss;
-    l.sgd_steps = ps.steps, l.lr = lr, l.grad_norm = ps.grad_norm_max;
-    if (eval_rollout && (it + 1) % cfg.train.eval_every == 0) {
-      RolloutStats es;
-      eval_rollout->collect(cfg.env.horizon_steps, 0, 0, true, eval_batch, es);
-      double sum = 0.0;
-      for (const auto& e : es.episodes) sum += e.metrics.paper_value(metric_name);
-      l.eval_metric = es.episodes.empty() ? NAN : sum / static_cast<double>(es.episodes.size());
-    }
-    l.rollout_s = std::chrono::duration<double>(t1 - t0).count();
-    l.update_s = std::chrono::duration<double>(t2 - t1).count();
-    const double iter_s = l.rollout_s + l.update_s;
-    l.samples_per_s = static_cast<double>(rstats.env_steps) / iter_s;
-    meta.wall_s += iter_s;
-    l.wall_s = meta.wall_s;
-    meta.iteration = it + 1;
-
-    // Log first, then checkpoint: a kill between the two redoes this iteration on resume
-    // and truncate_progress drops its row.
-    progress << csv_row(l) << std::flush;
-    events.add_scalars(l.iteration, now_s(),
-                       {{"episode_reward_mean", static_cast<float>(l.reward_mean)},
-                        {"paper_metric_mean", static_cast<float>(l.metric_mean)},
-                        {"kl", static_cast<float>(l.kl)},
-                        {"kl_coeff", static_cast<float>(l.kl_coeff)},
-                        {"entropy", static_cast<float>(l.entropy)},
-                        {"policy_loss", static_cast<float>(l.policy_loss)},
-                        {"vf_loss", static_cast<float>(l.vf_loss)},
-                        {"total_loss", static_cast<float>(l.total_loss)},
-                        {"samples_per_s", static_cast<float>(l.samples_per_s)}});
-    if (!std::isnan(l.eval_metric)) {
-      events.add_scalars(l.iteration, now_s(),
-                         {{"eval_metric_mean", static_cast<float>(l.eval_metric)}});
-    }
-    events.flush();
-    save_checkpoint(ckpt_path, ppo, meta);
-    // best.pt: the checkpoint with the highest deterministic evaluation so far (its
-    // iteration is in best.json), for evaluations that want the selected policy.
-    if (!std::isnan(l.eval_metric) && !(l.eval_metric <= best_eval)) {
-      best_eval = l.eval_metric;
-      fs::copy_file(ckpt_path, opt.out + "/best.pt.tmp", fs::copy_options::overwrite_existing);
-      fs::rename(opt.out + "/best.pt.tmp", opt.out + "/best.pt");
-      io::write_file_atomic(opt.out + "/best.json",
-                            nlohmann::json{{"iteration", l.iteration},
-                                           {"eval_metric_mean", l.eval_metric},
-                                           {"paper_metric", metric_name}}
-                                    .dump(2) +
-                                "\n");
-    }
-
-    session_s += iter_s;
-    ++session_iters;
-    const double eta = session_s / static_cast<double>(session_iters) *
-                       static_cast<double>(cfg.train.iterations - l.iteration);
-    if (opt.progress) print_progress(l, cfg.train.iterations, eta, tty);
-    result.last = l;
-  }
-  if (opt.progress && tty) fmt::print(stderr, "\n");
-  result.iterations = meta.iteration;
-  result.weights_digest = weights_digest(ppo.model());
-  nlohmann::json summary = {{"env", cfg.env.env},
-                            {"observation", cfg.env.observation},
-                            {"model", spec.model},
-                            {"profile", cfg.train.profile},
-                            {"seed", cfg.train.seed},
-                            {"iterations", meta.iteration},
-                            {"env_steps", meta.env_steps},
-                            {"train_seconds", meta.wall_s},
-                            {"paper_metric", metric_name},
-                            {"last_paper_metric_mean", result.last.metric_mean},
-                            {"last_episode_reward_mean", result.last.reward_mean},
-                            {"weights_digest", result.weights_digest},
-                            {"threads", opt.threads},
-                            {"engine", cfg.train.engine},
-                            {"git_rev", git_rev},
-                            {"machine", io::machine_name()},
-                            {"finished_utc", io::utc_timestamp()}};
-  io::write_file_atomic(opt.out + "/summary.json", summary.dump(2) + "\n");
-  return result;
+  Evaluation eval(cfg, ppo.model(), opt.threads);
+  const CheckpointHeader identity = run_identity(cfg, spec, vec.num_slots(), ppo.model());
+  const std::string metric = vec.env(0).scenario().paper_metric;
+  const StartState st = read_start_state(files, cfg, opt, ppo, identity);
+  commit_start(files, cfg, st, metric);
+  Session s{cfg, opt, files, vec, ppo, rollout, eval, identity, metric, st.meta};
+  return run_session(s, git_rev, spec.model);
 }
 
 }  // namespace mtc::rl

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "env/engine.h"
+#include "rl/progress_log.h"
 #include "rl/train_config.h"
 
 namespace mtc::rl {
@@ -24,18 +25,8 @@ struct TrainOptions {
   // link SUMO; the command line does). SUMO runs one simulation per process, so training on
   // it needs train.envs = 1 and train.eval_every = 0.
   std::function<std::unique_ptr<env::Engine>()> engine_factory;
-};
-
-struct IterationLog {
-  int64_t iteration = 0, env_steps = 0, episodes = 0;
-  double reward_mean = 0.0, metric_mean = 0.0;  // over episodes finished this iteration
-  double kl = 0.0, kl_coeff = 0.0, entropy = 0.0;
-  double policy_loss = 0.0, vf_loss = 0.0, total_loss = 0.0;
-  double eval_metric = NAN;  // deterministic evaluation (iterations divisible by eval_every)
-  double rollout_s = 0.0, update_s = 0.0, samples_per_s = 0.0, wall_s = 0.0;
-  int64_t sgd_steps = 0;   // optimizer steps this iteration (fewer when train.kl_stop ended it)
-  double lr = 0.0;         // Adam's learning rate this iteration (train.lr_schedule)
-  double grad_norm = 0.0;  // largest minibatch gradient norm (measured with train.grad_clip)
+  // With resume: the config to run given the folder's (rl/run_flags.h, for the CLI).
+  std::function<RunConfig(const RunConfig& stored)> resume_config;
 };
 
 struct TrainResult {
@@ -44,11 +35,12 @@ struct TrainResult {
   IterationLog last;
 };
 
-// Trains cfg (ignored with resume: the run folder's config is used, except
-// train.iterations which may be raised). Throws with a clear message on a bad folder.
+// Trains cfg into opt.out. The folder is locked for the whole run (io/run_lock.h). With
+// resume, the folder's config.yaml is the run's config: opt.resume_config decides what the
+// resume runs with (its default keeps the stored config and raises train.iterations to
+// cfg's), and anything but train.iterations differing from the stored config is refused.
+// Every check (lock, config, checkpoint header and checksum, best.json) comes before the
+// first write, so a refused run changes nothing on disk. Throws one line naming the file.
 TrainResult train(RunConfig cfg, const TrainOptions& opt);
-
-// The CSV header of progress.csv.
-const char* progress_csv_header();
 
 }  // namespace mtc::rl

@@ -1,0 +1,131 @@
+#include "rl/checkpoint_file.h"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "io/config.h"
+
+namespace mtc::rl {
+namespace {
+
+constexpr const char* kMagic = "mtc-checkpoint 2\n";
+constexpr const char* kChecksumTag = "fnv1a64 ";
+
+uint64_t fnv1a64(uint64_t h, const std::string& bytes) {
+  for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+constexpr uint64_t kFnvBasis = 1469598103934665603ull;
+
+// JSON has no infinities: "no evaluation yet" is written as null.
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+nlohmann::json to_json(const CheckpointHeader& h) {
+  return {{"env", h.env},
+          {"observation", h.observation},
+          {"model", h.model},
+          {"shape", h.shape},
+          {"shape_digest", h.shape_digest},
+          {"iteration", h.iteration},
+          {"env_steps", h.env_steps},
+          {"wall_s", h.wall_s},
+          {"best_eval", number_or_null(h.best_eval)},
+          {"best_iteration", h.best_iteration},
+          {"weights_digest", h.weights_digest},
+          {"config", h.config}};
+}
+
+CheckpointHeader from_json(const nlohmann::json& j) {
+  CheckpointHeader h;
+  h.env = j.at("env").get<std::string>();
+  h.observation = j.at("observation").get<std::string>();
+  h.model = j.at("model").get<std::string>();
+  h.shape = j.at("shape").get<std::string>();
+  h.shape_digest = j.at("shape_digest").get<std::string>();
+  h.iteration = j.at("iteration").get<int64_t>();
+  h.env_steps = j.at("env_steps").get<int64_t>();
+  h.wall_s = j.at("wall_s").get<double>();
+  h.best_eval = j.at("best_eval").is_null() ? -INFINITY : j.at("best_eval").get<double>();
+  h.best_iteration = j.at("best_iteration").get<int64_t>();
+  h.weights_digest = j.at("weights_digest").get<std::string>();
+  h.config = j.at("config").get<std::string>();
+  return h;
+}
+
+[[noreturn]] void damaged(const std::string& path, const std::string& why) {
+  throw std::runtime_error("checkpoint '" + path + "' is damaged (" + why +
+                           "); restore it from a copy or start a new run");
+}
+
+}  // namespace
+
+std::string fnv1a64_hex(const std::string& bytes) {
+  return fmt::format("{:016x}", fnv1a64(kFnvBasis, bytes));
+}
+
+std::string encode_checkpoint(const CheckpointHeader& h, const std::string& payload) {
+  const std::string head = std::string(kMagic) + to_json(h).dump() + "\n";
+  const uint64_t sum = fnv1a64(fnv1a64(kFnvBasis, head), payload);
+  return head + fmt::format("{}{:016x}\n", kChecksumTag, sum) + payload;
+}
+
+CheckpointFile decode_checkpoint(const std::string& bytes, const std::string& path) {
+  CheckpointFile f;
+  if (bytes.rfind("PK\x03\x04", 0) == 0) {  // libtorch's zip archive: written before format 2
+    f.legacy = true;
+    f.payload = bytes;
+    return f;
+  }
+  if (bytes.rfind("mtc-checkpoint ", 0) != 0) {
+    throw std::runtime_error("'" + path + "' is not an mtc checkpoint");
+  }
+  if (bytes.rfind(kMagic, 0) != 0) {
+    throw std::runtime_error("checkpoint '" + path +
+                             "' has a format this mtc does not know (a newer mtc wrote it?)");
+  }
+  const size_t head_end = bytes.find('\n', std::string(kMagic).size());
+  if (head_end == std::string::npos) damaged(path, "truncated header");
+  const size_t sum_end = bytes.find('\n', head_end + 1);
+  const size_t tag = head_end + 1, tag_len = std::string(kChecksumTag).size();
+  if (sum_end == std::string::npos || sum_end != tag + tag_len + 16 ||
+      bytes.compare(tag, tag_len, kChecksumTag) != 0) {
+    damaged(path, "no checksum line");
+  }
+  const std::string head = bytes.substr(0, head_end + 1);
+  f.payload = bytes.substr(sum_end + 1);
+  const std::string want = bytes.substr(tag + tag_len, 16);
+  const std::string got = fmt::format("{:016x}", fnv1a64(fnv1a64(kFnvBasis, head), f.payload));
+  if (want != got) damaged(path, "checksum " + got + ", header says " + want);
+  try {
+    f.header = from_json(nlohmann::json::parse(head.substr(std::string(kMagic).size())));
+  } catch (const nlohmann::json::exception& e) {
+    damaged(path, std::string("header: ") + e.what());
+  }
+  return f;
+}
+
+std::string checkpoint_mismatch(const CheckpointHeader& found, const CheckpointHeader& expected,
+                                const std::string& path) {
+  const std::string pre = "checkpoint '" + path + "' ";
+  if (found.env != expected.env || found.observation != expected.observation) {
+    return pre + fmt::format("is for {} with {} observations, this run is {} with {}", found.env,
+                             found.observation, expected.env, expected.observation);
+  }
+  if (found.model != expected.model || found.shape_digest != expected.shape_digest) {
+    return pre + fmt::format("holds a {} ({}), this run builds a {} ({})", found.model,
+                             found.shape, expected.model, expected.shape);
+  }
+  const io::YamlDifference d =
+      io::first_yaml_difference(found.config, expected.config, {"train.iterations"});
+  if (!d.key.empty()) {
+    return pre + fmt::format(
+                     "was trained with {}: {}, this run has {}: {} (config.yaml was edited, or "
+                     "the checkpoint comes from another run)",
+                     d.key, d.a, d.key, d.b);
+  }
+  return "";
+}
+
+}  // namespace mtc::rl
