@@ -11,8 +11,9 @@ PACKAGES=(
   # the trainer: libtorch, with OpenBLAS (OpenMP) under its dense layers instead of the
   # reference BLAS
   libtorch-dev libopenblas0-openmp
-  # tests and micro-benchmarks; clang-format for the style check (the before-stop hook)
-  libgtest-dev libgmock-dev libbenchmark-dev clang-format
+  # tests and micro-benchmarks; clang-format for the style check (the before-stop hook);
+  # strace injects kills and full-disk errors at real system calls (tests/run_folder_test.sh)
+  libgtest-dev libgmock-dev libbenchmark-dev clang-format strace
   # figures: gnuplot renders the CSV + script pairs mtc writes
   gnuplot-nox fonts-dejavu-core
   # the optional SUMO backend (--engine sumo, mtc validate): libsumo, netconvert, data

@@ -32,6 +32,9 @@ gtest_discover_tests(mtc_rl_tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: error lines, exit codes, files written.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtc>)
+# Run folders under kills at every rename and write, a second writer, refused resumes,
+# damaged checkpoints and a full disk (strace's fault injection; docs/reliability.md).
+add_test(NAME run_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_test.sh $<TARGET_FILE:mtc>)
 
 # The SUMO backend, run for real (only when it was built). Each test starts its own
 # process (gtest_discover_tests), as libsumo allows one simulation per process.

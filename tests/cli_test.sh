@@ -103,6 +103,43 @@ printf 'env: ring\nsim:\n  dt_s: 0.1\n  horizon: 10\n' > "$TMP/bad.yaml"
 expect_error "bad.yaml:4:3: unknown key 'sim.horizon' \(did you mean 'sim.horizon_steps'\?\)" render ring --frames 1 --config "$TMP/bad.yaml" --out "$TMP/f2"
 expect_error "is for ring, not merge" render merge --frames 1 --config "$TMP/bad.yaml" --out "$TMP/f3"
 expect_error "unknown key 'reward.speed_wieght'" render ring --frames 1 --set reward.speed_wieght=1 --out "$TMP/f4"
+# Issue 15: bad numbers refused at the edge; nothing is written for them.
+expect_error "iterations" train ring --iterations 0 --out "$TMP/n0"
+expect_error "iterations" train ring --iterations -3 --out "$TMP/n0"
+expect_error "envs" train ring --envs 0 --out "$TMP/n0"
+expect_error "seed" train ring --seed -1 --out "$TMP/n0"
+expect_error "a seed is an integer from 0 to 9223372036854775807, not '-1'" simulate ring --seed -1 --out "$TMP/n0"
+expect_error "a seed is an integer" render ring --frames 1 --seed -3 --out "$TMP/n0"
+expect_error "the value contains a control character" train merge --set $'sim.dt_s=0.1\nnetwork:\n  inflow_vph: 0' --out "$TMP/n0"
+expect_error "contradicts --seed 1" train ring --seed 1 --set train.seed=3 --out "$TMP/n0"
+[[ ! -e "$TMP/n0" ]] || { echo "FAIL: a refused command wrote $TMP/n0"; fails=$((fails+1)); }
+# Config files from other editors: CRLF, a byte-order mark, a quoted env key.
+printf 'env: ring\r\nsim:\r\n  horizon_steps: 100\r\n' >"$TMP/crlf.yaml"
+printf '\xef\xbb\xbf"env": "ring"\n' >"$TMP/bom.yaml"
+for c in crlf bom; do
+  "$MTC" render ring --frames 1 --config "$TMP/$c.yaml" --out "$TMP/$c" >/dev/null 2>&1 || { echo "FAIL: $c config"; fails=$((fails+1)); }
+done
+# render: scenario flags and --steps honoured by --frames; --set refused by --network.
+"$MTC" render ring --frames 1 --out "$TMP/rf0" >/dev/null
+"$MTC" render ring --frames 1 --length 240 --out "$TMP/rf1" >/dev/null
+"$MTC" render ring --frames 1 --steps 100 --out "$TMP/rf2" >/dev/null
+"$MTC" render ring --frames 1 --steps 100 --hv-noise 0 --out "$TMP/rf3" >/dev/null
+cmp -s "$TMP/rf0/overview.png" "$TMP/rf1/overview.png" && { echo "FAIL: render --frames ignored --length"; fails=$((fails+1)); }
+cmp -s "$TMP/rf0/obs_00000.png" "$TMP/rf2/obs_00000.png" && { echo "FAIL: render --frames ignored --steps"; fails=$((fails+1)); }
+cmp -s "$TMP/rf2/overview.png" "$TMP/rf3/overview.png" && { echo "FAIL: render --frames ignored --hv-noise"; fails=$((fails+1)); }
+expect_error "--length does not apply to merge" render merge --frames 1 --length 230 --out "$TMP/rf4"
+expect_error "not --config or --set" render ring --network --set sim.dt_s=0.1 --out "$TMP/net.png"
+expect_error "not both" render ring --network --frames 2 --out "$TMP/rf5"
+# bench: a --filter typo writes nothing; a filtered run keeps the rows it did not measure.
+"$MTC" bench --filter '^ring_step$' --min-time 0.01 --repetitions 1 --results-dir "$TMP/bench" >/dev/null 2>&1
+csv=$(ls "$TMP"/bench/*/ring.csv 2>/dev/null | head -1)
+if [[ -s "$csv" ]] && grep -q '^ring_step,' "$csv"; then
+  cp "$csv" "$TMP/ring.csv.before"
+  expect_error "--filter 'nosuchcase' matched no case \(nothing written\)" bench --filter nosuchcase --results-dir "$TMP/bench"
+  cmp -s "$csv" "$TMP/ring.csv.before" || { echo "FAIL: bench --filter typo changed ring.csv"; fails=$((fails+1)); }
+else
+  echo "FAIL: bench --filter ring_step wrote no ring_step row"; fails=$((fails+1))
+fi
 "$MTC" envs | grep -q "configs/bottleneck.yaml" || { echo "FAIL: envs does not list config files"; fails=$((fails+1)); }
 
 # Training: errors, run-folder files, and SIGKILL half-way + --resume ending with exactly the

@@ -81,8 +81,9 @@ TEST(Config, WrongTypesAndRangesAreRejected) {
   EXPECT_NE(error_of(temp_file("mtc_t5.yaml", "env: merge\nnetwork:\n  length_m: 230\n"))
                 .find("unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of(temp_file("mtc_t6.yaml", "sim:\n  dt_s: 0.1\n")).find("must name its environment"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(temp_file("mtc_t6.yaml", "sim:\n  dt_s: 0.1\n")).find("must name its environment"),
+      std::string::npos);
   EXPECT_NE(error_of(temp_file("mtc_t7.yaml", "env: highway\n")).find("unknown environment"),
             std::string::npos);
   EXPECT_NE(error_of("/nonexistent/x.yaml").find("cannot read"), std::string::npos);

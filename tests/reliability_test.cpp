@@ -150,7 +150,8 @@ TEST(ConfigText, ByteOrderMarkCrlfAndQuotedKeysLoad) {
 TEST(ConfigText, SetRefusesControlCharactersAndOddKeys) {
   env::EnvConfig c = env::default_config("merge");
   const double inflow = c.inflow_vph;
-  const std::string e = error_of([&] { env::apply_overrides(c, {"sim.dt_s=0.1\nnetwork:\n  inflow_vph: 0"}); });
+  const std::string e =
+      error_of([&] { env::apply_overrides(c, {"sim.dt_s=0.1\nnetwork:\n  inflow_vph: 0"}); });
   EXPECT_NE(e.find("control character"), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos);
   EXPECT_DOUBLE_EQ(c.inflow_vph, inflow);
@@ -162,8 +163,9 @@ TEST(RunFlags, SetThatContradictsAFlagIsRefused) {
   rl::RunFlags f;
   f.env = "ring", f.obs = "precise", f.seed = 3;
   f.set = {"train.seed=4"};
-  EXPECT_NE(error_of([&] { rl::new_run_config(f); }).find("--set train.seed=4 contradicts --seed 3"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { rl::new_run_config(f); }).find("--set train.seed=4 contradicts --seed 3"),
+      std::string::npos);
   f.set = {"train.profile=fast"};
   const rl::RunConfig c = rl::new_run_config(f);
   EXPECT_EQ(c.train.profile, "fast");

@@ -13,12 +13,12 @@
 #include <vector>
 
 #include "commands.h"
-#include "seed_flag.h"
 #include "engine_flag.h"
 #include "env/baseline.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
 #include "scenarios/registry.h"
+#include "seed_flag.h"
 
 namespace mtc::app {
 namespace {

@@ -8,14 +8,15 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
 #include "engine_flag.h"
 #include "env_cases.h"
-#include "io/machine.h"
 #include "io/csv_merge.h"
+#include "io/machine.h"
 #include "io/output_dir.h"
 #include "render_cases.h"
 #include "scenarios/build.h"
@@ -208,6 +209,10 @@ void run_bench(const BenchOptions& o) {
   int argc = static_cast<int>(argv.size());
   benchmark::Initialize(&argc, argv.data());
   Collector collector;
+  // google-benchmark's own complaints (no case matched) would be a second line: the
+  // empty result is reported by require_rows instead.
+  std::ostringstream quiet;
+  collector.SetErrorStream(&quiet);
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();
 

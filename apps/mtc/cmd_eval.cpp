@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "commands.h"
-#include "seed_flag.h"
 #include "engine_flag.h"
 #include "eval/evaluator.h"
 #include "eval/protocol.h"
 #include "eval/results.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
+#include "seed_flag.h"
 
 namespace mtc::app {
 namespace {

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "commands.h"
-#include "seed_flag.h"
 #include "engine_flag.h"
 #include "env/config.h"
 #include "env/engine.h"
@@ -24,6 +23,7 @@
 #include "io/output_dir.h"
 #include "scenario_flags.h"
 #include "scenarios/registry.h"
+#include "seed_flag.h"
 
 namespace mtc::app {
 namespace {
@@ -109,7 +109,8 @@ void render_frames(const RenderOptions& o) {
 }
 
 void run_render(const RenderOptions& o) {
-  if (o.frames > 0 && o.network) throw std::invalid_argument("render: give --network or --frames, not both");
+  if (o.frames > 0 && o.network)
+    throw std::invalid_argument("render: give --network or --frames, not both");
   if (o.network && (!o.config.empty() || !o.set.empty())) {
     // The picture is built from the scenario flags; a config key would be silently unused.
     throw std::invalid_argument(

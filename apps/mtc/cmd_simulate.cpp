@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "commands.h"
-#include "seed_flag.h"
 #include "engine_flag.h"
 #include "env/episode_metrics.h"
 #include "io/emission.h"
@@ -20,6 +19,7 @@
 #include "io/time_space.h"
 #include "io/time_space_buffer.h"
 #include "scenario_flags.h"
+#include "seed_flag.h"
 #include "sim/step.h"
 
 namespace mtc::app {

@@ -9,12 +9,12 @@
 #include <string>
 
 #include "commands.h"
-#include "seed_flag.h"
 #include "eval/evaluator.h"
 #include "eval/reproduce.h"
 #include "eval/results.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
+#include "seed_flag.h"
 
 namespace mtc::app {
 namespace {

@@ -54,9 +54,9 @@ void run_train(const TrainFlags& f) {
     };
   } else {
     cfg = rl::new_run_config(flags);
-    opt.out = f.out.empty() ? fmt::format("runs/{}-{}-s{}", f.run.env, cfg.env.observation,
-                                          cfg.train.seed)
-                            : f.out;
+    opt.out = f.out.empty()
+                  ? fmt::format("runs/{}-{}-s{}", f.run.env, cfg.env.observation, cfg.train.seed)
+                  : f.out;
   }
   const std::string engine = cfg.train.engine;
   if (engine != "native") {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.h"
 
@@ -31,7 +32,12 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "mtc: {} (see 'mtc --help')\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "mtc: {}\n", e.what());
+    // One line, whatever threw: libtorch's errors carry a stack trace after the first line.
+    const std::string what = e.what();
+    fmt::print(stderr, "mtc: {}\n", what.substr(0, what.find('\n')));
+    return 1;
+  } catch (...) {
+    fmt::print(stderr, "mtc: failed with an unknown error\n");
     return 1;
   }
   return 0;

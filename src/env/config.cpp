@@ -164,7 +164,8 @@ std::string read_env_name(const std::string& path, const std::string& expected_e
   // The environment decides which keys exist, so read the top-level 'env' key first (YAML
   // itself: quoting, a byte-order mark and CRLF line ends are what the loader sees too).
   const std::string env = io::top_level_scalar(io::read_config_text(path), path, "env");
-  if (env.empty()) throw io::ConfigError(path + ": the config must name its environment ('env: <name>')");
+  if (env.empty())
+    throw io::ConfigError(path + ": the config must name its environment ('env: <name>')");
   if (!expected_env.empty() && env != expected_env) {
     throw io::ConfigError("config '" + path + "' is for " + env + ", not " + expected_env);
   }

@@ -42,8 +42,7 @@ void sync_parent(const std::string& path) {
 
 }  // namespace
 
-void write_file_atomic(const std::string& path, const std::string& bytes,
-                       const std::string& what) {
+void write_file_atomic(const std::string& path, const std::string& bytes, const std::string& what) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("write", what, path, errno);

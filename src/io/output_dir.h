@@ -11,5 +11,4 @@ namespace mtc::io {
 // Throws std::runtime_error("cannot write to output folder '<dir>': <reason>").
 void ensure_writable_dir(const std::string& dir);
 
-
 }  // namespace mtc::io

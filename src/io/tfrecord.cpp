@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -118,7 +119,8 @@ void EventWriter::write_record(const std::vector<uint8_t>& payload) {
   rec.insert(rec.end(), payload.begin(), payload.end());
   put_le(rec, masked_crc32c(payload.data(), payload.size()), 4);
   if (std::fwrite(rec.data(), 1, rec.size(), f_) != rec.size()) {
-    throw std::runtime_error("write error on '" + path_ + "'");
+    throw std::runtime_error("cannot write TensorBoard event file '" + path_ +
+                             "': " + std::strerror(errno));
   }
 }
 
@@ -128,7 +130,10 @@ void EventWriter::add_scalars(int64_t step, double wall_time_s,
 }
 
 void EventWriter::flush() {
-  if (std::fflush(f_) != 0) throw std::runtime_error("write error on '" + path_ + "'");
+  if (std::fflush(f_) != 0) {
+    throw std::runtime_error("cannot write TensorBoard event file '" + path_ +
+                             "': " + std::strerror(errno));
+  }
 }
 
 std::vector<std::vector<uint8_t>> read_tfrecords(const std::string& path) {

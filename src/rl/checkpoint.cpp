@@ -71,7 +71,8 @@ torch::serialize::InputArchive archive_of(const CheckpointFile& f, const std::st
 
 void check_weights(const CheckpointFile& f, ActorCritic& model, const std::string& path) {
   if (!f.legacy && weights_digest(model) != f.header.weights_digest) {
-    throw std::runtime_error("checkpoint '" + path + "' loaded other weights than its header names");
+    throw std::runtime_error("checkpoint '" + path +
+                             "' loaded other weights than its header names");
   }
 }
 

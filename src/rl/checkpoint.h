@@ -16,9 +16,9 @@
 namespace mtc::rl {
 
 struct CheckpointMeta {
-  int64_t iteration = 0;  // iterations completed
-  int64_t env_steps = 0;  // RL steps sampled so far
-  double wall_s = 0.0;    // training seconds so far (across resumes)
+  int64_t iteration = 0;         // iterations completed
+  int64_t env_steps = 0;         // RL steps sampled so far
+  double wall_s = 0.0;           // training seconds so far (across resumes)
   double best_eval = -INFINITY;  // best deterministic evaluation so far (-inf: none)
   int64_t best_iteration = 0;    // its iteration (0: none, or a checkpoint from before format 2)
   bool legacy = false;           // read from a bare libtorch archive (no header, no checksum)

@@ -114,8 +114,8 @@ std::string checkpoint_mismatch(const CheckpointHeader& found, const CheckpointH
                              found.observation, expected.env, expected.observation);
   }
   if (found.model != expected.model || found.shape_digest != expected.shape_digest) {
-    return pre + fmt::format("holds a {} ({}), this run builds a {} ({})", found.model,
-                             found.shape, expected.model, expected.shape);
+    return pre + fmt::format("holds a {} ({}), this run builds a {} ({})", found.model, found.shape,
+                             expected.model, expected.shape);
   }
   const io::YamlDifference d =
       io::first_yaml_difference(found.config, expected.config, {"train.iterations"});

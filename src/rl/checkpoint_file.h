@@ -20,13 +20,13 @@ namespace mtc::rl {
 
 struct CheckpointHeader {
   std::string env, observation;
-  std::string model;        // "cnn" | "mlp"
-  std::string shape;        // human summary of the network (mismatch messages)
-  std::string shape_digest; // digest of every parameter's name and size
-  std::string config;       // the run config (YAML) the weights were trained with
-  int64_t iteration = 0;    // iterations completed
-  int64_t env_steps = 0;    // RL steps sampled so far
-  double wall_s = 0.0;      // training seconds so far (across resumes)
+  std::string model;         // "cnn" | "mlp"
+  std::string shape;         // human summary of the network (mismatch messages)
+  std::string shape_digest;  // digest of every parameter's name and size
+  std::string config;        // the run config (YAML) the weights were trained with
+  int64_t iteration = 0;     // iterations completed
+  int64_t env_steps = 0;     // RL steps sampled so far
+  double wall_s = 0.0;       // training seconds so far (across resumes)
   // The best deterministic evaluation so far and its iteration (0: none yet): best.pt must
   // hold that iteration, and is rebuilt from this file when a kill came in between.
   double best_eval = -INFINITY;

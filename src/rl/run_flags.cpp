@@ -54,10 +54,12 @@ std::vector<Step> steps_of(const RunFlags& f, const std::string& profile) {
   if (!profile.empty()) {
     s.push_back({"--profile " + profile, [=](RunConfig& c) { apply_profile(c.train, profile); }});
   }
-  if (!f.obs.empty()) s.push_back({"--obs " + f.obs, [=](RunConfig& c) { c.env.observation = f.obs; }});
+  if (!f.obs.empty())
+    s.push_back({"--obs " + f.obs, [=](RunConfig& c) { c.env.observation = f.obs; }});
   if (f.iterations) {
     const int n = *f.iterations;
-    s.push_back({"--iterations " + std::to_string(n), [=](RunConfig& c) { c.train.iterations = n; }});
+    s.push_back(
+        {"--iterations " + std::to_string(n), [=](RunConfig& c) { c.train.iterations = n; }});
   }
   if (f.envs) {
     const int n = *f.envs;
@@ -94,8 +96,8 @@ std::string differs(const RunConfig& stored, const RunConfig& asked) {
 RunConfig new_run_config(const RunFlags& f) {
   refuse_set_against_flags(f);
   const std::string profile = profile_of(f);
-  RunConfig c = load_run_config(f.config.empty() ? env::default_config_path(f.env) : f.config,
-                                f.env);
+  RunConfig c =
+      load_run_config(f.config.empty() ? env::default_config_path(f.env) : f.config, f.env);
   for (const auto& [flag, apply] : steps_of(f, profile)) apply(c);
   check(c);
   return c;

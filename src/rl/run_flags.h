@@ -13,7 +13,7 @@
 namespace mtc::rl {
 
 struct RunFlags {
-  std::string env;  // the positional environment
+  std::string env;                           // the positional environment
   std::string config, profile, obs, engine;  // "": not given
   std::optional<int> iterations, envs, seed;
   std::vector<std::string> set;

@@ -15,9 +15,9 @@
 #include <sstream>
 
 #include "env/vec_env.h"
-#include "io/machine.h"
 #include "io/atomic_file.h"
 #include "io/config.h"
+#include "io/machine.h"
 #include "io/output_dir.h"
 #include "io/run_lock.h"
 #include "io/tfrecord.h"
@@ -66,7 +66,6 @@ void print_progress(const IterationLog& l, int64_t total, double eta_s, bool tty
   }
 }
 
-
 void warn(const std::string& text) { fmt::print(stderr, "mtc: warning: {}\n", text); }
 
 // The config this run uses. A new run must not land on another run's checkpoint; a resume
@@ -90,8 +89,8 @@ RunConfig resolve_config(const RunConfig& cfg, const TrainOptions& opt, const Ru
   const io::YamlDifference d =
       io::first_yaml_difference(to_yaml(stored), to_yaml(asked), {"train.iterations"});
   if (!d.key.empty()) {
-    throw std::invalid_argument("a resumed run keeps its config: " + d.key + " is " + d.a +
-                                " in " + f.config + ", not " + d.b);
+    throw std::invalid_argument("a resumed run keeps its config: " + d.key + " is " + d.a + " in " +
+                                f.config + ", not " + d.b);
   }
   return asked;
 }
@@ -112,7 +111,8 @@ void check_engine(const RunConfig& cfg, const TrainOptions& opt) {
 }
 
 std::string best_json_text(int64_t iteration, double eval, const std::string& metric) {
-  return nlohmann::json{{"iteration", iteration}, {"eval_metric_mean", eval}, {"paper_metric", metric}}
+  return nlohmann::json{
+             {"iteration", iteration}, {"eval_metric_mean", eval}, {"paper_metric", metric}}
              .dump(2) +
          "\n";
 }
@@ -143,9 +143,9 @@ StartState read_start_state(const RunFiles& f, const RunConfig& cfg, const Train
   st.meta = load_checkpoint(f.ckpt, ppo, &identity);
   if (st.meta.legacy) read_legacy_best(f, st.meta);
   if (cfg.train.iterations < st.meta.iteration) {
-    throw std::invalid_argument(fmt::format(
-        "'{}' has done {} iterations, more than the {} asked (--iterations)", f.dir,
-        st.meta.iteration, cfg.train.iterations));
+    throw std::invalid_argument(
+        fmt::format("'{}' has done {} iterations, more than the {} asked (--iterations)", f.dir,
+                    st.meta.iteration, cfg.train.iterations));
   }
   if (fs::exists(f.progress)) {
     st.progress = keep_progress_rows(io::read_file(f.progress, "progress log"), st.meta.iteration);
@@ -170,7 +170,9 @@ void reconcile_best(const RunFiles& f, const CheckpointMeta& m, const std::strin
     have = m.best_iteration;
   }
   if (have != m.best_iteration) {
-    if (have != -2) warn(fmt::format("'{}' is not iteration {}, the run's best (left as it is)", f.best, m.best_iteration));
+    if (have != -2)
+      warn(fmt::format("'{}' is not iteration {}, the run's best (left as it is)", f.best,
+                       m.best_iteration));
     return;
   }
   const std::string text = best_json_text(m.best_iteration, m.best_eval, metric);
@@ -201,8 +203,7 @@ void commit_start(const RunFiles& f, const RunConfig& cfg, const StartState& st,
 namespace {
 
 double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 // Deterministic evaluation on the environment's evaluation setting, seeds apart from
@@ -218,9 +219,9 @@ struct Evaluation {
     eval_env.randomize_network = false;
     vec = std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
                                         static_cast<uint64_t>(cfg.train.seed) + 1000003, threads);
-    rollout = std::make_unique<Rollout>(*vec, model, cfg.env.action_range[0],
-                                        cfg.env.action_range[1],
-                                        static_cast<uint64_t>(cfg.train.seed));
+    rollout =
+        std::make_unique<Rollout>(*vec, model, cfg.env.action_range[0], cfg.env.action_range[1],
+                                  static_cast<uint64_t>(cfg.train.seed));
   }
   double run(const RunConfig& cfg, const std::string& metric) {
     RolloutStats es;
