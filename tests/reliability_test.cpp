@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 
 #include "env/config.h"
@@ -18,6 +19,7 @@
 #include "rl/checkpoint_file.h"
 #include "rl/progress_log.h"
 #include "rl/run_flags.h"
+#include "rl/train_config.h"
 
 namespace mtc {
 namespace {
@@ -157,6 +159,50 @@ TEST(ConfigText, SetRefusesControlCharactersAndOddKeys) {
   EXPECT_DOUBLE_EQ(c.inflow_vph, inflow);
   EXPECT_NE(error_of([&] { env::apply_overrides(c, {"sim.dt_s: 1=2"}); }).find("dotted words"),
             std::string::npos);
+}
+
+// Not libFuzzer (no clang in the toolchain yet), but the same habit in a bounded, seeded
+// form: thousands of mutated config files must each load or be refused with a ConfigError
+// or std::invalid_argument naming the file, never crash or throw anything else.
+TEST(ConfigText, MutatedConfigsLoadOrFailCleanly) {
+  std::ifstream in(std::string(MTC_SOURCE_DIR) + "/configs/recipes/ring-image.yaml");
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(good.empty());
+  const fs::path d = temp_dir("mtc-mutate");
+  const std::string path = (d / "m.yaml").string();
+  const std::string alphabet = ":-[]{}#'\"\n\r\t 0123456789.eE,&*!|>%@`\xEF\xBB\xBF\x00";
+  uint64_t x = 12345;
+  const auto next = [&x] {
+    return (x = x * 6364136223846793005ull + 1442695040888963407ull) >> 33;
+  };
+  int loaded = 0;
+  for (int k = 0; k < 3000; ++k) {
+    std::string m = good;
+    for (int e = 0, n = 1 + static_cast<int>(next() % 4); e < n; ++e) {
+      const size_t at = next() % m.size();
+      const char c = alphabet[next() % alphabet.size()];
+      switch (next() % 3) {
+        case 0:
+          m[at] = c;
+          break;
+        case 1:
+          m.insert(at, 1, c);
+          break;
+        default:
+          m.erase(at, 1 + next() % 8);
+      }
+    }
+    std::ofstream(path, std::ios::binary) << m;
+    try {
+      rl::load_run_config(path);
+      ++loaded;
+    } catch (const io::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    } catch (const std::invalid_argument&) {
+    }  // anything else escapes and fails the test
+  }
+  EXPECT_GT(loaded, 0);
+  fs::remove_all(d);
 }
 
 TEST(RunFlags, SetThatContradictsAFlagIsRefused) {

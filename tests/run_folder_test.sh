@@ -54,8 +54,8 @@ check_like_ref() {  # check_like_ref <dir> <what>
 # there is a checkpoint, else start again); returns 10 once n is past the last call.
 kill_and_resume() {  # kill_and_resume <syscall> <n>
   local d="$TMP/kill-$1-$2"
-  if strace -f -qq -o /dev/null -e trace="$1" -e inject="$1":signal=SIGKILL:when="$2" \
-       "$MTC" train ring "${TINY[@]}" --out "$d" >/dev/null 2>&1; then
+  if ( strace -f -qq -o /dev/null -e trace="$1" -e inject="$1":signal=SIGKILL:when="$2" \
+         "$MTC" train ring "${TINY[@]}" --out "$d" >/dev/null 2>&1 ) 2>/dev/null; then
     rm -rf "$d"; return 10
   fi
   if [[ -e "$d/checkpoint.pt" ]]; then
@@ -96,12 +96,13 @@ expect_error "--set train.lr=0.5 contradicts the run: train.lr is 0.0002" train 
 expect_error "has done 2 iterations, more than the 1 asked" train ring --resume --iterations 1 --out "$TMP/r" --quiet
 [[ "$(snapshot "$TMP/r")" == "$before" ]] || fail "a refused resume changed the run folder"
 # Another run's checkpoint, a flipped byte, an edited config.yaml: refused before loading.
-"$MTC" train ring "${TINY[@]}" --set train.mlp_hidden=64 --iterations 1 --out "$TMP/small" >/dev/null
+"$MTC" train ring "${BASE[@]}" --set train.mlp_hidden=64 --iterations 1 --out "$TMP/small" >/dev/null
 cp "$TMP/r/checkpoint.pt" "$TMP/good.pt"
 cp "$TMP/small/checkpoint.pt" "$TMP/r/checkpoint.pt"
 before=$(snapshot "$TMP/r")
 expect_error "checkpoint '.*checkpoint.pt' holds a mlp \(.*64-64 tanh.*\), this run builds a mlp \(.*256-256" train ring --resume --out "$TMP/r" --quiet
 expect_error "holds a mlp" eval "$TMP/r" --rollouts 1
+[[ "$(snapshot "$TMP/r")" == "$before" ]] || fail "a refused resume (another run's checkpoint) changed the run folder"
 cp "$TMP/good.pt" "$TMP/r/checkpoint.pt"
 printf '\x55' | dd of="$TMP/r/checkpoint.pt" bs=1 seek=20000 conv=notrunc status=none
 before=$(snapshot "$TMP/r")
@@ -118,6 +119,8 @@ sed -i 's/^  gamma: .*/  gamma: 0.5/' "$TMP/r/config.yaml"; sed -i 's/^  mlp_hid
 before=$(snapshot "$TMP/r")
 expect_error "was trained with train.gamma: 0.999, this run has train.gamma: 0.5" eval "$TMP/r" --rollouts 1
 [[ "$(snapshot "$TMP/r")" == "$before" ]] || fail "a refused eval changed the run folder"
+sed -n '/^train:/q;p' "$TMP/config.good" >"$TMP/r/config.yaml"  # no train: section
+expect_error "was trained with train.profile: fast, this run has train.profile: paper" train ring --resume --out "$TMP/r" --quiet
 cp "$TMP/config.good" "$TMP/r/config.yaml"
 
 # Garbage in progress.csv and a damaged best.json are repaired on resume, with a warning.
