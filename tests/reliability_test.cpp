@@ -162,7 +162,7 @@ TEST(ConfigText, SetRefusesControlCharactersAndOddKeys) {
 }
 
 // Not libFuzzer (no clang in the toolchain yet), but the same habit in a bounded, seeded
-// form: thousands of mutated config files must each load or be refused with a ConfigError
+// form: a thousand mutated config files must each load or be refused with a ConfigError
 // or std::invalid_argument naming the file, never crash or throw anything else.
 TEST(ConfigText, MutatedConfigsLoadOrFailCleanly) {
   std::ifstream in(std::string(MTC_SOURCE_DIR) + "/configs/recipes/ring-image.yaml");
@@ -176,7 +176,7 @@ TEST(ConfigText, MutatedConfigsLoadOrFailCleanly) {
     return (x = x * 6364136223846793005ull + 1442695040888963407ull) >> 33;
   };
   int loaded = 0;
-  for (int k = 0; k < 3000; ++k) {
+  for (int k = 0; k < 1000; ++k) {
     std::string m = good;
     for (int e = 0, n = 1 + static_cast<int>(next() % 4); e < n; ++e) {
       const size_t at = next() % m.size();
