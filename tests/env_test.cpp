@@ -378,5 +378,175 @@ TEST(VecEnv, AutoResetReportsFinishedEpisodes) {
   EXPECT_EQ(v.env(0).rl_step(), 5);  // the new episodes are running
 }
 
+TEST(VecEnv, NextStepAutoresetKeepsTheFinalObservationThenResets) {
+  env::EnvConfig c = env::default_config("ring");
+  c.observation = "precise";
+  c.warmup_steps = 10;
+  c.horizon_steps = 20;
+  auto make_batch = [](std::vector<float>& vecs, std::vector<float>& rewards,
+                       std::vector<uint8_t>& term, std::vector<uint8_t>& trunc) {
+    return env::Batch{nullptr, vecs.data(), rewards.data(), term.data(), trunc.data()};
+  };
+  std::vector<float> va(3), ra(1), vb(3), rb(1), first(3);
+  std::vector<uint8_t> ta(1), ua(1), tb(1), ub(1);
+  env::VecEnv same(c, 1, 3, 1), next(c, 1, 3, 1);
+  next.set_autoreset(env::Autoreset::kNextStep);
+  const env::Batch a = make_batch(va, ra, ta, ua), b = make_batch(vb, rb, tb, ub);
+  same.reset(a);
+  next.reset(b);
+  std::vector<float> actions(1, 0.5f);
+  for (int t = 1; t <= 20; ++t) {
+    same.step(actions.data(), a);
+    next.step(actions.data(), b);
+    if (t < 20) EXPECT_EQ(va, vb) << t;
+  }
+  ASSERT_TRUE(ua[0] && ub[0]);
+  EXPECT_EQ(ra, rb);
+  EXPECT_NE(va, vb);  // same-step: the next episode's first observation; next-step: the last
+  first = va;
+  ASSERT_EQ(next.take_finished().size(), 1u);
+  next.step(actions.data(), b);  // the reset step: actions ignored, nothing reported
+  EXPECT_EQ(vb, first);
+  EXPECT_EQ(rb[0], 0.0f);
+  EXPECT_FALSE(tb[0] || ub[0]);
+  EXPECT_EQ(next.env(0).rl_step(), 0);
+  EXPECT_TRUE(next.take_finished().empty());
+  same.step(actions.data(), a);
+  next.step(actions.data(), b);
+  EXPECT_EQ(va, vb);  // then both run the same second episode
+  EXPECT_EQ(ra, rb);
+}
+
+TEST(PreciseBounds, EveryObservationOfEveryEnvironmentLiesWithin) {
+  for (const char* name : {"ring", "figure_eight", "intersection", "merge", "bottleneck"}) {
+    env::EnvConfig c = env::default_config(name);
+    c.observation = "precise";
+    c.horizon_steps = std::min(c.horizon_steps, 300);
+    env::Env e(c, 11);
+    const int32_t d = e.vector_dim();
+    std::vector<float> obs(d), lo(d), hi(d);
+    env::precise_bounds(env::precise_kind(c), c, e.scenario(), lo.data(), hi.data());
+    std::vector<float> actions(c.slots);
+    e.reset(nullptr, obs.data());
+    for (int t = 0; t < c.horizon_steps; ++t) {
+      for (int32_t k = 0; k < c.slots; ++k)  // bang-bang actions push speeds and gaps around
+        actions[k] = static_cast<float>((t / 25 + k) % 2 ? c.action_range[1] : c.action_range[0]);
+      const env::StepResult r = e.step(actions.data(), nullptr, obs.data());
+      for (int32_t k = 0; k < d; ++k) {
+        ASSERT_LE(lo[k], obs[k]) << name << " entry " << k << " step " << t;
+        ASSERT_GE(hi[k], obs[k]) << name << " entry " << k << " step " << t;
+      }
+      if (r.terminated || r.truncated) break;
+    }
+    for (int32_t k = 0; k < d; ++k) EXPECT_LT(lo[k], hi[k]) << name << " entry " << k;
+  }
+}
+
+}  // namespace
+}  // namespace mtc
+
+namespace mtc {
+namespace {
+
+// A speed-cap action (a deviation for learning's sake outside the bottleneck): the driver
+// model drives the RV under the commanded cap, so a cap near 0 stops it and a high cap
+// lets it drive on; the ring refuses it (its reward penalises the commanded acceleration).
+TEST(SpeedCapAction, StopsAndReleasesTheFigureEightRv) {
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";
+  c.randomize_network = false;
+  c.action_kind = "speed_cap";
+  c.action_range[0] = 0.01;
+  c.action_range[1] = 15.0;
+  env::check(c);
+  env::Env e(c, 7);
+  std::vector<float> obs(e.vector_dim());
+  e.reset(nullptr, obs.data());
+  const int32_t rv = e.slots().vehicle(0);
+  ASSERT_GE(rv, 0);
+  const float stop = 0.0f, go = 15.0f;  // 0 is clipped to the range's 0.01
+  for (int i = 0; i < 200; ++i) e.step(&stop, nullptr, obs.data());
+  EXPECT_LT(e.state().speed_mps[rv], 0.05);
+  double fastest = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    e.step(&go, nullptr, obs.data());
+    fastest = std::max(fastest, e.state().speed_mps[rv]);
+  }
+  EXPECT_GT(fastest, 2.0);
+  EXPECT_LE(fastest, 15.0 + 1e-9);
+
+  env::EnvConfig ring = env::default_config("ring");
+  ring.action_kind = "speed_cap";
+  ring.action_range[0] = 0.01;
+  EXPECT_THROW(env::check(ring), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mtc
+
+namespace mtc {
+namespace {
+
+// action.repeat K: one RL step is K simulation steps under the same action, with their
+// rewards summed, and the episode still ends at the horizon (ceil(horizon / K) RL steps).
+TEST(ActionRepeat, IsKStepsOfTheSameActionWithTheirRewardsSummed) {
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";
+  c.randomize_network = false;
+  c.warmup_steps = 20;
+  c.horizon_steps = 95;
+  env::EnvConfig c4 = c;
+  c4.action_repeat = 4;
+  env::Env one(c, 11), four(c4, 11);
+  std::vector<float> o1(one.vector_dim()), o4(four.vector_dim());
+  one.reset(nullptr, o1.data());
+  four.reset(nullptr, o4.data());
+  int decisions = 0;
+  env::StepResult r4;
+  do {
+    const float a = decisions % 2 ? 2.0f : -1.5f;
+    r4 = four.step(&a, nullptr, o4.data());
+    double sum = 0.0;
+    env::StepResult r1;
+    for (int k = 0; k < 4 && !r1.truncated; ++k) {
+      r1 = one.step(&a, nullptr, o1.data());
+      sum += r1.reward;
+    }
+    ++decisions;
+    EXPECT_NEAR(r4.reward, sum, 1e-5);
+    EXPECT_EQ(r4.truncated, r1.truncated);
+    EXPECT_EQ(o4, o1);
+  } while (!r4.truncated && decisions < 100);
+  EXPECT_EQ(decisions, env::decisions_per_episode(c4));
+  EXPECT_EQ(decisions, 24);  // 95 steps: 23 x 4 + 3
+  EXPECT_EQ(four.metrics().mean_speed_mps, one.metrics().mean_speed_mps);
+}
+
+}  // namespace
+}  // namespace mtc
+
+namespace mtc {
+namespace {
+
+// reward.kind mean_speed (figure eight): the paper's metric per step, over v_des.
+TEST(Reward, FigureEightMeanSpeedIsTheMeanSpeedOverVdes) {
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";
+  c.reward_kind = "mean_speed";
+  env::Env e(c, 3);
+  std::vector<float> obs(e.vector_dim());
+  e.reset(nullptr, obs.data());
+  const float a = 0.5f;
+  const env::StepResult r = e.step(&a, nullptr, obs.data());
+  double v = 0.0;
+  int n = 0;
+  for (int32_t id = 0; id < e.state().capacity(); ++id) {
+    if (e.state().active[id]) v += e.state().speed_mps[id], ++n;
+  }
+  ASSERT_EQ(n, 14);
+  EXPECT_NEAR(r.reward, v / n / 10.0, 1e-6);
+  EXPECT_NE(r.reward, env::desired_velocity(e.state(), 10.0));
+}
+
 }  // namespace
 }  // namespace mtc

@@ -91,6 +91,8 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
       {"accel", "speed_cap"});
   add("action.range", T::kDoubleRange, c.action_range, -100, 100, "bounds of each slot's action");
   add("action.slots", T::kInt, &c.slots, 1, 64, "controlled RVs (FIFO)");
+  add("action.repeat", T::kInt, &c.action_repeat, 1, 1000,
+      "simulation steps each action holds for; their rewards add up (1: the paper)");
   add("observation.kind", T::kChoice, &c.observation, 0, 0, "image, precise or position",
       e == "ring" ? std::vector<std::string>{"image", "precise", "position"}
                   : std::vector<std::string>{"image", "precise"});
@@ -114,6 +116,12 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
         "paper 1, reference 0.2");
     add("reward.accel_penalty", T::kDouble, &c.reward_accel_penalty, 0, 100,
         "weight of mean |a_RV|");
+  }
+  if (e == "figure_eight") {
+    add("reward.kind", T::kChoice, &c.reward_kind, 0, 0,
+        "desired_velocity (paper) or mean_speed (the paper's metric / v_des, FLOW's evaluate "
+        "reward)",
+        {"desired_velocity", "mean_speed"});
   }
   if (e == "figure_eight" || e == "merge") {
     add("reward.desired_velocity_mps", T::kDouble, &c.desired_velocity_mps, 0.1, 100,
@@ -145,8 +153,12 @@ void check(const EnvConfig& c) {
   if (c.env == "bottleneck" && c.action_kind != "speed_cap") {
     throw std::invalid_argument("the bottleneck's action is a speed cap (action.kind: speed_cap)");
   }
-  if (c.env != "bottleneck" && c.action_kind != "accel") {
-    throw std::invalid_argument("action.kind speed_cap exists only for the bottleneck");
+  // The ring's reward penalises the commanded acceleration, so its action must be one. The
+  // other environments' rewards do not read the action: a speed cap there is a deviation
+  // for learning's sake (docs/paper-vs-reference.md), the driver model then drives the RV.
+  if (c.env == "ring" && c.action_kind != "accel") {
+    throw std::invalid_argument(
+        "the ring's action is an acceleration (its reward penalises it): action.kind accel");
   }
   if (c.action_kind == "speed_cap" && c.action_range[0] <= 0.0) {
     throw std::invalid_argument("a speed cap range must be positive");
@@ -186,10 +198,11 @@ EnvConfig load_config(const std::string& path, const std::string& expected_env) 
   return c;
 }
 
-void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values) {
+void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values,
+                     const std::string& source) {
   for (const std::string& kv : key_values) {
-    if (kv.rfind("env=", 0) == 0) throw io::ConfigError("--set cannot change the environment");
-    io::apply_key_value(kv, config_schema(c));
+    if (kv.rfind("env=", 0) == 0) throw io::ConfigError(source + " cannot change the environment");
+    io::apply_key_value(kv, config_schema(c), source);
   }
   check(c);
 }

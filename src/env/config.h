@@ -35,6 +35,9 @@ struct EnvConfig {
   std::string action_kind = "accel";  // accel (m/s^2) | speed_cap (m/s)
   double action_range[2] = {-1.0, 1.0};
   int slots = 1;  // controlled RVs (FIFO); an RV beyond this drives and looks like an HV
+  // Simulation steps each action holds for (1: the paper); the horizon stays in simulation
+  // steps, so an episode has ceil(horizon / repeat) RL steps.
+  int action_repeat = 1;
 
   // --- observations ---
   std::string observation = "image";  // image | precise | position (ring only)
@@ -52,7 +55,11 @@ struct EnvConfig {
   double reward_speed_weight = 1.0;  // ring: w mean(v) - c mean|a|  (reference w = 0.2)
   double reward_accel_penalty = 4.0;
   double desired_velocity_mps = 10.0;  // figure eight (paper 10, reference 20), merge 20
-  double headway_weight = 0.1;         // merge: + alpha sum_slots min(h_i - h_max, 0)
+  // Figure eight: "desired_velocity" (the paper's) or "mean_speed" (mean(v) / v_des). The
+  // paper's reward is highest for equal speeds, so it does not rank controllers by the mean
+  // speed the paper reports (results/learning/README.md); the mean speed does.
+  std::string reward_kind = "desired_velocity";
+  double headway_weight = 0.1;  // merge: + alpha sum_slots min(h_i - h_max, 0)
   double headway_max_s = 1.0;
   bool reward_clip_at_zero = true;  // merge
   double stop_penalty = 0.2;        // intersection: - 0.2 x (vehicles at a standstill)
@@ -74,9 +81,14 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c);
 EnvConfig load_config(const std::string& path, const std::string& expected_env = "");
 // The file's top-level `env:` value (checked against expected_env when one is given).
 std::string read_env_name(const std::string& path, const std::string& expected_env = "");
-// Applies "key=value" overrides (the CLI's --set) on top of c.
-void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values);
+// Applies "key=value" overrides (the CLI's --set) on top of c; `source` labels errors.
+void apply_overrides(EnvConfig& c, const std::vector<std::string>& key_values,
+                     const std::string& source = "--set");
 void check(const EnvConfig& c);
+// RL steps (decisions) in an episode: the horizon over the action repeat, rounded up.
+inline int decisions_per_episode(const EnvConfig& c) {
+  return (c.horizon_steps + c.action_repeat - 1) / c.action_repeat;
+}
 
 // The resolved config as YAML (saved into run folders; loads back to the same config).
 std::string to_yaml(EnvConfig c);

@@ -315,21 +315,23 @@ std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string&
   return out;
 }
 
-void apply_key_value(const std::string& kv, const std::vector<ConfigField>& schema) {
+void apply_key_value(const std::string& kv, const std::vector<ConfigField>& schema,
+                     const std::string& source) {
   const auto eq = kv.find('=');
-  if (eq == std::string::npos) throw ConfigError("--set '" + kv + "': expected key=value");
+  if (eq == std::string::npos) throw ConfigError(source + " '" + kv + "': expected key=value");
   const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
   // One key, one value: a newline (or any control character) would let the value smuggle
   // in further YAML keys.
   for (size_t i = 0; i < kv.size(); ++i) {
     const auto c = static_cast<unsigned char>(kv[i]);
     if (c >= 0x20 && c != 0x7f) continue;
-    throw ConfigError(i < eq ? "--set: a key contains a control character"
-                             : "--set '" + key + "=...': the value contains a control character");
+    throw ConfigError(i < eq
+                          ? source + ": a key contains a control character"
+                          : source + " '" + key + "=...': the value contains a control character");
   }
   for (const unsigned char c : key) {
     if (!std::isalnum(c) && c != '_' && c != '.') {
-      throw ConfigError("--set '" + key + "': a key is dotted words (letters, digits, _)");
+      throw ConfigError(source + " '" + key + "': a key is dotted words (letters, digits, _)");
     }
   }
   // Build a nested YAML mapping for the dotted key, so the file loader checks it.
@@ -345,7 +347,7 @@ void apply_key_value(const std::string& kv, const std::vector<ConfigField>& sche
     indent += "  ";
     start = dot + 1;
   }
-  load_yaml_string(yaml, "--set " + kv, schema);
+  load_yaml_string(yaml, source + " " + kv, schema);
 }
 
 }  // namespace mtc::io

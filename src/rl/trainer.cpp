@@ -225,7 +225,7 @@ struct Evaluation {
   }
   double run(const RunConfig& cfg, const std::string& metric) {
     RolloutStats es;
-    rollout->collect(cfg.env.horizon_steps, 0, 0, true, batch, es);
+    rollout->collect(env::decisions_per_episode(cfg.env), 0, 0, true, batch, es);
     double sum = 0.0;
     for (const auto& e : es.episodes) sum += e.metrics.paper_value(metric);
     return es.episodes.empty() ? NAN : sum / static_cast<double>(es.episodes.size());
@@ -248,7 +248,8 @@ struct Session {
 
 IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutStats& rstats) {
   const int64_t steps = steps_per_env(s.cfg);
-  const int64_t episodes_per_env = std::max<int64_t>(1, steps / s.cfg.env.horizon_steps);
+  const int64_t episodes_per_env =
+      std::max<int64_t>(1, steps / env::decisions_per_episode(s.cfg.env));
   // Test hook: SIGKILL this process half-way through iteration N (after its rollout), to
   // check that a resumed run ends with the weights of an uninterrupted one.
   const char* kill_at = std::getenv("MTC_TEST_KILL_AT_ITERATION");
@@ -403,6 +404,7 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
           cfg.train, opt.threads);
   Rollout rollout(vec, ppo.model(), cfg.env.action_range[0], cfg.env.action_range[1],
                   static_cast<uint64_t>(cfg.train.seed));
+  rollout.set_bootstrap_horizon(cfg.train.bootstrap_horizon);
   Evaluation eval(cfg, ppo.model(), opt.threads);
   const CheckpointHeader identity = run_identity(cfg, spec, vec.num_slots(), ppo.model());
   const std::string metric = vec.env(0).scenario().paper_metric;
