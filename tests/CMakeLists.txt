@@ -16,7 +16,8 @@ add_executable(mtc_tests
   config_test.cpp
   env_test.cpp
   tfrecord_test.cpp
-  advantage_test.cpp)
+  advantage_test.cpp
+  reliability_test.cpp)
 target_link_libraries(mtc_tests PRIVATE mtc_env mtc_io mtc_render mtc_rl_core GTest::gtest GTest::gtest_main)
 # The renderer's golden images (tests/data/<env>.pgm; MTC_UPDATE_GOLDEN=1 rewrites them).
 target_compile_definitions(mtc_tests PRIVATE MTC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -31,6 +32,9 @@ gtest_discover_tests(mtc_rl_tests DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: error lines, exit codes, files written.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtc>)
+# Run folders under kills at every rename and write, a second writer, refused resumes,
+# damaged checkpoints and a full disk (strace's fault injection; docs/reliability.md).
+add_test(NAME run_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_test.sh $<TARGET_FILE:mtc>)
 
 # The SUMO backend, run for real (only when it was built). Each test starts its own
 # process (gtest_discover_tests), as libsumo allows one simulation per process.
