@@ -448,13 +448,19 @@ TEST(PreciseBounds, EveryObservationOfEveryEnvironmentLiesWithin) {
 namespace mtc {
 namespace {
 
+// The figure eight with precise observations on its evaluation network (r = 25).
+env::EnvConfig figure_eight_precise() {
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";
+  c.randomize_network = false;
+  return c;
+}
+
 // A speed-cap action (a deviation for learning's sake outside the bottleneck): the driver
 // model drives the RV under the commanded cap, so a cap near 0 stops it and a high cap
 // lets it drive on; the ring refuses it (its reward penalises the commanded acceleration).
 TEST(SpeedCapAction, StopsAndReleasesTheFigureEightRv) {
-  env::EnvConfig c = env::default_config("figure_eight");
-  c.observation = "precise";
-  c.randomize_network = false;
+  env::EnvConfig c = figure_eight_precise();
   c.action_kind = "speed_cap";
   c.action_range[0] = 0.01;
   c.action_range[1] = 15.0;
@@ -481,18 +487,10 @@ TEST(SpeedCapAction, StopsAndReleasesTheFigureEightRv) {
   EXPECT_THROW(env::check(ring), std::invalid_argument);
 }
 
-}  // namespace
-}  // namespace mtc
-
-namespace mtc {
-namespace {
-
 // action.repeat K: one RL step is K simulation steps under the same action, with their
 // rewards summed, and the episode still ends at the horizon (ceil(horizon / K) RL steps).
 TEST(ActionRepeat, IsKStepsOfTheSameActionWithTheirRewardsSummed) {
-  env::EnvConfig c = env::default_config("figure_eight");
-  c.observation = "precise";
-  c.randomize_network = false;
+  env::EnvConfig c = figure_eight_precise();
   c.warmup_steps = 20;
   c.horizon_steps = 95;
   env::EnvConfig c4 = c;
@@ -522,16 +520,9 @@ TEST(ActionRepeat, IsKStepsOfTheSameActionWithTheirRewardsSummed) {
   EXPECT_EQ(four.metrics().mean_speed_mps, one.metrics().mean_speed_mps);
 }
 
-}  // namespace
-}  // namespace mtc
-
-namespace mtc {
-namespace {
-
 // reward.kind mean_speed (figure eight): the paper's metric per step, over v_des.
 TEST(Reward, FigureEightMeanSpeedIsTheMeanSpeedOverVdes) {
-  env::EnvConfig c = env::default_config("figure_eight");
-  c.observation = "precise";
+  env::EnvConfig c = figure_eight_precise();
   c.reward_kind = "mean_speed";
   env::Env e(c, 3);
   std::vector<float> obs(e.vector_dim());
