@@ -2,6 +2,7 @@
 #include "env/config.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -11,8 +12,12 @@
 namespace mtc {
 namespace {
 
+// In a folder of this process's own, so that parallel test runs cannot read each other's.
 std::string temp_file(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("mtc_config_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
 }
