@@ -12,12 +12,21 @@
 namespace mtc {
 namespace {
 
-// In a folder of this process's own, so that parallel test runs cannot read each other's.
-std::string temp_file(const std::string& name, const std::string& text) {
-  const auto dir =
+// A folder of this process's own, so that parallel test runs cannot read each other's
+// files; removed when the test binary exits.
+struct OwnTempDir {
+  std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("mtc_config_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
+  OwnTempDir() { std::filesystem::create_directories(path); }
+  ~OwnTempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  static const OwnTempDir dir;
+  const auto path = dir.path / name;
   std::ofstream(path) << text;
   return path.string();
 }
