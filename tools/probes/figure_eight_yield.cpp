@@ -27,6 +27,7 @@ ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, d
     return d < 0.0 ? d + lap : d;
   };
   env::StepResult r;
+  double ret = 0.0;
   do {
     const double x = obs[n + me] * lap, v = obs[me] * 30.0;
     const double d1 = ahead(x, c1), d2 = ahead(x, c2);
@@ -44,9 +45,10 @@ ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, d
     }
     const float act = static_cast<float>(std::clamp(a, -3.0, 3.0));
     r = e.step(&act, nullptr, obs.data());
+    ret += r.reward;
   } while (!r.terminated && !r.truncated);
   const env::EpisodeMetrics m = e.metrics();
-  return {m.mean_speed_mps, 0, m.collisions};
+  return {m.mean_speed_mps, 0, m.collisions, ret};
 }
 
 }  // namespace mtc::probes

@@ -1,6 +1,7 @@
 // mtc_probe: hand-written RV controllers over the paper's evaluation grids, beside the
 // all-HV baseline with the same environment seeds, as CSV on stdout. Usage:
 //   mtc_probe figure_eight [FOE_M DECIDE_M STOP_M]    (default 30 40 6)
+//   mtc_probe figure_eight_reward                     (the paper's reward vs its metric, r = 25)
 //   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
 //   mtc_probe bottleneck                              (RV speed caps 4..23 m/s)
 // Seeds 1000..1009 (the evaluation protocol's rollouts per setting: 10).
@@ -40,6 +41,24 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
+  if (env == "figure_eight_reward") {
+    // Which controllers the paper's desired-velocity reward prefers, beside their mean speed.
+    std::printf("controller,mean_speed_mps,episode_return\n");
+    auto row = [&](const char* name, auto run) {
+      double v = 0, ret = 0;
+      for (int s = 0; s < seeds; ++s) {
+        const ProbeResult p = run(1000 + s);
+        v += p.mean_speed_mps, ret += p.episode_return;
+      }
+      std::printf("%s,%.3f,%.1f\n", name, v / seeds, ret / seeds);
+    };
+    row("never_yields", [](uint64_t s) { return figure_eight_yield(25, 0, 0, 0, s); });
+    row("yields", [](uint64_t s) { return figure_eight_yield(25, 30, 40, 6, s); });
+    row("random_caps_mean0_std0.5",
+        [](uint64_t s) { return figure_eight_random_caps(25, 0.0, 0.5, s); });
+    row("constant_cap_7.5", [](uint64_t s) { return figure_eight_random_caps(25, 0.0, 0.0, s); });
+    return 0;
+  }
   if (env == "intersection") {
     const double stop = arg(argc, argv, 2, 30), hold = arg(argc, argv, 3, 5);
     std::printf("controller,mean_speed_mps,ew_stopped,collisions\n");
@@ -73,6 +92,8 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  std::fprintf(stderr, "usage: mtc_probe figure_eight|intersection|bottleneck [parameters]\n");
+  std::fprintf(
+      stderr,
+      "usage: mtc_probe figure_eight|figure_eight_reward|intersection|bottleneck [parameters]\n");
   return 2;
 }

@@ -9,6 +9,7 @@ struct ProbeResult {
   double mean_speed_mps = 0.0;
   int32_t ew_stopped = 0;  // intersection: east/west vehicles stopped at the end
   int64_t collisions = 0;
+  double episode_return = 0.0;  // the environment's own (paper) reward, summed
 };
 
 // Figure eight: the RV drives at full acceleration (the safe speed and crossing leaders cap
@@ -17,6 +18,10 @@ struct ProbeResult {
 // the whole foe platoon through instead of alternating with it. foe_m = 0: never yields.
 ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, double stop_m,
                                uint64_t seed);
+
+// Figure eight: the RV's speed cap drawn anew every second (10 steps) as
+// clamp(mean + std N(0, 1), -1, 1) mapped onto [0.01, 15] m/s; no feedback at all.
+ProbeResult figure_eight_random_caps(double radius_m, double mean, double std, uint64_t seed);
 
 // Intersection: each controlled RV on a north/south approach stops `stop_m` before the
 // junction and holds `hold_s` seconds, then drives on; hold_s = 0: never holds. All other
