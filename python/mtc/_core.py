@@ -70,6 +70,16 @@ def check_seed(seed: Any) -> int:
     return int(seed)
 
 
+def reseed(core: _mtc.VecCore, seed: int | None, seeded: bool,
+           rng: np.random.Generator) -> None:
+    """An explicit seed reseeds the core; without one, the first reset draws a seed from
+    Gymnasium's generator (random unless it was seeded) and later resets continue."""
+    if seed is not None:
+        core.reseed(seed)
+    elif not seeded:
+        core.reseed(int(rng.integers(0, 2**63)))
+
+
 def episode_option(options: Mapping[str, Any] | None) -> int | None:
     """reset(options={"episode": k}) starts episode k of the seed's stream."""
     if options is None:

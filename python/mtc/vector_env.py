@@ -67,10 +67,7 @@ class MtcVectorEnv(gym.vector.VectorEnv):
         if seed is not None:
             seed = _core.check_seed(seed)
         super().reset(seed=seed)
-        if seed is not None:
-            self._core.reseed(seed)
-        elif not self._seeded:
-            self._core.reseed(int(self.np_random.integers(0, 2**63)))
+        _core.reseed(self._core, seed, self._seeded, self.np_random)
         self._seeded = True
         if episode is not None:
             self._core.set_next_episode(episode)
