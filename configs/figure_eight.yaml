@@ -26,6 +26,7 @@ observation:
     anchor: center  # centre the view on the RV's centre or its front bumper (reference)
   history_frames: 1  # each view as its last K frames, newest first (paper: 1)
   history_stride_steps: 1  # steps between the frames of the history
+  precise_layout: paper  # precise observation: paper (every vehicle's speed and lap position) or ego (the RV's next crossing and the foes approaching it; a switch for learning's sake)
 reward:
   kind: desired_velocity  # desired_velocity (paper) or mean_speed (the paper's metric / v_des; a switch for learning's sake)
   desired_velocity_mps: 10  # figure eight: paper 10, reference 20; merge 20

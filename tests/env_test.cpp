@@ -165,6 +165,53 @@ TEST(PreciseObservation, FigureEightAllVehiclesAndIntersectionApproaches) {
   }
 }
 
+// The figure eight's ego layout (observation.precise_layout: ego): the RV's distance to the
+// crossing it drives to, the foes approaching that crossing from the other side, its leader
+// and the lap length, computed from the route's conflicts, not from lane names.
+TEST(PreciseObservation, FigureEightEgoSeesItsNextCrossingAndItsFoes) {
+  const scenarios::Scenario f8 = scenarios::build_scenario("figure_eight", {}, 0);
+  env::EnvConfig c = env::default_config("figure_eight");
+  c.observation = "precise";
+  c.precise_layout = "ego";
+  EXPECT_EQ(env::precise_kind(c), env::PreciseKind::kCrossingEgo);
+  EXPECT_EQ(env::precise_dim(env::PreciseKind::kCrossingEgo, c, f8), env::kCrossingEgoDim);
+  sim::State s = f8.initial;
+  for (int32_t id = 0; id < 14; ++id) s.speed_mps[id] = 0.5 * id;
+  env::RvSlots slots(1, 14);
+  slots.update(s);
+  const int32_t rv = slots.vehicle(0);
+  ASSERT_GE(rv, 0);
+  env::PreciseScratch scratch;
+  std::vector<float> o(env::kCrossingEgoDim);
+  env::precise_observation(env::PreciseKind::kCrossingEgo, c, f8, s, slots, 0, scratch, o.data());
+  const double lap = f8.loop_length_m;
+  EXPECT_NEAR(o[0], 0.5 * rv / 30.0, 1e-6);
+  // The crossing points: half way along the 9.4 m crossing lanes, after "bottom" (25 m) and
+  // after "right" half a lap later.
+  const sim::Network& net = f8.network;
+  const double x = net.route_offset(s.route[rv], s.route_pos[rv]) + s.pos_m[rv];
+  const double c1 = 25.0 + 4.7, c2 = net.route_offset(0, 7) + 4.7;
+  EXPECT_NEAR(c2 - c1, lap / 2.0, 1e-6);
+  auto ahead = [&](double from, double to) { return std::fmod(to - from + 2 * lap, lap); };
+  EXPECT_NEAR(o[1] * lap, std::min(ahead(x, c1), ahead(x, c2)), 1e-3);
+  // Foes: the nearest is nearer than half a lap, and within 30 m there is at most the fleet.
+  EXPECT_GT(o[2], 0.0f);
+  EXPECT_LT(o[2], 0.5f);
+  EXPECT_GE(o[4], 0.0f);
+  EXPECT_LE(o[4], 1.0f);
+  EXPECT_NEAR(o[8], lap / 500.0, 1e-6);
+  // Moving the RV 10 m closer to its crossing shortens that distance by 10 m.
+  sim::State t = s;
+  t.pos_m[rv] += 10.0;
+  std::vector<float> o2(env::kCrossingEgoDim);
+  env::precise_observation(env::PreciseKind::kCrossingEgo, c, f8, t, slots, 0, scratch, o2.data());
+  EXPECT_NEAR((o[1] - o2[1]) * lap, 10.0, 1e-3);
+  // An image observation refuses the layout.
+  env::EnvConfig bad = c;
+  bad.observation = "image";
+  EXPECT_THROW(env::check(bad), std::invalid_argument);
+}
+
 TEST(PreciseObservation, DimensionsPerEnvironment) {
   const int expected[5] = {3, 28, 40, 25, 141};
   const char* envs[5] = {"ring", "figure_eight", "intersection", "merge", "bottleneck"};
@@ -418,9 +465,12 @@ TEST(VecEnv, NextStepAutoresetKeepsTheFinalObservationThenResets) {
 }
 
 TEST(PreciseBounds, EveryObservationOfEveryEnvironmentLiesWithin) {
-  for (const char* name : {"ring", "figure_eight", "intersection", "merge", "bottleneck"}) {
-    env::EnvConfig c = env::default_config(name);
+  for (const char* name :
+       {"ring", "figure_eight", "figure_eight_ego", "intersection", "merge", "bottleneck"}) {
+    const bool ego = std::string(name) == "figure_eight_ego";
+    env::EnvConfig c = env::default_config(ego ? "figure_eight" : name);
     c.observation = "precise";
+    if (ego) c.precise_layout = "ego";
     c.horizon_steps = std::min(c.horizon_steps, 300);
     env::Env e(c, 11);
     const int32_t d = e.vector_dim();

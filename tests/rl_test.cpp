@@ -460,3 +460,34 @@ TEST(Rollout, HorizonCutsBootstrapOnlyWhenAskedTo) {
 
 }  // namespace
 }  // namespace mtc::rl
+
+namespace mtc::rl {
+namespace {
+
+// train.reward_scale: the value targets are the returns of the scaled rewards (so, with
+// values of 0, exactly scaled), the rewards in the batch stay as they were, and scale 1
+// changes nothing.
+TEST(Ppo, RewardScaleScalesValueTargetsNotTheBatch) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 8;
+  TrainConfig cfg = toy_config();
+  Ppo base(make_actor_critic(spec, 1, 3), cfg, 2);
+  cfg.reward_scale = 0.25;
+  Ppo scaled(make_actor_critic(spec, 1, 3), cfg, 2);
+  Toy a = collect_toy(base.model(), 64, 7), b = a;
+  std::fill(a.batch.values.begin(), a.batch.values.end(), 0.0f);
+  std::fill(b.batch.values.begin(), b.batch.values.end(), 0.0f);
+  const std::vector<float> rewards = b.batch.rewards;
+  base.compute_advantages(a.batch);
+  scaled.compute_advantages(b.batch);
+  EXPECT_EQ(b.batch.rewards, rewards);
+  for (size_t i = 0; i < rewards.size(); ++i) {
+    EXPECT_FLOAT_EQ(b.batch.value_targets[i], 0.25f * a.batch.value_targets[i]) << i;
+    EXPECT_NEAR(b.batch.advantages[i], a.batch.advantages[i], 1e-5) << i;  // standardised
+  }
+}
+
+}  // namespace
+}  // namespace mtc::rl

@@ -107,6 +107,12 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
       "each view as its last K frames, newest first (paper: 1)");
   add("observation.history_stride_steps", T::kInt, &c.history_stride_steps, 1, 1000,
       "steps between the frames of the history");
+  if (e == "figure_eight") {
+    add("observation.precise_layout", T::kChoice, &c.precise_layout, 0, 0,
+        "precise observation: paper (every vehicle's speed and lap position) or ego (the RV's "
+        "next crossing and the foes approaching it; a switch for learning's sake)",
+        {"paper", "ego"});
+  }
   if (e == "bottleneck") {
     add("observation.precise_outflow_window_s", T::kDouble, &c.precise_outflow_window_s, 0.1, 10000,
         "precise observation's outflow window: paper 20 s, reference 10 s");
@@ -162,6 +168,9 @@ void check(const EnvConfig& c) {
   }
   if (c.action_kind == "speed_cap" && c.action_range[0] <= 0.0) {
     throw std::invalid_argument("a speed cap range must be positive");
+  }
+  if (c.precise_layout != "paper" && c.observation != "precise") {
+    throw std::invalid_argument("observation.precise_layout applies to precise observations only");
   }
   if (c.observation != "image" && (c.history_frames != 1 || c.history_stride_steps != 1)) {
     throw std::invalid_argument(

@@ -65,6 +65,9 @@ struct EnvConfig {
   double stop_penalty = 0.2;        // intersection: - 0.2 x (vehicles at a standstill)
   double outflow_window_s = 10.0;   // bottleneck: outflow over the last 10 s (ref. 5 s) / 2000
   double outflow_scale_vph = 2000.0;
+  // Figure eight's precise layout: "paper" (every vehicle's speed and lap position, id order)
+  // or "ego" (the RV's own view of its next crossing; a deviation for learning's sake).
+  std::string precise_layout = "paper";
   double precise_outflow_window_s = 20.0;  // bottleneck precise observation (ref. 10 s)
 };
 

@@ -24,12 +24,74 @@ const scenarios::LaneGroup& group(const scenarios::Scenario& sc, const char* nam
   return *g;
 }
 
+// Distance from a to b going forward along a lap.
+double ahead(double a, double b, double lap) {
+  const double d = std::fmod(b - a, lap);
+  return d < 0.0 ? d + lap : d;
+}
+
+// The RV's view of the crossing it drives to next, per slot (kCrossingEgoDim floats):
+// [v / 30, distance to the crossing / L, nearest foe's distance to it / L, that foe's speed
+// / 30, foes within 30 m of it / fleet, 1 if a foe is still on it, leader gap / L, leader
+// speed / 30, lap length / 500 m]. Foes are the vehicles approaching the same crossing from the
+// other side. The crossing points are where the looping route's links have conflicts (the figure
+// eight's centre, passed twice a lap), so no lane is looked up by name.
+void crossing_ego(const sim::Network& net, const scenarios::Scenario& sc, const sim::State& s,
+                  const RvSlots& slots, int32_t num_slots, float* out) {
+  const double lap = sc.loop_length_m;
+  const int32_t route = 0;
+  double points[2];
+  int32_t np = 0;
+  const int32_t nlanes = net.routes[route].lanes.count;
+  for (int32_t p = 0; p < nlanes && np < 2; ++p) {
+    const int32_t link = net.route_link(route, p);
+    if (link < 0 || net.links[link].conflicts.count == 0) continue;
+    const sim::Conflict& cf = net.conflicts[net.links[link].conflicts.begin];
+    points[np++] = std::fmod(net.route_offset(route, (p + 1) % nlanes) + cf.distance_m, lap);
+  }
+  if (np != 2)
+    throw std::invalid_argument("the ego crossing layout needs a route crossing itself once");
+  const int32_t n = s.capacity();
+  const double foe_window_m = 30.0, on_crossing_m = 8.0;
+  for (int32_t k = 0; k < num_slots; ++k) {
+    const int32_t rv = slots.vehicle(k);
+    if (rv < 0) continue;
+    float* o = out + kCrossingEgoDim * k;
+    const double x = route_position(net, s, rv, lap);
+    const double d0 = ahead(x, points[0], lap), d1 = ahead(x, points[1], lap);
+    const double mine = std::min(d0, d1), other = d0 < d1 ? points[1] : points[0];
+    double nearest = lap, nearest_v = 0.0;
+    int32_t close = 0;
+    bool occupied = false;
+    for (int32_t j = 0; j < n; ++j) {
+      if (j == rv || !s.active[j]) continue;
+      const double dj = ahead(route_position(net, s, j, lap), other, lap);
+      if (dj > lap - on_crossing_m) occupied = true;
+      if (dj < lap / 2.0 && dj < nearest) nearest = dj, nearest_v = s.speed_mps[j];
+      if (dj < foe_window_m) ++close;
+    }
+    const int32_t lead = s.leader[rv];
+    o[0] = static_cast<float>(s.speed_mps[rv] / 30.0);
+    o[1] = static_cast<float>(mine / lap);
+    o[2] = static_cast<float>(nearest / lap);
+    o[3] = static_cast<float>(nearest_v / 30.0);
+    o[4] = static_cast<float>(static_cast<double>(close) / n);
+    o[5] = occupied ? 1.0f : 0.0f;
+    o[6] = static_cast<float>((lead >= 0 ? s.gap_m[rv] : lap) / lap);
+    o[7] = static_cast<float>((lead >= 0 ? s.speed_mps[lead] : 0.0) / 30.0);
+    // The lap sets the mean speed the traffic settles at; without it the value function
+    // cannot tell a small figure eight's returns from a large one's.
+    o[8] = static_cast<float>(lap / 500.0);
+  }
+}
+
 }  // namespace
 
 PreciseKind precise_kind(const EnvConfig& c) {
   if (c.env == "ring")
     return c.observation == "position" ? PreciseKind::kRingPosition : PreciseKind::kRingHeadway;
-  if (c.env == "figure_eight") return PreciseKind::kAllVehicles;
+  if (c.env == "figure_eight")
+    return c.precise_layout == "ego" ? PreciseKind::kCrossingEgo : PreciseKind::kAllVehicles;
   if (c.env == "intersection") return PreciseKind::kApproaches;
   if (c.env == "merge") return PreciseKind::kSlotNeighbours;
   return PreciseKind::kLaneSegments;
@@ -43,6 +105,8 @@ int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
       return 1;
     case PreciseKind::kAllVehicles:
       return 2 * sc.initial.capacity();
+    case PreciseKind::kCrossingEgo:
+      return kCrossingEgoDim * c.slots;
     case PreciseKind::kApproaches: {
       const auto& in = group(sc, "obs_incoming");
       const auto& all = group(sc, "obs_edges");
@@ -90,6 +154,23 @@ void precise_bounds(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
       const int32_t n = sc.initial.capacity();
       set(0, n, 0.0, vmax / 30.0);
       set(n, 2 * n, 0.0, 1.0);  // position along the lap / lap length
+      return;
+    }
+    case PreciseKind::kCrossingEgo: {
+      // Speeds over 30 m/s, distances over the lap, the foe count over the fleet size.
+      for (int32_t k = 0; k < dim; k += kCrossingEgoDim) {
+        const float b[kCrossingEgoDim][2] = {
+            {0.0f, static_cast<float>(vmax / 30.0)},
+            {0.0f, 1.0f},
+            {0.0f, 1.0f},
+            {0.0f, static_cast<float>(vmax / 30.0)},
+            {0.0f, 1.0f},
+            {0.0f, 1.0f},
+            {-1.0f, 1.0f},
+            {0.0f, static_cast<float>(vmax / 30.0)},
+            {0.0f, static_cast<float>(std::max(1.0, 2.0 * sc.loop_length_m / 500.0))}};
+        for (int32_t j = 0; j < kCrossingEgoDim; ++j) lo[k + j] = b[j][0], hi[k + j] = b[j][1];
+      }
       return;
     }
     case PreciseKind::kApproaches: {
@@ -176,6 +257,9 @@ void precise_observation(PreciseKind kind, const EnvConfig& c, const scenarios::
       }
       return;
     }
+    case PreciseKind::kCrossingEgo:
+      crossing_ego(net, sc, s, slots, c.slots, out);
+      return;
     case PreciseKind::kApproaches: {
       const auto& in = group(sc, "obs_incoming");
       const auto& all = group(sc, "obs_edges");

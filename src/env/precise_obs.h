@@ -14,12 +14,16 @@ enum class PreciseKind {
   kRingHeadway,
   kRingPosition,
   kAllVehicles,
+  kCrossingEgo,
   kApproaches,
   kSlotNeighbours,
   kLaneSegments
 };
 
 PreciseKind precise_kind(const EnvConfig& c);
+
+// Floats per slot of the figure eight's ego layout (observation.precise_layout: ego).
+inline constexpr int32_t kCrossingEgoDim = 9;
 
 // Number of floats of the precise observation (figure eight: 2 per initial vehicle).
 int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc);

@@ -55,9 +55,18 @@ void Ppo::compute_advantages(SampleBatch& b) const {
     for (int64_t t = 0; t + 1 < b.steps; ++t) {
       if (!b.cut[o + t]) next[t] = b.values[o + t + 1];
     }
+    // The value function learns scaled returns (train.reward_scale); at 1 the rewards are
+    // used as they are, without a copy.
+    const float* rewards = b.rewards.data() + o;
+    std::vector<float> scaled;
+    if (cfg_.reward_scale != 1.0) {
+      scaled.assign(rewards, rewards + b.steps);
+      for (float& r : scaled) r = static_cast<float>(r * cfg_.reward_scale);
+      rewards = scaled.data();
+    }
     // A cut continues the episode: compute_gae bootstraps "truncated" steps from next_values.
-    GaeInput in{b.rewards.data() + o, b.values.data() + o, b.done.data() + o,
-                b.cut.data() + o,     next.data(),         static_cast<size_t>(b.steps)};
+    GaeInput in{rewards,          b.values.data() + o, b.done.data() + o,
+                b.cut.data() + o, next.data(),         static_cast<size_t>(b.steps)};
     compute_gae(in, static_cast<float>(cfg_.gamma), static_cast<float>(cfg_.lambda),
                 b.advantages.data() + o, b.value_targets.data() + o);
   }

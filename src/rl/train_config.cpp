@@ -58,6 +58,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("bootstrap_horizon", T::kBool, &t.bootstrap_horizon, 0, 0,
       "an episode cut by the horizon bootstraps from the value of its last state (false: the "
       "return ends there, as FLOW + RLlib did)");
+  add("reward_scale", T::kDouble, &t.reward_scale, 1e-9, 1e9,
+      "rewards times this before GAE: value targets of order 1 (1: the reference; reported "
+      "rewards stay unscaled)");
   add("free_log_std", T::kBool, &t.free_log_std, 0, 0,
       "policy log-std: a learned vector, the same in every state (false: a network output, "
       "the reference)");

@@ -36,6 +36,9 @@ struct TrainConfig {
   // Horizon truncations bootstrap from the value function instead of ending the return (FLOW
   // ends an episode at the horizon with done = True, so RLlib did not bootstrap there).
   bool bootstrap_horizon = false;
+  // Rewards are multiplied by this before GAE, so the value function fits returns of order 1
+  // instead of hundreds (1: the reference; a switch for learning's sake).
+  double reward_scale = 1.0;
   bool free_log_std = false;  // the policy's log-std a learned vector, not a network output
   double log_std_init = 0.0;  // its initial value (free_log_std only)
   // The CNN policy's output layer: xavier (the reference) or small (normc 0.01, as RLlib's

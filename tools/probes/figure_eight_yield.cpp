@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "env/config.h"
@@ -9,7 +10,7 @@
 namespace mtc::probes {
 
 ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, double stop_m,
-                               uint64_t seed) {
+                               uint64_t seed, double yield_prob, double noise_mps2) {
   env::EnvConfig c = env::default_config("figure_eight");
   c.observation = "precise";  // [v_i / 30] + [x_i / L], vehicle id order
   c.randomize_network = false;
@@ -28,6 +29,13 @@ ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, d
   };
   env::StepResult r;
   double ret = 0.0;
+  // The controller's own randomness (yield coin per approach, exploration noise), seeded
+  // apart from the environment's.
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  bool yields_here = coin(rng) < yield_prob;
+  double last_to_mine = 1e300;
   do {
     const double x = obs[n + me] * lap, v = obs[me] * 30.0;
     const double d1 = ahead(x, c1), d2 = ahead(x, c2);
@@ -38,11 +46,15 @@ ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, d
       const double dj = ahead(obs[n + j] * lap, other);
       foe = foe || dj < foe_m || dj > lap - 8.0;  // approaching, or still on the crossing
     }
+    // A new approach begins when the distance to the next crossing jumps up: toss its coin.
+    if (to_mine > last_to_mine + 1.0) yields_here = coin(rng) < yield_prob;
+    last_to_mine = to_mine;
     double a = 3.0;
-    if (foe_m > 0.0 && foe && to_mine < decide_m && to_mine > stop_m - 2.0) {
+    if (yields_here && foe_m > 0.0 && foe && to_mine < decide_m && to_mine > stop_m - 2.0) {
       const double rest = to_mine - stop_m;
       a = rest > 0.3 ? -v * v / (2.0 * rest) : -3.0;
     }
+    if (noise_mps2 > 0.0) a += noise_mps2 * noise(rng);
     const float act = static_cast<float>(std::clamp(a, -3.0, 3.0));
     r = e.step(&act, nullptr, obs.data());
     ret += r.reward;

@@ -1,10 +1,13 @@
 // mtc_probe: hand-written RV controllers over the paper's evaluation grids, beside the
 // all-HV baseline with the same environment seeds, as CSV on stdout. Usage:
 //   mtc_probe figure_eight [FOE_M DECIDE_M STOP_M]    (default 30 40 6)
+//   mtc_probe figure_eight_explore                    (yielding on some approaches, with noise)
 //   mtc_probe figure_eight_reward                     (the paper's reward vs its metric, r = 25)
 //   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
 //   mtc_probe bottleneck                              (RV speed caps 4..23 m/s)
 // Seeds 1000..1009 (the evaluation protocol's rollouts per setting: 10).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -38,6 +41,27 @@ int main(int argc, char** argv) {
       }
       std::printf("%.0f,%.3f,%.3f,%+.1f,%ld\n", r, base / seeds, ctl / seeds,
                   100.0 * (ctl / base - 1.0), coll);
+    }
+    return 0;
+  }
+  if (env == "figure_eight_explore") {
+    // What a stochastic policy near the yielding controller would see (r = 25): the mean
+    // speed when it yields on only some approaches, and with exploration noise on top.
+    std::printf("yield_prob,noise_mps2,mean_speed_mps,std_mps,collisions\n");
+    const int n = 40;
+    for (const double noise : {0.0, 0.5, 1.0, 2.0}) {
+      for (const double p : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        double v = 0, v2 = 0;
+        long coll = 0;
+        for (int s = 0; s < n; ++s) {
+          const ProbeResult r = figure_eight_yield(25, 30, 40, 6, 1000 + s, p, noise);
+          v += r.mean_speed_mps, v2 += r.mean_speed_mps * r.mean_speed_mps;
+          coll += r.collisions;
+        }
+        const double m = v / n;
+        std::printf("%.2f,%.1f,%.3f,%.3f,%ld\n", p, noise, m,
+                    std::sqrt(std::max(0.0, v2 / n - m * m)), coll);
+      }
     }
     return 0;
   }
@@ -92,8 +116,9 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  std::fprintf(
-      stderr,
-      "usage: mtc_probe figure_eight|figure_eight_reward|intersection|bottleneck [parameters]\n");
+  std::fprintf(stderr,
+               "usage: mtc_probe "
+               "figure_eight|figure_eight_explore|figure_eight_reward|intersection|bottleneck "
+               "[parameters]\n");
   return 2;
 }
