@@ -26,6 +26,7 @@ observation:
   history_frames: 1  # each view as its last K frames, newest first (paper: 1)
   history_stride_steps: 1  # steps between the frames of the history
 reward:
+  kind: desired_velocity  # desired_velocity (paper: with the headway term below) or mean_speed (the paper's metric / v_des; a switch for learning's sake)
   desired_velocity_mps: 20  # figure eight: paper 10, reference 20; merge 20
   headway_weight: 0.1  # alpha of the headway term
   headway_max_s: 1  # h_max of the headway term

@@ -123,10 +123,12 @@ std::vector<io::ConfigField> config_schema(EnvConfig& c) {
     add("reward.accel_penalty", T::kDouble, &c.reward_accel_penalty, 0, 100,
         "weight of mean |a_RV|");
   }
-  if (e == "figure_eight") {
+  if (e == "figure_eight" || e == "merge") {
     add("reward.kind", T::kChoice, &c.reward_kind, 0, 0,
-        "desired_velocity (paper) or mean_speed (the paper's metric / v_des, FLOW's evaluate "
-        "reward)",
+        e == "merge" ? "desired_velocity (paper: with the headway term below) or mean_speed (the "
+                       "paper's metric / v_des; a switch for learning's sake)"
+                     : "desired_velocity (paper) or mean_speed (the paper's metric / v_des, "
+                       "FLOW's evaluate reward)",
         {"desired_velocity", "mean_speed"});
   }
   if (e == "figure_eight" || e == "merge") {

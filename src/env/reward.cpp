@@ -12,7 +12,9 @@ RewardKind reward_kind(const EnvConfig& c) {
     return c.reward_kind == "mean_speed" ? RewardKind::kMeanSpeed : RewardKind::kDesiredVelocity;
   }
   if (c.env == "intersection") return RewardKind::kDelay;
-  if (c.env == "merge") return RewardKind::kMergeHeadway;
+  if (c.env == "merge") {
+    return c.reward_kind == "mean_speed" ? RewardKind::kMeanSpeed : RewardKind::kMergeHeadway;
+  }
   return RewardKind::kOutflow;
 }
 

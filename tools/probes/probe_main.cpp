@@ -4,6 +4,7 @@
 //   mtc_probe figure_eight_explore                    (yielding on some approaches, with noise)
 //   mtc_probe figure_eight_reward                     (the paper's reward vs its metric, r = 25)
 //   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
+//   mtc_probe merge                                   (RVs slowing before the merges)
 //   mtc_probe bottleneck                              (RV speed caps 4..23 m/s)
 // Seeds 1000..1009 (the evaluation protocol's rollouts per setting: 10).
 #include <algorithm>
@@ -97,6 +98,35 @@ int main(int argc, char** argv) {
       }
       std::printf("%s,%.3f,%.1f,%ld\n", h > 0 ? "hold" : "never_holds", speed / seeds, ew / seeds,
                   coll);
+    }
+    return 0;
+  }
+  if (env == "merge") {
+    // The paper's five inflow pairs; RVs slowing to V m/s in the last Z m before each merge.
+    std::printf(
+        "inflow_vph,ramp_vph,zone_m,target_mps,mean_speed_mps,base_mps,gain_pct,collisions,"
+        "episode_return,base_return\n");
+    const double pairs[5][2] = {{1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
+    for (const auto& fm : pairs) {
+      double base = 0, base_ret = 0;
+      for (int s = 0; s < seeds; ++s) {
+        const ProbeResult p = merge_slow(fm[0], fm[1], 0, 0, 1000 + s);
+        base += p.mean_speed_mps, base_ret += p.episode_return;
+      }
+      for (const double zone : {-1.0, 50.0, 100.0}) {
+        for (const double target : {5.0, 10.0, 15.0}) {
+          if (zone < 0 && target != 5.0) continue;
+          double v = 0, ret = 0;
+          long coll = 0;
+          for (int s = 0; s < seeds; ++s) {
+            const ProbeResult p = merge_slow(fm[0], fm[1], zone, target, 1000 + s);
+            v += p.mean_speed_mps, coll += p.collisions, ret += p.episode_return;
+          }
+          std::printf("%.0f,%.0f,%.0f,%.0f,%.3f,%.3f,%+.1f,%ld,%.1f,%.1f\n", fm[0], fm[1], zone,
+                      target, v / seeds, base / seeds, 100.0 * (v / base - 1.0), coll, ret / seeds,
+                      base_ret / seeds);
+        }
+      }
     }
     return 0;
   }

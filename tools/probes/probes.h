@@ -31,6 +31,13 @@ ProbeResult figure_eight_random_caps(double radius_m, double mean, double std, u
 // times it asks for the HV acceleration (2.6 m/s^2; the caps keep it safe).
 ProbeResult intersection_hold(double stop_m, double hold_s, uint64_t seed);
 
+// Merge: every controlled RV drives at full acceleration except within `zone_m` of a merge
+// junction (the end of "left" and of "top_merge"), where it steers its speed to
+// `target_mps` (opening gaps for the ramp vehicles). zone_m = 0: never slows; zone_m < 0:
+// asks for zero acceleration everywhere (keeps its entry speed unless the safe speed caps it).
+ProbeResult merge_slow(double inflow_vph, double ramp_vph, double zone_m, double target_mps,
+                       uint64_t seed);
+
 // Bottleneck: every controlled RV capped at one speed for the whole episode (metering the
 // inflow ahead of the zipper merges); the result's mean_speed_mps field holds the outflow
 // over the paper's last 500 s (veh/h). cap_mps = 23: the lane limit, no control.

@@ -1,0 +1,13 @@
+# configs/recipes/merge-precise.yaml: where `mtc reproduce` trains merge/precise differently from the
+# paper (applied after the budget's training profile, before --set; docs/evaluation.md).
+# Every key says why it deviates. Measured in results/learning/README.md ("Merge").
+env: merge
+reward:
+  # The paper's desired-velocity reward is highest for equal speeds and its headway term
+  # rewards gaps, so it ranks some slower controllers above faster ones (tools/probes:
+  # probes/merge_slow.csv); train on the paper's metric itself, the mean speed / v_des.
+  kind: mean_speed
+train:
+  # Returns of ~260 at gamma 0.999 are too large for the value network to fit in a quick
+  # budget (mean speed without this: -16 to -0 % vs all-HV on seed 0; with it +0 to +11 %).
+  reward_scale: 0.01

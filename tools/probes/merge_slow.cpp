@@ -1,0 +1,47 @@
+#include <algorithm>
+#include <vector>
+
+#include "env/config.h"
+#include "env/environment.h"
+#include "probes.h"
+
+namespace mtc::probes {
+
+ProbeResult merge_slow(double inflow_vph, double ramp_vph, double zone_m, double target_mps,
+                       uint64_t seed) {
+  env::EnvConfig c = env::default_config("merge");
+  c.observation = "precise";
+  c.inflow_vph = inflow_vph;
+  c.ramp_inflow_vph = ramp_vph;
+  env::Env e(c, seed);
+  std::vector<float> obs(e.vector_dim());
+  e.reset(nullptr, obs.data());
+  const sim::Network& net = e.scenario().network;
+  const double a_max = c.action_range[1];
+  std::vector<float> act(e.num_slots());
+  env::StepResult r;
+  double ret = 0.0;
+  do {
+    const sim::State& s = e.state();
+    for (int32_t k = 0; k < e.num_slots(); ++k) {
+      act[k] = 0.0f;
+      const int32_t id = e.slots().vehicle(k);
+      if (id < 0) continue;
+      const sim::Lane& lane = net.lanes[s.lane[id]];
+      // The highway lanes that end at a merge junction: "left" (the top ramp joins after it)
+      // and "top_merge" (the bottom ramp joins after it).
+      const bool before_merge = lane.edge_id == "left" || lane.edge_id == "top_merge";
+      const double v = s.speed_mps[id], to_merge = lane.length_m - s.pos_m[id];
+      double a = a_max;           // otherwise: full acceleration (the safe speed caps it)
+      if (zone_m < 0.0) a = 0.0;  // keeps the speed it entered with (the safe speed caps it)
+      if (zone_m > 0.0 && before_merge && to_merge < zone_m) a = (target_mps - v) / c.dt_s;
+      act[k] = static_cast<float>(std::clamp(a, -a_max, a_max));
+    }
+    r = e.step(act.data(), nullptr, obs.data());
+    ret += r.reward;
+  } while (!r.terminated && !r.truncated);
+  const env::EpisodeMetrics m = e.metrics();
+  return {m.mean_speed_mps, 0, m.collisions, ret};
+}
+
+}  // namespace mtc::probes
