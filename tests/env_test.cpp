@@ -589,5 +589,29 @@ TEST(Reward, FigureEightMeanSpeedIsTheMeanSpeedOverVdes) {
   EXPECT_NE(r.reward, env::desired_velocity(e.state(), 10.0));
 }
 
+// Merge with reward.kind mean_speed: vehicles still waiting to enter count at speed 0, so
+// holding traffic out of the network does not raise the reward.
+TEST(Reward, MergeMeanSpeedCountsTheBacklogAtZero) {
+  env::EnvConfig c = env::default_config("merge");
+  c.observation = "precise";
+  c.reward_kind = "mean_speed";
+  const scenarios::Scenario sc = scenarios::build_scenario("merge", {}, 0);
+  sim::State s = sc.initial;
+  env::RvSlots slots(c.slots, s.capacity());
+  double v = 0.0;
+  int n = 0;
+  for (int32_t id = 0; id < s.capacity(); ++id) {
+    if (s.active[id]) s.speed_mps[id] = 10.0, v += 10.0, ++n;
+  }
+  s.backlog = 0;
+  const std::vector<float> actions(c.slots, 0.0f);
+  const double none = env::compute_reward(env::reward_kind(c), c, sc, s, slots, actions.data(), 0);
+  s.backlog = 7;
+  const double seven = env::compute_reward(env::reward_kind(c), c, sc, s, slots, actions.data(), 0);
+  if (n > 0) EXPECT_NEAR(none, 10.0 / c.desired_velocity_mps, 1e-12);
+  EXPECT_NEAR(seven, v / (n + 7) / c.desired_velocity_mps, 1e-12);
+  EXPECT_LT(seven, n > 0 ? none : 1.0);
+}
+
 }  // namespace
 }  // namespace mtc

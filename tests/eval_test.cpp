@@ -296,8 +296,15 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(c.train.episodes_per_batch, 60) << obs;
     EXPECT_EQ(env::decisions_per_episode(c.env) * c.train.episodes_per_batch, 2400) << obs;
   }
+  // Merge, both observations: the mean-speed reward (backlog counted at 0) at 1/100 scale.
+  for (const std::string obs : {"image", "precise"}) {
+    rl::RunConfig c = fast_config("merge", obs);
+    eval::apply_recipe(c, eval::recipe_path("merge", obs, recipes_in_tree()));
+    EXPECT_EQ(c.env.reward_kind, "mean_speed") << obs;
+    EXPECT_DOUBLE_EQ(c.train.reward_scale, 0.01) << obs;
+  }
   // The other environments train as the paper (no recipe file: no deviation).
-  for (const std::string env : {"figure_eight", "merge", "bottleneck"}) {
+  for (const std::string env : {"figure_eight", "bottleneck"}) {
     for (const std::string obs : {"image", "precise"}) {
       rl::RunConfig c = fast_config(env, obs);
       EXPECT_TRUE(eval::apply_recipe(c, eval::recipe_path(env, obs, recipes_in_tree())).empty());

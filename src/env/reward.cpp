@@ -53,13 +53,17 @@ double compute_reward(RewardKind kind, const EnvConfig& c, const scenarios::Scen
     case RewardKind::kDesiredVelocity:
       return desired_velocity(s, c.desired_velocity_mps);
     case RewardKind::kMeanSpeed: {
-      // The paper's metric, on the desired-velocity reward's scale (1 = everyone at v_des).
+      // The paper's metric, on the desired-velocity reward's scale (1 = everyone at v_des),
+      // with the vehicles still waiting to enter (the inflow backlog) counted at speed 0:
+      // otherwise RVs that hold traffic back at an entry raise the in-network mean while
+      // the queue outside grows (merge: +66 % mean speed at an unchanged outflow with 49
+      // vehicles held out, results/learning/README.md). Loops have no backlog.
       double v = 0.0;
-      int32_t n = 0;
+      int64_t n = s.backlog;
       for (int32_t id = 0; id < s.capacity(); ++id) {
         if (s.active[id]) v += s.speed_mps[id], ++n;
       }
-      return n ? v / n / c.desired_velocity_mps : 0.0;
+      return n ? v / static_cast<double>(n) / c.desired_velocity_mps : 0.0;
     }
     case RewardKind::kDelay: {
       // -dt sum_i (Vmax - v_i)/Vmax / (n + eps) - 0.2 x (vehicles at a standstill).

@@ -152,6 +152,8 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
         rr.length = f.length;
         rr.terminated = f.terminated;
         rr.collisions = f.metrics.collisions;
+        rr.inserted = f.metrics.inserted;
+        rr.backlog = f.metrics.backlog;
         rr.stopped = f.metrics.stopped;
         r.speed_window_s = f.metrics.speed_window_s;
         r.outflow_window_s = f.metrics.outflow_window_s;
@@ -163,13 +165,14 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
       r.final_frame = std::move(rec->final_frame);
     }
   }
-  std::vector<double> metric, speed, outflow, ret;
+  std::vector<double> metric, speed, outflow, ret, backlog;
   std::vector<std::vector<double>> stopped;
   for (const RolloutResult& rr : r.rollouts) {
     metric.push_back(rr.metric);
     speed.push_back(rr.mean_speed_mps);
     outflow.push_back(rr.outflow_vph);
     ret.push_back(rr.episode_return);
+    backlog.push_back(static_cast<double>(rr.backlog));
     r.terminated += rr.terminated;
     r.collisions += rr.collisions;
     stopped.resize(rr.stopped.size());
@@ -180,6 +183,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
   r.mean_speed = across_rollouts(speed);
   r.outflow = across_rollouts(outflow);
   r.episode_return = across_rollouts(ret);
+  r.backlog = across_rollouts(backlog);
   if (!r.rollouts.empty()) {
     for (size_t k = 0; k < r.rollouts[0].stopped.size(); ++k) {
       r.stopped.emplace_back(r.rollouts[0].stopped[k].first, across_rollouts(stopped[k]));

@@ -61,6 +61,10 @@ struct RolloutResult {
   int32_t length = 0;  // RL steps
   bool terminated = false;
   int64_t collisions = 0;
+  // Inflow networks: vehicles put in, and due but still waiting to go in at the end. A
+  // policy that holds traffic back at an entry raises the in-network mean speed while the
+  // backlog grows, so the backlog belongs beside the speed.
+  int64_t inserted = 0, backlog = 0;
   std::vector<std::pair<std::string, int32_t>> stopped;  // per lane group, last step
 };
 
@@ -75,7 +79,7 @@ struct EvalResult {
   double density_veh_per_km = 0.0;  // vehicles / lap (ring, figure eight), else 0
   double speed_window_s = 0.0, outflow_window_s = 0.0;
   std::vector<RolloutResult> rollouts;
-  env::Moments metric, mean_speed, outflow, episode_return;
+  env::Moments metric, mean_speed, outflow, episode_return, backlog;
   std::vector<std::pair<std::string, env::Moments>> stopped;
   int32_t terminated = 0;
   int32_t stalled = 0;  // rollouts whose mean speed stayed below kStalledMps (e.g. a stopped ring)

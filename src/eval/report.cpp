@@ -183,6 +183,22 @@ std::string queue_cell(const EnvFiles& f, const std::string& o, size_t k, const 
                      s["east_west_approaches"]["std"].get<double>());
 }
 
+// Vehicles due by the inflows but still waiting to enter at the end, mean over the seeds'
+// sweeps: holding traffic out of the network raises its mean speed, so the merge's speed
+// needs this beside it. "—" for sweeps written before the field existed.
+std::string backlog_cell(const EnvFiles& f, const std::string& o, size_t k, const char* side) {
+  if (!f.sweep.count(o)) return "—";
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& sw : f.sweep.at(o)) {
+    if (!sw) continue;
+    const json& row = sw->at("rows")[k].at(side);
+    if (!row.contains("backlog_at_end")) continue;
+    sum += row["backlog_at_end"]["mean"].get<double>(), ++n;
+  }
+  return n ? fmt::format("{:.1f}", sum / n) : "—";
+}
+
 // The main table's rows of one environment and its goal lines.
 struct EnvRows {
   std::string md;
@@ -213,6 +229,13 @@ EnvRows beside_paper(const EnvFiles& f) {
           "| 3 | — |\n",
           queue_cell(f, "image", k, "all_hv"), queue_cell(f, "image", k, "policy"),
           queue_cell(f, "precise", k, "policy"));
+    }
+    if (f.env == "merge") {
+      out.md += fmt::format(
+          "| merge | {}: vehicles waiting to enter at the end | {} | {} | {} | — | — | — | — | "
+          "— | — | — |\n",
+          label, backlog_cell(f, "image", k, "all_hv"), backlog_cell(f, "image", k, "policy"),
+          backlog_cell(f, "precise", k, "policy"));
     }
     if (im.values.empty() || pr.values.empty()) continue;
     ++n;

@@ -46,6 +46,7 @@ nlohmann::json to_json(const EvalResult& r) {
                       {"mean_speed", moments_json(r.mean_speed)},
                       {"outflow_vph", moments_json(r.outflow)},
                       {"episode_return", moments_json(r.episode_return)},
+                      {"backlog_at_end", moments_json(r.backlog)},
                       {"speed_window_s", r.speed_window_s},
                       {"outflow_window_s", r.outflow_window_s},
                       {"vehicles", r.vehicles},
@@ -67,7 +68,9 @@ nlohmann::json to_json(const EvalResult& r) {
                          {"episode_return", rr.episode_return},
                          {"length", rr.length},
                          {"terminated", rr.terminated},
-                         {"collisions", rr.collisions}};
+                         {"collisions", rr.collisions},
+                         {"inserted", rr.inserted},
+                         {"backlog_at_end", rr.backlog}};
     for (const auto& [g, n] : rr.stopped) jr["stopped_" + g] = n;
     rolls.push_back(jr);
   }
