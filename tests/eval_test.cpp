@@ -303,8 +303,21 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(c.env.reward_kind, "mean_speed") << obs;
     EXPECT_DOUBLE_EQ(c.train.reward_scale, 0.01) << obs;
   }
+  // Figure eight, both observations: the mean-speed reward, one decision per second, the
+  // horizon bootstrap, gamma 0.99, the reward scale; pixels with the ring's history.
+  for (const std::string obs : {"image", "precise"}) {
+    rl::RunConfig c = fast_config("figure_eight", obs);
+    eval::apply_recipe(c, eval::recipe_path("figure_eight", obs, recipes_in_tree()));
+    EXPECT_EQ(c.env.reward_kind, "mean_speed") << obs;
+    EXPECT_EQ(c.env.action_repeat, 10) << obs;
+    EXPECT_TRUE(c.train.bootstrap_horizon) << obs;
+    EXPECT_DOUBLE_EQ(c.train.gamma, 0.99) << obs;
+    EXPECT_DOUBLE_EQ(c.train.reward_scale, 0.01) << obs;
+    EXPECT_EQ(c.env.history_frames, obs == "image" ? 2 : 1) << obs;
+    EXPECT_EQ(c.train.episodes_per_batch, obs == "image" ? 10 : 30) << obs;
+  }
   // The other environments train as the paper (no recipe file: no deviation).
-  for (const std::string env : {"figure_eight", "bottleneck"}) {
+  for (const std::string env : {"bottleneck"}) {
     for (const std::string obs : {"image", "precise"}) {
       rl::RunConfig c = fast_config(env, obs);
       EXPECT_TRUE(eval::apply_recipe(c, eval::recipe_path(env, obs, recipes_in_tree())).empty());
