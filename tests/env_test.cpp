@@ -615,3 +615,40 @@ TEST(Reward, MergeMeanSpeedCountsTheBacklogAtZero) {
 
 }  // namespace
 }  // namespace mtc
+
+namespace mtc {
+namespace {
+
+// The mean speed with the inflow backlog counted at 0: below the in-network mean once
+// vehicles wait to enter (a merge fed beyond its capacity), equal to it on a loop.
+double run_episode_metrics(env::EnvConfig c, env::EpisodeMetrics* out) {
+  c.observation = "precise";
+  c.all_hv = true;
+  env::Env e(c, 5);
+  std::vector<float> obs(e.vector_dim()), act(c.slots, 0.0f);
+  e.reset(nullptr, obs.data());
+  env::StepResult r;
+  do r = e.step(act.data(), nullptr, obs.data());
+  while (!r.terminated && !r.truncated);
+  *out = e.metrics();
+  return out->mean_speed_mps;
+}
+
+TEST(EpisodeMetrics, MeanSpeedWithBacklogCountsTheWaitingVehiclesAtZero) {
+  env::EnvConfig merge = env::default_config("merge");
+  merge.inflow_vph = 2500;  // far beyond what the entry takes
+  merge.horizon_steps = 400;
+  env::EpisodeMetrics m;
+  run_episode_metrics(merge, &m);
+  ASSERT_GT(m.backlog, 0);
+  EXPECT_GT(m.mean_speed_with_backlog_mps, 0.0);
+  EXPECT_LT(m.mean_speed_with_backlog_mps, m.mean_speed_mps);
+  env::EnvConfig f8 = env::default_config("figure_eight");
+  f8.horizon_steps = 300;
+  run_episode_metrics(f8, &m);
+  EXPECT_EQ(m.backlog, 0);
+  EXPECT_DOUBLE_EQ(m.mean_speed_with_backlog_mps, m.mean_speed_mps);
+}
+
+}  // namespace
+}  // namespace mtc

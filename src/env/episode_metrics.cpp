@@ -29,6 +29,7 @@ void EpisodeRecorder::add(const sim::State& s, int64_t step) {
     }
     step_mean_sum_ += sum / s.num_active;
     ++step_means_;
+    with_backlog_sum_ += sum / static_cast<double>(s.num_active + s.backlog);
   }
 }
 
@@ -36,6 +37,8 @@ EpisodeMetrics EpisodeRecorder::result(const sim::State& s) const {
   EpisodeMetrics m;
   const SpeedStats st = speeds_.result();
   m.mean_speed_mps = step_means_ > 0 ? step_mean_sum_ / static_cast<double>(step_means_) : 0.0;
+  m.mean_speed_with_backlog_mps =
+      step_means_ > 0 ? with_backlog_sum_ / static_cast<double>(step_means_) : 0.0;
   m.speed_std_mps = st.std_mps;
   m.min_speed_mps = st.min_mps;
   m.max_speed_mps = st.max_mps;

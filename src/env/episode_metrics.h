@@ -14,7 +14,10 @@ namespace mtc::env {
 
 struct EpisodeMetrics {
   double mean_speed_mps = 0.0;  // mean over the window's steps of the mean vehicle speed
-  double speed_std_mps = 0.0;   // over all (vehicle, step) samples of the window
+  // The same with the vehicles waiting to enter (the inflow backlog) counted at speed 0: a
+  // queue held outside the network counts like one inside it (equal on loops).
+  double mean_speed_with_backlog_mps = 0.0;
+  double speed_std_mps = 0.0;  // over all (vehicle, step) samples of the window
   double min_speed_mps = 0.0;
   double max_speed_mps = 0.0;
   double outflow_vph = 0.0;  // arrivals in the outflow window, per hour
@@ -52,6 +55,7 @@ class EpisodeRecorder {
   SpeedAccumulator speeds_;
   WaveOnset onset_;
   double step_mean_sum_ = 0.0;
+  double with_backlog_sum_ = 0.0;
   int64_t step_means_ = 0;
   int64_t arrivals_at_window_start_ = -1;
 };

@@ -154,6 +154,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
         rr.collisions = f.metrics.collisions;
         rr.inserted = f.metrics.inserted;
         rr.backlog = f.metrics.backlog;
+        rr.mean_speed_with_backlog_mps = f.metrics.mean_speed_with_backlog_mps;
         rr.stopped = f.metrics.stopped;
         r.speed_window_s = f.metrics.speed_window_s;
         r.outflow_window_s = f.metrics.outflow_window_s;
@@ -165,7 +166,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
       r.final_frame = std::move(rec->final_frame);
     }
   }
-  std::vector<double> metric, speed, outflow, ret, backlog;
+  std::vector<double> metric, speed, outflow, ret, backlog, speed_backlog;
   std::vector<std::vector<double>> stopped;
   for (const RolloutResult& rr : r.rollouts) {
     metric.push_back(rr.metric);
@@ -173,6 +174,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
     outflow.push_back(rr.outflow_vph);
     ret.push_back(rr.episode_return);
     backlog.push_back(static_cast<double>(rr.backlog));
+    speed_backlog.push_back(rr.mean_speed_with_backlog_mps);
     r.terminated += rr.terminated;
     r.collisions += rr.collisions;
     stopped.resize(rr.stopped.size());
@@ -184,6 +186,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
   r.outflow = across_rollouts(outflow);
   r.episode_return = across_rollouts(ret);
   r.backlog = across_rollouts(backlog);
+  r.mean_speed_with_backlog = across_rollouts(speed_backlog);
   if (!r.rollouts.empty()) {
     for (size_t k = 0; k < r.rollouts[0].stopped.size(); ++k) {
       r.stopped.emplace_back(r.rollouts[0].stopped[k].first, across_rollouts(stopped[k]));

@@ -65,6 +65,7 @@ struct RolloutResult {
   // policy that holds traffic back at an entry raises the in-network mean speed while the
   // backlog grows, so the backlog belongs beside the speed.
   int64_t inserted = 0, backlog = 0;
+  double mean_speed_with_backlog_mps = 0.0;              // the backlog counted at speed 0
   std::vector<std::pair<std::string, int32_t>> stopped;  // per lane group, last step
 };
 
@@ -79,7 +80,7 @@ struct EvalResult {
   double density_veh_per_km = 0.0;  // vehicles / lap (ring, figure eight), else 0
   double speed_window_s = 0.0, outflow_window_s = 0.0;
   std::vector<RolloutResult> rollouts;
-  env::Moments metric, mean_speed, outflow, episode_return, backlog;
+  env::Moments metric, mean_speed, outflow, episode_return, backlog, mean_speed_with_backlog;
   std::vector<std::pair<std::string, env::Moments>> stopped;
   int32_t terminated = 0;
   int32_t stalled = 0;  // rollouts whose mean speed stayed below kStalledMps (e.g. a stopped ring)

@@ -183,20 +183,22 @@ std::string queue_cell(const EnvFiles& f, const std::string& o, size_t k, const 
                      s["east_west_approaches"]["std"].get<double>());
 }
 
-// Vehicles due by the inflows but still waiting to enter at the end, mean over the seeds'
-// sweeps: holding traffic out of the network raises its mean speed, so the merge's speed
-// needs this beside it. "—" for sweeps written before the field existed.
-std::string backlog_cell(const EnvFiles& f, const std::string& o, size_t k, const char* side) {
+// The mean over the seeds' sweeps of one moments field of a setting's side (e.g. the
+// vehicles still waiting to enter at the end, "backlog_at_end"): holding traffic out of the
+// network raises its mean speed, so the merge's speed needs these beside it. "—" for sweeps
+// written before the field existed.
+std::string seeds_mean_cell(const EnvFiles& f, const std::string& o, size_t k, const char* side,
+                            const char* field, int decimals) {
   if (!f.sweep.count(o)) return "—";
   double sum = 0.0;
   int n = 0;
   for (const auto& sw : f.sweep.at(o)) {
     if (!sw) continue;
     const json& row = sw->at("rows")[k].at(side);
-    if (!row.contains("backlog_at_end")) continue;
-    sum += row["backlog_at_end"]["mean"].get<double>(), ++n;
+    if (!row.contains(field)) continue;
+    sum += row[field]["mean"].get<double>(), ++n;
   }
-  return n ? fmt::format("{:.1f}", sum / n) : "—";
+  return n ? fmt::format("{:.{}f}", sum / n, decimals) : "—";
 }
 
 // The main table's rows of one environment and its goal lines.
@@ -231,11 +233,16 @@ EnvRows beside_paper(const EnvFiles& f) {
           queue_cell(f, "precise", k, "policy"));
     }
     if (f.env == "merge") {
-      out.md += fmt::format(
-          "| merge | {}: vehicles waiting to enter at the end | {} | {} | {} | — | — | — | — | "
-          "— | — | — |\n",
-          label, backlog_cell(f, "image", k, "all_hv"), backlog_cell(f, "image", k, "policy"),
-          backlog_cell(f, "precise", k, "policy"));
+      for (const auto& [what, field, decimals] :
+           {std::tuple{"vehicles waiting to enter at the end", "backlog_at_end", 1},
+            std::tuple{"mean speed with the waiting vehicles at 0 (m/s)", "mean_speed_with_backlog",
+                       2}}) {
+        out.md +=
+            fmt::format("| merge | {}: {} | {} | {} | {} | — | — | — | — | — | — | — |\n", label,
+                        what, seeds_mean_cell(f, "image", k, "all_hv", field, decimals),
+                        seeds_mean_cell(f, "image", k, "policy", field, decimals),
+                        seeds_mean_cell(f, "precise", k, "policy", field, decimals));
+      }
     }
     if (im.values.empty() || pr.values.empty()) continue;
     ++n;

@@ -47,6 +47,7 @@ nlohmann::json to_json(const EvalResult& r) {
                       {"outflow_vph", moments_json(r.outflow)},
                       {"episode_return", moments_json(r.episode_return)},
                       {"backlog_at_end", moments_json(r.backlog)},
+                      {"mean_speed_with_backlog", moments_json(r.mean_speed_with_backlog)},
                       {"speed_window_s", r.speed_window_s},
                       {"outflow_window_s", r.outflow_window_s},
                       {"vehicles", r.vehicles},
@@ -70,7 +71,8 @@ nlohmann::json to_json(const EvalResult& r) {
                          {"terminated", rr.terminated},
                          {"collisions", rr.collisions},
                          {"inserted", rr.inserted},
-                         {"backlog_at_end", rr.backlog}};
+                         {"backlog_at_end", rr.backlog},
+                         {"mean_speed_with_backlog_mps", rr.mean_speed_with_backlog_mps}};
     for (const auto& [g, n] : rr.stopped) jr["stopped_" + g] = n;
     rolls.push_back(jr);
   }
