@@ -25,7 +25,10 @@ Env::Env(EnvConfig config, uint64_t seed)
     : cfg_(std::move(config)),
       seed_(seed),
       precise_kind_(precise_kind(cfg_)),
-      reward_kind_(reward_kind(cfg_)) {
+      reward_kind_(reward_kind(cfg_)),
+      slot_control_(cfg_.action_kind == "speed_cap" ? sim::Control::kSpeedCap
+                                                    : sim::Control::kAccel),
+      camera_front_(cfg_.camera_anchor == "front") {
   check(cfg_);
   const double longest_s = std::max({cfg_.outflow_window_s, cfg_.precise_outflow_window_s, 1.0});
   arrivals_.assign(static_cast<size_t>(std::ceil(longest_s / cfg_.dt_s)) + 2, 0);
@@ -148,7 +151,6 @@ StepResult Env::step(const float* actions, uint8_t* image, float* vec) {
 
 float Env::sim_step() {
   const scenarios::Scenario& sc = *sc_;
-  const bool speed_cap = cfg_.action_kind == "speed_cap";
   for (int32_t id = 0; id < s_.capacity(); ++id) {
     // RVs outside the slots drive like HVs (the bottleneck's get the lane limit as cap).
     s_.control[id] = static_cast<uint8_t>(sim::Control::kDriver);
@@ -156,8 +158,7 @@ float Env::sim_step() {
   for (int32_t k = 0; k < cfg_.slots; ++k) {
     const int32_t id = slots_->vehicle(k);
     if (id < 0) continue;
-    s_.control[id] =
-        static_cast<uint8_t>(speed_cap ? sim::Control::kSpeedCap : sim::Control::kAccel);
+    s_.control[id] = static_cast<uint8_t>(slot_control_);
     s_.command[id] = clipped_[k];
   }
   engine_->step(sc, s_);
@@ -189,9 +190,8 @@ void Env::render_view(int32_t k, uint8_t* out) {
     std::fill(out, out + kImageSize * kImageSize, uint8_t{0});  // empty slot: all black
     return;
   }
-  const sim::Vec2 c = cfg_.camera_anchor == "front"
-                          ? sc_->network.position(s_.lane[id], s_.pos_m[id])
-                          : render::vehicle_center(sc_->network, sc_->params, s_, id);
+  const sim::Vec2 c = camera_front_ ? sc_->network.position(s_.lane[id], s_.pos_m[id])
+                                    : render::vehicle_center(sc_->network, sc_->params, s_, id);
   renderer_->render(sc_->params, s_, slots_->controlled(), c, out);
 }
 

@@ -99,6 +99,9 @@ class Env {
   std::unique_ptr<EpisodeRecorder> recorder_;
   PreciseKind precise_kind_;
   RewardKind reward_kind_;
+  // The config's kinds resolved once, so the step path compares no strings.
+  sim::Control slot_control_;  // how the slots' commands drive their RVs
+  bool camera_front_;          // views centred on the RV's front bumper (else its centre)
   int32_t vector_dim_ = 0;
   PreciseScratch scratch_;
   std::vector<int64_t> arrivals_;  // cumulative arrivals of the last steps (ring buffer)
