@@ -14,6 +14,8 @@ PACKAGES=(
   # tests and micro-benchmarks; clang-format for the style check (the before-stop hook);
   # strace injects kills and full-disk errors at real system calls (tests/run_folder_test.sh)
   libgtest-dev libgmock-dev libbenchmark-dev clang-format strace
+  # the libFuzzer targets (tests/fuzz/): clang, and compiler-rt's libFuzzer, ASan and UBSan
+  clang-14 libclang-rt-14-dev
   # figures: gnuplot renders the CSV + script pairs mtc writes
   gnuplot-nox fonts-dejavu-core
   # the Python API (python/): headers and venv for Debian's python3; its PyPI packages go

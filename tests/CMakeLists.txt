@@ -56,3 +56,38 @@ add_executable(mtc_golden_tests golden_test.cpp)
 target_link_libraries(mtc_golden_tests PRIVATE mtc_env GTest::gtest GTest::gtest_main)
 target_compile_definitions(mtc_golden_tests PRIVATE MTC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(mtc_golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS golden)
+
+# libFuzzer targets for configs (+ --set) and checkpoint files (tests/fuzz/), built by clang in
+# their own CMake build (libFuzzer needs clang; the rest of mtc is g++), then run by ctest for
+# a bounded time each (MTC_FUZZ_SECONDS, docs/reliability.md). Skipped, with a message, where
+# Debian's clang-14 and libclang-rt-14-dev are not installed (scripts/install-deps.sh has them).
+option(MTC_FUZZ "Build and run the libFuzzer targets (needs clang++-14)" ON)
+set(MTC_FUZZ_SECONDS 20 CACHE STRING "seconds ctest fuzzes each target")
+find_program(MTC_FUZZ_CXX NAMES clang++-14 clang++)
+find_file(MTC_LIBFUZZER libclang_rt.fuzzer-x86_64.a PATHS /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux
+          /usr/lib/llvm-14/lib/clang/14/lib/linux NO_DEFAULT_PATH)
+if(MTC_FUZZ AND MTC_FUZZ_CXX AND MTC_LIBFUZZER)
+  include(ExternalProject)
+  set(MTC_FUZZ_DIR ${CMAKE_BINARY_DIR}/fuzz)
+  ExternalProject_Add(mtc_fuzz
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${MTC_FUZZ_DIR}
+    CMAKE_GENERATOR Ninja
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${MTC_FUZZ_CXX}
+    # Two jobs: the inner ninja does not share the outer one's -j (the machines have 2 cores).
+    BUILD_COMMAND ${CMAKE_COMMAND} --build ${MTC_FUZZ_DIR} -j 2
+    BUILD_ALWAYS ON  # the inner build decides what is stale (it reads src/ directly)
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS ${MTC_FUZZ_DIR}/config_fuzz ${MTC_FUZZ_DIR}/checkpoint_fuzz)
+  set(MTC_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+  add_test(NAME fuzz_config
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${MTC_FUZZ_DIR}/config_fuzz
+                   ${MTC_FUZZ_SECONDS} ${MTC_FUZZ_CORPUS}/config ${PROJECT_SOURCE_DIR}/configs)
+  add_test(NAME fuzz_checkpoint
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh
+                   ${MTC_FUZZ_DIR}/checkpoint_fuzz ${MTC_FUZZ_SECONDS} ${MTC_FUZZ_CORPUS}/checkpoint)
+  set_tests_properties(fuzz_config fuzz_checkpoint PROPERTIES LABELS fuzz TIMEOUT 300)
+else()
+  message(STATUS "fuzz targets skipped: MTC_FUZZ is OFF or clang++-14 / libclang-rt-14-dev "
+                 "missing (bash scripts/install-deps.sh)")
+endif()

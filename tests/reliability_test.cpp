@@ -80,6 +80,39 @@ TEST(CheckpointFile, AnyFlippedOrMissingByteIsFound) {
   EXPECT_TRUE(rl::decode_checkpoint(std::string("PK\x03\x04zz", 6), "old").legacy);
 }
 
+// Found by tests/fuzz/checkpoint_fuzz.cpp: a header whose checksum matches (so it was written
+// so, or forged) can still hold values a resume cannot use. Each is one line naming the file.
+TEST(CheckpointFile, HeaderValuesAreCheckedNotConverted) {
+  const std::string good = rl::encode_checkpoint(header(), "PK\x03\x04w");
+  // Rewrites one header field's JSON text and reseals the checksum, as a forger would.
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string head = good.substr(0, good.find("\nfnv1a64 ") + 1);
+    const size_t at = head.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    head.replace(at, from.size(), to);
+    const std::string payload = good.substr(good.find('\n', head.size()) + 1);
+    return head + "fnv1a64 " + rl::fnv1a64_hex(head + payload) + "\n" + payload;
+  };
+  ASSERT_EQ(
+      error_of([&] { rl::decode_checkpoint(with("\"iteration\":4", "\"iteration\":4"), "c"); }),
+      "");
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"\"iteration\":4", "\"iteration\":1e300"},  // was undefined behaviour (UBSan)
+           {"\"iteration\":4", "\"iteration\":-5"},
+           {"\"iteration\":4", "\"iteration\":4.5"},
+           {"\"best_iteration\":4", "\"best_iteration\":18446744073709551615"},
+           {"\"best_eval\":3.5", "\"best_eval\":\"x\""}}) {
+    const std::string e = error_of([&] { rl::decode_checkpoint(with(from, to), "ck.pt"); });
+    EXPECT_NE(e.find("checkpoint 'ck.pt' is damaged (header: "), std::string::npos) << to << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  // A run config that is not YAML was a parser error naming no file, thrown at the run check.
+  const std::string e = error_of([&] {
+    rl::decode_checkpoint(with("\"config\":\"env: ring", "\"config\":\"env: [ring"), "ck.pt");
+  });
+  EXPECT_NE(e.find("checkpoint 'ck.pt' is damaged (header: run config:"), std::string::npos) << e;
+}
+
 TEST(CheckpointFile, MismatchNamesWhatDiffers) {
   const rl::CheckpointHeader run = header();
   EXPECT_EQ(rl::checkpoint_mismatch(run, run, "c"), "");
@@ -159,11 +192,28 @@ TEST(ConfigText, SetRefusesControlCharactersAndOddKeys) {
   EXPECT_DOUBLE_EQ(c.inflow_vph, inflow);
   EXPECT_NE(error_of([&] { env::apply_overrides(c, {"sim.dt_s: 1=2"}); }).find("dotted words"),
             std::string::npos);
+  // Found by tests/fuzz/config_fuzz.cpp: refusals that quoted the argument before the
+  // control-character check printed its newlines (a --set without '=', a train.profile= that
+  // contradicts --profile).
+  rl::RunFlags f;
+  f.env = "ring", f.profile = "paper";
+  for (const std::string& kv :
+       {std::string("sim.dt_s\nnetwork: x"), std::string("train.profile=x\ny")}) {
+    f.set = {kv};
+    const std::string m = error_of([&] { rl::new_run_config(f); });
+    EXPECT_NE(m.find("control character"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_NE(error_of([&] {
+                rl::resumed_run_config(rl::new_run_config({.env = "ring"}), f);
+              }).find("control character"),
+              std::string::npos);
+  }
 }
 
-// Not libFuzzer (no clang in the toolchain yet), but the same habit in a bounded, seeded
-// form: a thousand mutated config files must each load or be refused with a ConfigError
-// or std::invalid_argument naming the file, never crash or throw anything else.
+// The libFuzzer target (tests/fuzz/config_fuzz.cpp) in a bounded, seeded form that needs no
+// clang and runs in every build (the debug preset's ASan + UBSan included): a thousand mutated
+// config files must each load or be refused with a ConfigError or std::invalid_argument naming
+// the file, never crash or throw anything else.
 TEST(ConfigText, MutatedConfigsLoadOrFailCleanly) {
   std::ifstream in(std::string(MTC_SOURCE_DIR) + "/configs/recipes/ring-image.yaml");
   const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -315,25 +315,32 @@ std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string&
   return out;
 }
 
-void apply_key_value(const std::string& kv, const std::vector<ConfigField>& schema,
-                     const std::string& source) {
+void check_key_value(const std::string& kv, const std::string& source) {
   const auto eq = kv.find('=');
-  if (eq == std::string::npos) throw ConfigError(source + " '" + kv + "': expected key=value");
-  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
   // One key, one value: a newline (or any control character) would let the value smuggle
-  // in further YAML keys.
+  // in further YAML keys. Checked first, so no message below quotes one (a refusal is one
+  // line; tests/fuzz/config_fuzz.cpp found "--set" without '=' quoting a newline).
   for (size_t i = 0; i < kv.size(); ++i) {
     const auto c = static_cast<unsigned char>(kv[i]);
     if (c >= 0x20 && c != 0x7f) continue;
-    throw ConfigError(i < eq
-                          ? source + ": a key contains a control character"
-                          : source + " '" + key + "=...': the value contains a control character");
+    throw ConfigError(i < eq ? source + ": a key contains a control character"
+                             : source + " '" + kv.substr(0, eq) +
+                                   "=...': the value contains a control character");
   }
-  for (const unsigned char c : key) {
+  if (eq == std::string::npos) throw ConfigError(source + " '" + kv + "': expected key=value");
+  for (const unsigned char c : kv.substr(0, eq)) {
     if (!std::isalnum(c) && c != '_' && c != '.') {
-      throw ConfigError(source + " '" + key + "': a key is dotted words (letters, digits, _)");
+      throw ConfigError(source + " '" + kv.substr(0, eq) +
+                        "': a key is dotted words (letters, digits, _)");
     }
   }
+}
+
+void apply_key_value(const std::string& kv, const std::vector<ConfigField>& schema,
+                     const std::string& source) {
+  check_key_value(kv, source);
+  const auto eq = kv.find('=');
+  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
   // Build a nested YAML mapping for the dotted key, so the file loader checks it.
   std::string yaml, indent;
   size_t start = 0;

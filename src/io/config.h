@@ -32,6 +32,11 @@ std::vector<std::string> load_yaml(const std::string& path, const std::vector<Co
 std::vector<std::string> load_yaml_string(const std::string& text, const std::string& name,
                                           const std::vector<ConfigField>& schema);
 
+// Refuses a "dotted.key=value" that is not one: no '=', a control character anywhere (a
+// newline would smuggle in more YAML), a key that is not dotted words. Run before anything
+// quotes the argument in a message, so every refusal stays one line.
+void check_key_value(const std::string& key_value, const std::string& source = "--set");
+
 // Applies one "dotted.key=value" (the CLI's --set) through the schema, with the same checks
 // and hints as a file. `source` names where the override came from in error messages
 // (the CLI's "--set", the Python API's "overrides").

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -37,6 +38,25 @@ nlohmann::json to_json(const CheckpointHeader& h) {
           {"config", h.config}};
 }
 
+// Counters are whole numbers >= 0 in JSON's integer form: nlohmann's get<int64_t> would
+// convert 1e300 with undefined behaviour, and a negative count means nothing to a resume.
+int64_t count(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  // nlohmann keeps a non-negative integer as unsigned, a negative one as signed.
+  const bool ok = v.is_number_unsigned() ? v.get<uint64_t>() <= uint64_t{INT64_MAX}
+                                         : v.is_number_integer() && v.get<int64_t>() >= 0;
+  if (!ok) throw std::invalid_argument(std::string("'") + key + "' is not a count");
+  return v.get<int64_t>();
+}
+
+double finite(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    throw std::invalid_argument(std::string("'") + key + "' is not a finite number");
+  }
+  return v.get<double>();
+}
+
 CheckpointHeader from_json(const nlohmann::json& j) {
   CheckpointHeader h;
   h.env = j.at("env").get<std::string>();
@@ -44,11 +64,11 @@ CheckpointHeader from_json(const nlohmann::json& j) {
   h.model = j.at("model").get<std::string>();
   h.shape = j.at("shape").get<std::string>();
   h.shape_digest = j.at("shape_digest").get<std::string>();
-  h.iteration = j.at("iteration").get<int64_t>();
-  h.env_steps = j.at("env_steps").get<int64_t>();
-  h.wall_s = j.at("wall_s").get<double>();
-  h.best_eval = j.at("best_eval").is_null() ? -INFINITY : j.at("best_eval").get<double>();
-  h.best_iteration = j.at("best_iteration").get<int64_t>();
+  h.iteration = count(j, "iteration");
+  h.env_steps = count(j, "env_steps");
+  h.wall_s = finite(j, "wall_s");
+  h.best_eval = j.at("best_eval").is_null() ? -INFINITY : finite(j, "best_eval");
+  h.best_iteration = count(j, "best_iteration");
   h.weights_digest = j.at("weights_digest").get<std::string>();
   h.config = j.at("config").get<std::string>();
   return h;
@@ -102,6 +122,16 @@ CheckpointFile decode_checkpoint(const std::string& bytes, const std::string& pa
     f.header = from_json(nlohmann::json::parse(head.substr(std::string(kMagic).size())));
   } catch (const nlohmann::json::exception& e) {
     damaged(path, std::string("header: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    damaged(path, std::string("header: ") + e.what());
+  }
+  // The run config is compared key by key with the run's (checkpoint_mismatch): one that does
+  // not parse is damage of this file, not a YAML error without a file name (found by
+  // tests/fuzz/checkpoint_fuzz.cpp).
+  try {
+    io::top_level_scalar(f.header.config, "config", "env");
+  } catch (const io::ConfigError& e) {
+    damaged(path, std::string("header: run ") + e.what());
   }
   return f;
 }

@@ -94,6 +94,7 @@ std::string differs(const RunConfig& stored, const RunConfig& asked) {
 }  // namespace
 
 RunConfig new_run_config(const RunFlags& f) {
+  for (const std::string& kv : f.set) io::check_key_value(kv);  // before any message quotes it
   refuse_set_against_flags(f);
   const std::string profile = profile_of(f);
   RunConfig c =
@@ -111,6 +112,7 @@ RunConfig resumed_run_config(const RunConfig& stored, const RunFlags& f) {
     throw std::invalid_argument("this run trains on the " + stored.train.engine + " engine, not " +
                                 f.engine);
   }
+  for (const std::string& kv : f.set) io::check_key_value(kv);  // before any message quotes it
   refuse_set_against_flags(f);
   const std::string profile = profile_of(f);
   const std::string how = "; a resumed run keeps its config (only --iterations may change)";
