@@ -22,7 +22,9 @@ target_link_libraries(mtc_tests PRIVATE mtc_env mtc_io mtc_render mtc_rl_core GT
 # The renderer's golden images (tests/data/<env>.pgm; MTC_UPDATE_GOLDEN=1 rewrites them).
 target_compile_definitions(mtc_tests PRIVATE MTC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                            MTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(mtc_tests DISCOVERY_TIMEOUT 60)
+# Label `unit`: the torch-free tests that CI also runs under ASan + UBSan (ctest --preset
+# sanitize, scripts/test.sh).
+gtest_discover_tests(mtc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The trainer's libtorch parts: a separate binary so the other tests build without torch.
 add_executable(mtc_rl_tests rl_test.cpp)

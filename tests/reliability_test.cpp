@@ -195,17 +195,18 @@ TEST(ConfigText, SetRefusesControlCharactersAndOddKeys) {
   // Found by tests/fuzz/config_fuzz.cpp: refusals that quoted the argument before the
   // control-character check printed its newlines (a --set without '=', a train.profile= that
   // contradicts --profile).
-  rl::RunFlags f;
-  f.env = "ring", f.profile = "paper";
+  rl::RunFlags ring;
+  ring.env = "ring";
+  const rl::RunConfig stored = rl::new_run_config(ring);
+  rl::RunFlags f = ring;
+  f.profile = "paper";
   for (const std::string& kv :
        {std::string("sim.dt_s\nnetwork: x"), std::string("train.profile=x\ny")}) {
     f.set = {kv};
     const std::string m = error_of([&] { rl::new_run_config(f); });
     EXPECT_NE(m.find("control character"), std::string::npos) << m;
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-    EXPECT_NE(error_of([&] {
-                rl::resumed_run_config(rl::new_run_config({.env = "ring"}), f);
-              }).find("control character"),
+    EXPECT_NE(error_of([&] { rl::resumed_run_config(stored, f); }).find("control character"),
               std::string::npos);
   }
 }

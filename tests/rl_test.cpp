@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "rl/checkpoint.h"
 #include "rl/gaussian.h"
@@ -276,6 +277,35 @@ TEST(Checkpoint, RoundTripContinuesExactlyLikeAnUninterruptedRun) {
   EXPECT_NE(train_toy(1, 11, 2), uninterrupted);
   std::filesystem::remove(path);
   EXPECT_THROW(train_toy(1, 11, 5, "", path), std::runtime_error);
+}
+
+// A checkpoint from before format 2 (the bare libtorch archive: no checksum) damaged in its
+// TorchScript text: libtorch's parser throws a many-line std::runtime_error, not a c10::Error
+// (found by fuzzing libtorch's loader, docs/reliability.md). It must be one line naming the file.
+TEST(Checkpoint, DamagedLegacyArchiveIsOneLineNamingTheFile) {
+  at::set_num_threads(1);
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string path = (dir / "mtc_rl_test_legacy_src.pt").string();
+  train_toy(1, 11, 2, path);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string payload = bytes.substr(bytes.find('\n', bytes.find("\nfnv1a64 ") + 1) + 1);
+  ASSERT_EQ(payload.rfind("PK\x03\x04", 0), 0u);
+  const size_t at = payload.find("exp_avg_sq : Tensor");
+  ASSERT_NE(at, std::string::npos);
+  payload[at + 5] = '\'';
+  const std::string legacy = (dir / "mtc_rl_test_legacy.pt").string();
+  std::ofstream(legacy, std::ios::binary) << payload;
+  std::string msg;
+  try {
+    train_toy(1, 11, 5, "", legacy);
+  } catch (const std::runtime_error& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("cannot read checkpoint '" + legacy + "'"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  std::filesystem::remove(path);
+  std::filesystem::remove(legacy);
 }
 
 // --- the stability switches (train.grad_clip, kl_stop, free_log_std, log_std_min,

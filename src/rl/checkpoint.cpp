@@ -62,7 +62,10 @@ torch::serialize::InputArchive archive_of(const CheckpointFile& f, const std::st
   torch::serialize::InputArchive ar;
   try {
     ar.load_from(f.payload.data(), f.payload.size());
-  } catch (const c10::Error&) {
+  } catch (const std::exception&) {
+    // Not only c10::Error: a damaged TorchScript part of the archive throws a many-line
+    // std::runtime_error from libtorch's parser (found by fuzzing libtorch's loader with a
+    // clang build; docs/reliability.md). Only pre-format-2 files and forged ones get here.
     throw std::runtime_error("cannot read checkpoint '" + path +
                              "' (damaged or not an mtc checkpoint)");
   }

@@ -42,3 +42,15 @@ foreach(target config_fuzz checkpoint_fuzz)
   target_link_libraries(${target} PRIVATE mtc_parsers)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# libtorch's archive loader (torch_archive_fuzz.cpp says why it is separate): built on request,
+# run by hand (docs/reliability.md), never by ctest. Seed: the payload of a real checkpoint.
+option(MTC_FUZZ_TORCH "Build the libtorch archive fuzzer (slow to compile; not run by ctest)" OFF)
+if(MTC_FUZZ_TORCH)
+  add_executable(torch_archive_fuzz torch_archive_fuzz.cpp)
+  set_target_properties(torch_archive_fuzz PROPERTIES CXX_STANDARD 17)  # libtorch 1.13 + clang
+  target_include_directories(torch_archive_fuzz SYSTEM PRIVATE /usr/include/torch/csrc/api/include)
+  target_compile_options(torch_archive_fuzz PRIVATE -g -O1 ${MTC_SANITIZE})
+  target_link_options(torch_archive_fuzz PRIVATE ${MTC_SANITIZE} -fsanitize=fuzzer)
+  target_link_libraries(torch_archive_fuzz PRIVATE torch torch_cpu c10)
+endif()
