@@ -88,7 +88,8 @@ if(MTC_FUZZ AND MTC_FUZZ_CXX AND MTC_LIBFUZZER)
   add_test(NAME fuzz_checkpoint
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh
                    ${MTC_FUZZ_DIR}/checkpoint_fuzz ${MTC_FUZZ_SECONDS} ${MTC_FUZZ_CORPUS}/checkpoint)
-  set_tests_properties(fuzz_config fuzz_checkpoint PROPERTIES LABELS fuzz TIMEOUT 300)
+  # No TIMEOUT: run_fuzzer.sh stops itself (-max_total_time), however long MTC_FUZZ_SECONDS is.
+  set_tests_properties(fuzz_config fuzz_checkpoint PROPERTIES LABELS fuzz)
 else()
   message(STATUS "fuzz targets skipped: MTC_FUZZ is OFF or clang++-14 / libclang-rt-14-dev "
                  "missing (bash scripts/install-deps.sh)")
