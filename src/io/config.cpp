@@ -287,6 +287,17 @@ YamlDifference first_yaml_difference(const std::string& a, const std::string& b,
   return {};
 }
 
+std::string first_duplicate_yaml_key(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> flat;
+  flatten(parse(text, "config"), "", flat);
+  for (size_t i = 0; i < flat.size(); ++i) {
+    for (size_t j = i + 1; j < flat.size(); ++j) {
+      if (flat[i].first == flat[j].first) return flat[i].first;
+    }
+  }
+  return "";
+}
+
 std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string& header) {
   // Nested mappings from the dotted keys; fields sharing a prefix must be contiguous.
   std::string out = header;

@@ -64,6 +64,10 @@ struct YamlDifference {
 YamlDifference first_yaml_difference(const std::string& a, const std::string& b,
                                      const std::vector<std::string>& skip);
 
+// The first dotted key that a YAML document sets twice (yaml-cpp keeps both), or "". A
+// stored run config with one is damaged: which value counts would be ambiguous.
+std::string first_duplicate_yaml_key(const std::string& text);
+
 // The schema key closest to `key` within two edits, or "".
 std::string closest_key(const std::string& key, const std::vector<ConfigField>& schema);
 

@@ -128,11 +128,14 @@ CheckpointFile decode_checkpoint(const std::string& bytes, const std::string& pa
   // The run config is compared key by key with the run's (checkpoint_mismatch): one that does
   // not parse is damage of this file, not a YAML error without a file name (found by
   // tests/fuzz/checkpoint_fuzz.cpp).
+  std::string duplicate;
   try {
     io::top_level_scalar(f.header.config, "config", "env");
+    duplicate = io::first_duplicate_yaml_key(f.header.config);
   } catch (const io::ConfigError& e) {
     damaged(path, std::string("header: run ") + e.what());
   }
+  if (!duplicate.empty()) damaged(path, "header: run config sets " + duplicate + " twice");
   return f;
 }
 

@@ -55,7 +55,21 @@ const EnvironmentInfo& require_environment(std::string_view name) {
       closest = &e;
     }
   }
-  std::string msg = "unknown environment '" + std::string(name) + "'";
+  // The name can come from a damaged file: control characters are shown escaped so the
+  // refusal stays one line (found by tests/fuzz/config_fuzz).
+  std::string shown;
+  for (const char ch : name) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      shown += "\\x";
+      shown += hex[u >> 4];
+      shown += hex[u & 15];
+    } else {
+      shown += ch;
+    }
+  }
+  std::string msg = "unknown environment '" + shown + "'";
   if (closest) msg += " (did you mean '" + std::string(closest->name) + "'?)";
   msg += "; known: " + known;
   throw std::invalid_argument(msg);

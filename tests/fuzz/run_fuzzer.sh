@@ -19,8 +19,13 @@ artifacts="$PWD/$name-"  # e.g. config_fuzz-crash-<sha1>
 log="$scratch/log"
 # ASan's leak check stays on (the parsers hold no global state worth leaking); UBSan's
 # findings abort (-fno-sanitize-recover), so either stops the run with the input kept.
+# In the test suite the run is a fixed sequence (-seed=1) so that a CI failure is a property
+# of the code, reproducible here, not of the draw; MTC_FUZZ_SECONDS (fuzzing longer by hand)
+# draws a fresh sequence each time.
+seed_flag=(-seed=1)
+if [[ -n "${MTC_FUZZ_SECONDS:-}" ]]; then seed_flag=(); fi
 status=0
-"$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+"$fuzzer" "${seed_flag[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$artifacts" -dict="$dict" "$scratch/corpus" "$@" >"$log" 2>&1 || status=$?
 runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
 if ((status != 0)); then
