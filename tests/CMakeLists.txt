@@ -24,6 +24,16 @@ target_compile_definitions(mtc_tests PRIVATE MTC_TEST_DATA_DIR="${CMAKE_CURRENT_
                                            MTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mtc_tests DISCOVERY_TIMEOUT 60)
 
+# The step's contract on every environment, against the simulator and scenarios alone:
+# results independent of the slots vehicles occupy (order_test), and no allocation
+# (alloc_test, its own binary since it replaces global operator new).
+add_executable(mtc_order_tests order_test.cpp)
+target_link_libraries(mtc_order_tests PRIVATE mtc_scenarios GTest::gtest GTest::gtest_main)
+gtest_discover_tests(mtc_order_tests DISCOVERY_TIMEOUT 60)
+add_executable(mtc_alloc_tests alloc_test.cpp)
+target_link_libraries(mtc_alloc_tests PRIVATE mtc_scenarios GTest::gtest GTest::gtest_main)
+gtest_discover_tests(mtc_alloc_tests DISCOVERY_TIMEOUT 60)
+
 # The trainer's libtorch parts: a separate binary so the other tests build without torch.
 add_executable(mtc_rl_tests rl_test.cpp)
 target_link_libraries(mtc_rl_tests PRIVATE mtc_rl GTest::gtest GTest::gtest_main)

@@ -11,7 +11,8 @@
 //    stop line (or, already inside, before the conflict area).
 // Types with sumo_caps (FLOW's speed mode 1) replace the last two by SUMO's link leaders:
 // at a crossing, whoever is on the junction first goes first (link_leader_cap).
-// Outputs: leader/gap replaced by closer merge foes, and stop_dist_m.
+// Outputs: leader/gap replaced by closer merge foes, speed_cap_mps and stop_dist_m; the
+// phase computes them all from the state before it, then commits (resolve_junctions).
 // The zipper model is in zipper.cpp, the context and foe walk both use in junction_ctx.h.
 #include <algorithm>
 #include <cmath>
@@ -231,7 +232,8 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
       [&](int32_t foe, double d) {
         // A foe still before its link's internal junction is not on SUMO's foe lane yet.
         if (c.s.pos_m[foe] < foe_link.wait_m) return false;
-        const bool ahead = d < to_point_m || (d == to_point_m && foe < id);
+        const bool ahead =
+            d < to_point_m || (d == to_point_m && c.s.ordinal[foe] < c.s.ordinal[id]);
         if (!ahead) return false;
         if (d <= inside_m && d > hard_d) hard_d = d, hard = foe;
         return true;  // the rest of this lane is further ahead: not the closest
@@ -239,19 +241,19 @@ void merge_leader(const Ctx& c, int32_t id, const Link& link, double to_point_m,
       to_point_m);
   if (hard >= 0) {
     const double gap = to_point_m - hard_d - c.length(hard);
-    if (gap < c.s.gap_m[id]) {
-      // The route leader it replaces still bounds the speed (its safe speed becomes a cap):
-      // a moving merge foe must not let the ego creep into a standing vehicle ahead.
-      const int32_t old = c.s.leader[id];
+    if (gap < c.s.junction_gap_m[id]) {
+      // The leader it replaces still bounds the speed (its safe speed becomes a cap): a
+      // moving merge foe must not let the ego creep into a standing vehicle ahead.
+      const int32_t old = c.s.junction_leader[id];
       if (old >= 0) {
         c.s.speed_cap_mps[id] =
             std::min(c.s.speed_cap_mps[id],
-                     safe_speed(c.s.gap_m[id], c.s.speed_mps[old],
+                     safe_speed(c.s.junction_gap_m[id], c.s.speed_mps[old],
                                 c.params.types[c.s.type[id]].safe_decel_mps2,
                                 c.params.types[c.s.type[old]].safe_decel_mps2, c.params.dt_s));
       }
-      c.s.leader[id] = hard;
-      c.s.gap_m[id] = gap;
+      c.s.junction_leader[id] = hard;
+      c.s.junction_gap_m[id] = gap;
     }
   }
   const double d0 = to_point_m - cf.distance_m;
@@ -288,7 +290,7 @@ void for_each_back_on_lane(const Ctx& c, int32_t lane, Fn&& fn) {
 // is ahead of the ego up to the end of its own junction lane (SUMO looks no further).
 void crossing_leader(const Ctx& c, int32_t id, const Link& link, double d0, const Conflict& cf) {
   const VehicleType& t = c.params.types[c.s.type[id]];
-  if (c.s.gap_m[id] < d0 + c.net.lanes[link.to_lane].length_m) return;
+  if (c.s.junction_gap_m[id] < d0 + c.net.lanes[link.to_lane].length_m) return;
   const double w = c.params.crossing_width_m;
   const double foe_end = cf.other_distance_m + 0.5 * w;  // a back beyond it has passed
   const double base = d0 + cf.distance_m - cf.other_distance_m - w;
@@ -300,27 +302,27 @@ void crossing_leader(const Ctx& c, int32_t id, const Link& link, double d0, cons
                           const double g = std::max(base + back, t.sumo_cf.min_gap_m);
                           if (g < best_gap) best_gap = g, best = foe;
                         });
-  if (best < 0 || best_gap >= c.s.gap_m[id]) return;
-  // The route leader it replaces still bounds the speed.
-  const int32_t old = c.s.leader[id];
+  if (best < 0 || best_gap >= c.s.junction_gap_m[id]) return;
+  // The leader it replaces still bounds the speed.
+  const int32_t old = c.s.junction_leader[id];
   if (old >= 0) {
     c.s.speed_cap_mps[id] =
         std::min(c.s.speed_cap_mps[id],
-                 safe_speed(c.s.gap_m[id], c.s.speed_mps[old], t.safe_decel_mps2,
+                 safe_speed(c.s.junction_gap_m[id], c.s.speed_mps[old], t.safe_decel_mps2,
                             c.params.types[c.s.type[old]].safe_decel_mps2, c.params.dt_s));
   }
-  c.s.leader[id] = best;
-  c.s.gap_m[id] = best_gap;
+  c.s.junction_leader[id] = best;
+  c.s.junction_gap_m[id] = best_gap;
 }
 
 // The foe entered the junction before the ego: SUMO keeps whoever first saw the other as
 // its link leader, i.e. whoever came onto the junction first, as the leader until it has
-// left (same step: the major approach, then the lower id, first).
+// left (same step: the major approach, then the vehicle added first, first).
 bool entered_first(const Ctx& c, int32_t foe, int32_t id, const Link& link, const Conflict& cf) {
   if (c.s.lane_since[foe] != c.s.lane_since[id]) return c.s.lane_since[foe] < c.s.lane_since[id];
   const bool foe_major = c.net.links[cf.other_link].rule == LinkRule::kMajor;
   const bool ego_major = link.rule == LinkRule::kMajor;
-  return foe_major != ego_major ? foe_major : foe < id;
+  return foe_major != ego_major ? foe_major : c.s.ordinal[foe] < c.s.ordinal[id];
 }
 
 // SUMO's link leaders at a crossing for FLOW's speed mode 1 (no right of way): a foe with
@@ -364,7 +366,8 @@ void link_leader_cap(const Ctx& c, int32_t id, const Link& link, double d0, cons
       });
 }
 
-// SUMO's follow speed behind the route leader caps FLOW's command (speed mode bit 0).
+// SUMO's follow speed behind the route leader (find_leaders') caps FLOW's command (speed
+// mode bit 0).
 double sumo_follow_cap(const Ctx& c, int32_t id) {
   const VehicleType& t = c.params.types[c.s.type[id]];
   const int32_t leader = c.s.leader[id];
@@ -428,9 +431,9 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
     bool go = gap_accepted(c, id, to_point, half, cf);
     if (go && !committed) {
       // Do not enter if a standing queue beyond the junction would leave us in the area.
-      const int32_t leader = c.s.leader[id];
+      const int32_t leader = c.s.junction_leader[id];
       if (leader >= 0 && c.s.speed_mps[leader] < 1.0 &&
-          c.s.gap_m[id] < to_point + half + t.length_m + t.idm.min_gap_m) {
+          c.s.junction_gap_m[id] < to_point + half + t.length_m + t.idm.min_gap_m) {
         go = false;
       }
     }
@@ -440,16 +443,20 @@ void apply_link(const Ctx& c, int32_t id, int32_t link_id, double d0, double& st
 
 }  // namespace
 
+// Compute, then commit: every rule reads leader/gap_m as find_leaders left them (for foes
+// as for the ego) and writes the ego's result to junction_leader/junction_gap_m, which
+// start as copies; the end of the phase commits them. Results do not depend on the order
+// in which vehicles are resolved.
 void resolve_junctions(const Network& net, const Params& params, State& s) {
   if (!net.has_conflicts()) return;
-  // One memo per thread (environments may step in parallel threads), reused across steps.
-  thread_local ApproachMemo approaches;
-  approaches.begin(s.capacity());
-  const Ctx c{net, params, s, approaches};
+  std::copy(s.leader.begin(), s.leader.end(), s.junction_leader.begin());
+  std::copy(s.gap_m.begin(), s.gap_m.end(), s.junction_gap_m.begin());
+  begin_approaches(s);
+  const Ctx c{net, params, s};
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (!s.active[id]) continue;
     double stop = kNoGap;
-    s.speed_cap_mps[id] = sumo_follow_cap(c, id);  // before crossing leaders replace the leader
+    s.speed_cap_mps[id] = sumo_follow_cap(c, id);
     const int32_t route = s.route[id];
     const int32_t lane = s.lane[id];
     // Inside a junction: the link that led onto this internal lane.
@@ -474,6 +481,8 @@ void resolve_junctions(const Network& net, const Params& params, State& s) {
     }
     s.stop_dist_m[id] = stop;
   }
+  s.leader.swap(s.junction_leader);  // commit (the old route leaders become work space)
+  s.gap_m.swap(s.junction_gap_m);
 }
 
 }  // namespace mtc::sim::detail

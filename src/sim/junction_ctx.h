@@ -7,15 +7,14 @@
 
 namespace mtc::sim::detail {
 
-class ApproachMemo;  // zipper.h
-
-// What the junction rules read and write: the network, parameters, state, and the
-// zipper's per-step memo of link approaches.
+// What the junction rules read and write: the network, parameters and state. They read
+// the state as the phases before left it (leader and gap_m included) and write only the
+// resolved vehicle's outputs: junction_leader/junction_gap_m (committed to leader/gap_m at
+// the end of the phase), stop_dist_m, speed_cap_mps, and the approach memo (zipper.h).
 struct Ctx {
   const Network& net;
   const Params& params;
   State& s;
-  ApproachMemo& approaches;
 
   double max_speed(int32_t id) const {
     const VehicleType& t = params.types[s.type[id]];

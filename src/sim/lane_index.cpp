@@ -5,7 +5,8 @@
 
 namespace mtc::sim::detail {
 
-// Phase: group active vehicles by lane, ascending position (ties by id).
+// Phase: group active vehicles by lane, ascending position (ties by ordinal, not by slot,
+// so that the order does not depend on where a vehicle is stored).
 // Feeding last step's order into a stable counting sort keeps each bucket nearly sorted,
 // so the insertion sort touches only vehicles that crossed a lane boundary.
 void index_lanes(const Network& net, State& s) {
@@ -39,13 +40,14 @@ void index_lanes(const Network& net, State& s) {
   s.num_indexed = n;
 
   const double* pos = s.pos_m.data();
+  const int64_t* ord = s.ordinal.data();
   int32_t* order = s.lane_order.data();
   for (int32_t l = 0; l < num_lanes; ++l) {
     for (int32_t k = start[l] + 1; k < start[l + 1]; ++k) {
       const int32_t id = order[k];
       int32_t j = k - 1;
       while (j >= start[l] &&
-             (pos[order[j]] > pos[id] || (pos[order[j]] == pos[id] && order[j] > id))) {
+             (pos[order[j]] > pos[id] || (pos[order[j]] == pos[id] && ord[order[j]] > ord[id]))) {
         order[j + 1] = order[j];
         --j;
       }

@@ -15,10 +15,11 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
   const double sqrt_dt = std::sqrt(dt);
   const int substeps = sumo_idm_substeps(dt);
   const CounterRng rng(s.seed);
-  // Noise of vehicle id at this step is word id % 4 of block (step, id / 4): a pure
-  // function of (seed, step, id), drawn once per block of four vehicles.
+  // Noise of the vehicle with ordinal k at this step is word k % 4 of block (step, k / 4):
+  // a pure function of (seed, step, vehicle), whatever slot the vehicle occupies, drawn
+  // once per block of four vehicles (slots and ordinals agree until slots are reused).
   double noise[4] = {0, 0, 0, 0};
-  int32_t noise_block = -1;
+  int64_t noise_block = -1;
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (!s.active[id]) continue;
     const VehicleType& vt = params.types[s.type[id]];
@@ -41,12 +42,13 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
     const bool has_stop = stop < kNoGap;
     double v_next = 0.0;
     auto noise_of = [&]() {
-      if (id / 4 != noise_block) {
-        noise_block = id / 4;
+      const int64_t k = s.ordinal[id];
+      if (k / 4 != noise_block) {
+        noise_block = k / 4;
         rng.normal4(Stream::kDriverNoise, static_cast<uint64_t>(s.step),
                     static_cast<uint32_t>(noise_block), noise);
       }
-      return sqrt_dt * vt.noise_sigma * noise[id % 4];
+      return sqrt_dt * vt.noise_sigma * noise[k % 4];
     };
     // FLOW leaves vehicles on junction-internal lanes to SUMO: its IDM of the vType
     // drives them there, towards SUMO's desired speed and without FLOW's noise.

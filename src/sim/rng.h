@@ -2,9 +2,10 @@
 // Counter-based random numbers (Philox4x32-10, Salmon et al., SC'11).
 //
 // Every draw is a pure function of (key, counter): the noise a vehicle gets at a step
-// depends only on the environment seed, the step and the vehicle id, never on thread
-// schedule or call order. Normal variates use our own Box-Muller so results do not
-// depend on which standard library implements std::normal_distribution.
+// depends only on the environment seed, the step and the vehicle (its ordinal, state.h),
+// never on thread schedule, call order or the slot the vehicle occupies. Normal variates use our
+// own Box-Muller so results do not depend on which standard library implements
+// std::normal_distribution.
 #include <cmath>
 #include <cstdint>
 

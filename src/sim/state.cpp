@@ -14,6 +14,7 @@ State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64
   s.type.assign(n, 0);
   s.is_rv.assign(n, 0);
   s.serial.assign(n, 0);
+  s.ordinal.assign(n, 0);
   s.route.assign(n, -1);
   s.route_pos.assign(n, 0);
   s.lane.assign(n, -1);
@@ -38,6 +39,9 @@ State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64
   s.lane_start.assign(static_cast<size_t>(net.num_lanes()) + 1, 0);
   s.pending.assign(n, 0);
   s.next_serial.assign(static_cast<size_t>(num_types), 0);
+  s.junction_leader.assign(n, -1);
+  s.junction_gap_m.assign(n, kNoGap);
+  s.approach_memo.assign(n, {});
   s.seed = seed;
   return s;
 }
@@ -72,10 +76,52 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
   s.speed_cap_mps[id] = kNoGap;
   // Serial numbers count vehicles of the same type ever added, for stable names.
   s.serial[id] = s.next_serial[spec.type]++;
+  s.ordinal[id] = s.next_ordinal++;
   s.pending[s.num_pending++] = id;
   s.index_dirty = true;
   ++s.num_active;
   return id;
+}
+
+namespace {
+template <class T>
+void permute(std::vector<T>& v, const std::vector<int32_t>& new_id) {
+  std::vector<T> out(v.size());
+  for (size_t i = 0; i < v.size(); ++i) out[new_id[i]] = v[i];
+  v.swap(out);
+}
+}  // namespace
+
+State permute_vehicles(const State& s, const std::vector<int32_t>& new_id) {
+  State p = s;
+  permute(p.active, new_id);
+  permute(p.type, new_id);
+  permute(p.is_rv, new_id);
+  permute(p.serial, new_id);
+  permute(p.ordinal, new_id);
+  permute(p.route, new_id);
+  permute(p.route_pos, new_id);
+  permute(p.lane, new_id);
+  permute(p.pos_m, new_id);
+  permute(p.speed_mps, new_id);
+  permute(p.accel_mps2, new_id);
+  permute(p.odometer_m, new_id);
+  permute(p.waiting_s, new_id);
+  permute(p.lane_since, new_id);
+  permute(p.speed_factor, new_id);
+  permute(p.control, new_id);
+  permute(p.command, new_id);
+  permute(p.leader, new_id);
+  permute(p.gap_m, new_id);
+  permute(p.stop_dist_m, new_id);
+  permute(p.speed_cap_mps, new_id);
+  for (int32_t& l : p.leader) {
+    if (l >= 0) l = new_id[l];
+  }
+  for (int32_t k = 0; k < p.num_indexed; ++k) p.lane_order[k] = new_id[p.lane_order[k]];
+  for (int32_t k = 0; k < p.num_pending; ++k) p.pending[k] = new_id[p.pending[k]];
+  p.index_dirty = true;  // rebuilt as the step would (it may skip an unchanged index)
+  return p;
 }
 
 namespace {
@@ -101,6 +147,7 @@ uint64_t hash(const State& s) {
   f.vec(s.type);
   f.vec(s.is_rv);
   f.vec(s.serial);
+  f.vec(s.ordinal);
   f.vec(s.route);
   f.vec(s.route_pos);
   f.vec(s.lane);
@@ -127,6 +174,7 @@ uint64_t hash(const State& s) {
   f.scalar(s.backlog);
   f.scalar(s.num_active);
   f.vec(s.next_serial);
+  f.scalar(s.next_ordinal);
   return f.h;
 }
 

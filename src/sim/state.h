@@ -2,14 +2,15 @@
 // The mutable simulation state: a value type, structure of arrays, vehicle ids are indices.
 //
 // Copying a State is a snapshot; hash() of two states is equal iff every field is
-// bit-identical, which is how determinism is tested. Arrays have shape (capacity); a
-// slot is in use iff active[i]. Capacity is fixed when the state is made, so stepping
-// never allocates.
+// bit-identical, which is how determinism is tested (work space excepted: the step
+// rebuilds it before reading it). Arrays have shape (capacity); a slot is in use iff
+// active[i]. Capacity is fixed when the state is made, so stepping never allocates.
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 #include "sim/network.h"
+#include "sim/zipper_approach.h"
 
 namespace mtc::sim {
 
@@ -26,9 +27,12 @@ inline constexpr double kNoGap = std::numeric_limits<double>::infinity();
 struct State {
   // --- per vehicle, shape (capacity) ---
   std::vector<uint8_t> active;
-  std::vector<int32_t> type;       // index into Params::types
-  std::vector<uint8_t> is_rv;      // robot vehicle (may still be driven by the driver model)
-  std::vector<int32_t> serial;     // k in the vehicle name "<type name>_<k>"
+  std::vector<int32_t> type;    // index into Params::types
+  std::vector<uint8_t> is_rv;   // robot vehicle (may still be driven by the driver model)
+  std::vector<int32_t> serial;  // k in the vehicle name "<type name>_<k>"
+  // The k-th vehicle ever added to this state (from 0): its identity wherever a rule needs
+  // one (driver noise, ties), so that results do not depend on the slot it occupies.
+  std::vector<int64_t> ordinal;
   std::vector<int32_t> route;      // index into Network::routes
   std::vector<int32_t> route_pos;  // index of the current lane within the route
   std::vector<int32_t> lane;       // current lane (= route lane at route_pos), -1 if inactive
@@ -76,7 +80,19 @@ struct State {
   std::vector<int32_t> pending;  // (capacity) ids inserted since the last index, first num_pending
   int32_t num_pending = 0;
   std::vector<int32_t> next_serial;       // (num_types) serial the next vehicle of each type gets
+  int64_t next_ordinal = 0;               // ordinal the next vehicle gets
   std::vector<int64_t> lane_insert_step;  // (num_lanes) last step a vehicle was inserted there
+
+  // --- work space of the junction phase (not part of the value: hash() skips it) ---
+  // The phase reads leader/gap_m as find_leaders left them, for every vehicle, and writes
+  // each vehicle's result here; its end commits them to leader/gap_m. So no vehicle sees
+  // another's junction leader, whatever order the phase visits them in.
+  std::vector<int32_t> junction_leader;  // (capacity)
+  std::vector<double> junction_gap_m;    // (capacity)
+  // (capacity) zipper link approaches of the current phase (zipper.h), valid while their
+  // generation is approach_generation; sized here so that stepping never allocates.
+  std::vector<detail::ApproachMemoEntry> approach_memo;
+  uint64_t approach_generation = 0;
 
   int32_t capacity() const { return static_cast<int32_t>(active.size()); }
 };
@@ -98,6 +114,12 @@ struct VehicleSpec {
 // Puts a vehicle into the lowest free slot; returns its id, or -1 if the state is full.
 // Call refresh() (or step) before reading leader/gap.
 int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec);
+
+// The same state with every vehicle moved from slot i to slot new_id[i] (a permutation of
+// 0..capacity-1): per-vehicle arrays, leader ids, the lane index and pending insertions.
+// Stepping both must give every vehicle the same trajectory (tests/order_test.cpp): no
+// phase may depend on the order in which it visits vehicles.
+State permute_vehicles(const State& s, const std::vector<int32_t>& new_id);
 
 // FNV-1a over every field: equal hashes <=> bit-identical states (for determinism tests).
 uint64_t hash(const State& s);

@@ -17,8 +17,9 @@ Approach link_approach(const Ctx& c, int32_t id, double to_link_m, double link_m
   const double a = t.idm.accel_mps2, b = t.idm.decel_mps2;
   const double v0 = t.v0_from_lane ? vmax : t.idm.v0_mps;
   const int substeps = sumo_idm_substeps(dt);
-  // Only a leader whose back is still on the ego's lane counts (the others lie beyond the
-  // link, where SUMO looks only after registering the approach).
+  // Only a route leader whose back is still on the ego's lane counts (the others lie beyond
+  // the link, where SUMO looks only after registering the approach). leader/gap_m are
+  // find_leaders' until the junction phase commits, for the ego and every foe alike.
   const int32_t ld = c.s.leader[id];
   const bool lane_leader =
       ld >= 0 && (c.s.lane[ld] == c.s.lane[id] ||
@@ -137,18 +138,12 @@ double zipper_cap(const Ctx& c, int32_t id, double to_link_m, int32_t foe, doubl
 
 }  // namespace
 
-void ApproachMemo::begin(int32_t capacity) {
-  ++generation_;
-  if (entries_.size() < static_cast<size_t>(capacity)) entries_.resize(capacity);
-}
+void begin_approaches(State& s) { ++s.approach_generation; }
 
-Approach ApproachMemo::get(const Ctx& c, int32_t id, double to_link_m, double link_m) {
-  Entry& e = entries_[id];
-  if (e.generation != generation_ || e.leader != c.s.leader[id] || e.gap_m != c.s.gap_m[id] ||
-      e.to_link_m != to_link_m || e.link_m != link_m) {
-    e.generation = generation_;
-    e.leader = c.s.leader[id];
-    e.gap_m = c.s.gap_m[id];
+Approach approach_of(const Ctx& c, int32_t id, double to_link_m, double link_m) {
+  ApproachMemoEntry& e = c.s.approach_memo[id];
+  if (e.generation != c.s.approach_generation || e.to_link_m != to_link_m || e.link_m != link_m) {
+    e.generation = c.s.approach_generation;
     e.to_link_m = to_link_m;
     e.link_m = link_m;
     e.approach = link_approach(c, id, to_link_m, link_m);
@@ -164,7 +159,7 @@ Approach ApproachMemo::get(const Ctx& c, int32_t id, double to_link_m, double li
 double zipper_speed(const Ctx& c, int32_t id, double d0, const Conflict& cf, double foe_range_m) {
   const VehicleType& t = c.params.types[c.s.type[id]];
   const double v = c.s.speed_mps[id], b = t.idm.decel_mps2;
-  const Approach e = c.approaches.get(c, id, d0, cf.distance_m);
+  const Approach e = approach_of(c, id, d0, cf.distance_m);
   const double brake_gap = v * v / (2.0 * b);
   const bool can_brake = d0 > brake_gap || v < b * c.params.dt_s;
   const double imp = can_brake ? std::min(1.0, t.impatience + c.s.waiting_s[id] / 180.0) : 1.0;
@@ -179,7 +174,7 @@ double zipper_speed(const Ctx& c, int32_t id, double d0, const Conflict& cf, dou
         const double fd = d - cf.other_distance_m;
         if (fd <= 0.0) return false;  // inside the junction: a merge leader, not a zipper foe
         if (could_brake(fd, d0, foe, id)) return false;
-        const Approach f = c.approaches.get(c, foe, fd, cf.other_distance_m);
+        const Approach f = approach_of(c, foe, fd, cf.other_distance_m);
         if (f.t_arr > e.t_arr && !could_brake(d0, fd, id, foe)) return false;
         if (f.t_arr == e.t_arr && fd == d0 &&
             c.net.lanes[c.s.lane[id]].lane_number < c.net.lanes[c.s.lane[foe]].lane_number) {
