@@ -6,6 +6,43 @@
 #include "sim/rng.h"
 
 namespace mtc::sim::detail {
+namespace {
+
+// The step's driver noise: the vehicle with ordinal k gets word k % 4 of block (step, k / 4),
+// a pure function of (seed, step, vehicle) whatever slot it occupies. Blocks are cached, as
+// a block serves four vehicles: slots are visited in id order, and once inflows reuse slots
+// the four ordinals of a block sit in scattered slots. The active vehicles' ordinals span a
+// window of recent insertions, so a direct-mapped cache (block index mod a power of two of
+// about twice the blocks the active vehicles need, at most kMaxBlocks) keeps nearly every
+// block for the whole step; a miss only draws it again. Sized by the vehicle count so that
+// small networks do not pay for clearing tags they never use.
+class NoiseBlocks {
+ public:
+  NoiseBlocks(const CounterRng& rng, int64_t step, int32_t num_active) : rng_(rng), step_(step) {
+    while (mask_ + 1 < kMaxBlocks && mask_ + 1 < num_active / 2) mask_ = 2 * mask_ + 1;
+    std::fill(tag_, tag_ + mask_ + 1, int64_t{-1});
+  }
+  double operator()(int64_t k) {
+    const int64_t b = k / 4;
+    const auto slot = static_cast<size_t>(b & mask_);
+    if (tag_[slot] != b) {
+      tag_[slot] = b;
+      rng_.normal4(Stream::kDriverNoise, static_cast<uint64_t>(step_), static_cast<uint32_t>(b),
+                   words_[slot]);
+    }
+    return words_[slot][k % 4];
+  }
+
+ private:
+  static constexpr int kMaxBlocks = 128;  // 512 ordinals, 5 KB of stack
+  const CounterRng& rng_;
+  int64_t step_;
+  int64_t mask_ = 3;  // blocks in use - 1 (a power of two, at least 4)
+  int64_t tag_[kMaxBlocks];
+  double words_[kMaxBlocks][4];
+};
+
+}  // namespace
 
 // Phase: every vehicle's next speed. Reads only the old state (compute-then-commit
 // needs no second buffer because nothing below reads speed_mps of another vehicle after
@@ -15,11 +52,7 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
   const double sqrt_dt = std::sqrt(dt);
   const int substeps = sumo_idm_substeps(dt);
   const CounterRng rng(s.seed);
-  // Noise of the vehicle with ordinal k at this step is word k % 4 of block (step, k / 4):
-  // a pure function of (seed, step, vehicle), whatever slot the vehicle occupies, drawn
-  // once per block of four vehicles (slots and ordinals agree until slots are reused).
-  double noise[4] = {0, 0, 0, 0};
-  int64_t noise_block = -1;
+  NoiseBlocks noise(rng, s.step, s.num_active);
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (!s.active[id]) continue;
     const VehicleType& vt = params.types[s.type[id]];
@@ -41,15 +74,7 @@ void choose_speeds(const Network& net, const Params& params, State& s) {
     const double stop = s.stop_dist_m[id];
     const bool has_stop = stop < kNoGap;
     double v_next = 0.0;
-    auto noise_of = [&]() {
-      const int64_t k = s.ordinal[id];
-      if (k / 4 != noise_block) {
-        noise_block = k / 4;
-        rng.normal4(Stream::kDriverNoise, static_cast<uint64_t>(s.step),
-                    static_cast<uint32_t>(noise_block), noise);
-      }
-      return sqrt_dt * vt.noise_sigma * noise[k % 4];
-    };
+    auto noise_of = [&]() { return sqrt_dt * vt.noise_sigma * noise(s.ordinal[id]); };
     // FLOW leaves vehicles on junction-internal lanes to SUMO: its IDM of the vType
     // drives them there, towards SUMO's desired speed and without FLOW's noise.
     const bool sumo_here = driven && vt.sumo_caps && lane.internal;
