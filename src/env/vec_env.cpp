@@ -14,10 +14,13 @@ uint64_t env_seed(uint64_t seed, int32_t i) {
 
 }  // namespace
 
-VecEnv::VecEnv(const EnvConfig& config, int32_t num_envs, uint64_t seed, int32_t threads) {
+VecEnv::VecEnv(const EnvConfig& config, int32_t num_envs, uint64_t seed, int32_t threads,
+               int32_t first_index)
+    : first_index_(first_index) {
   if (num_envs < 1) throw std::invalid_argument("VecEnv needs at least one environment");
   envs_.reserve(num_envs);
-  for (int32_t i = 0; i < num_envs; ++i) envs_.emplace_back(config, env_seed(seed, i));
+  for (int32_t i = 0; i < num_envs; ++i)
+    envs_.emplace_back(config, env_seed(seed, first_index + i));
   start_threads(threads);
 }
 
@@ -75,7 +78,7 @@ void VecEnv::do_env(int32_t i, int job) {
   if (batch_.truncated) batch_.truncated[i] = r.truncated;
   if (r.terminated || r.truncated) {
     FinishedEpisode f;
-    f.env = i;
+    f.env = first_index_ + i;
     f.episode = e.episodes_started() - 1;
     f.episode_return = returns_[i];
     f.length = e.rl_step();

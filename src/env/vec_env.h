@@ -43,7 +43,10 @@ struct FinishedEpisode {
 
 class VecEnv {
  public:
-  VecEnv(const EnvConfig& config, int32_t num_envs, uint64_t seed, int32_t threads);
+  // first_index: the index of this VecEnv's first env in a larger set split across
+  // processes (its seed stream and FinishedEpisode::env are those of that index).
+  VecEnv(const EnvConfig& config, int32_t num_envs, uint64_t seed, int32_t threads,
+         int32_t first_index = 0);
   // One env per seed, env i seeded with env_seeds[i] exactly (evaluation picks its seeds).
   VecEnv(const EnvConfig& config, const std::vector<uint64_t>& env_seeds, int32_t threads);
   ~VecEnv();
@@ -80,6 +83,7 @@ class VecEnv {
   void do_env(int32_t i, int job);
 
   std::vector<Env> envs_;
+  int32_t first_index_ = 0;
   std::vector<double> returns_;
   Autoreset autoreset_ = Autoreset::kSameStep;
   std::vector<uint8_t> reset_pending_;  // (N) kNextStep: the env's episode ended last step

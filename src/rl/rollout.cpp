@@ -9,12 +9,13 @@
 namespace mtc::rl {
 
 Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double action_high,
-                 uint64_t seed)
+                 uint64_t seed, int64_t first_env, int64_t total_envs, int blocks)
     : vec_(vec),
       model_(std::move(model)),
       low_(action_low),
       high_(action_high),
       seed_(seed),
+      first_env_(first_env),
       n_(vec.size()),
       a_dim_(vec.num_slots()) {
   const auto n = static_cast<size_t>(n_);
@@ -32,6 +33,32 @@ Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double 
   batch_.rewards = rewards_.data();
   batch_.terminated = terminated_.data();
   batch_.truncated = truncated_.data();
+  const int64_t total = total_envs > 0 ? total_envs : n_;
+  for (int64_t b = 0; b < blocks; ++b) {
+    const int64_t lo = b * total / blocks, hi = (b + 1) * total / blocks;
+    if (lo >= first_env && hi <= first_env + n_) {
+      blocks_.emplace_back(lo - first_env, hi - lo);
+    } else if (hi > first_env && lo < first_env + n_) {
+      throw std::invalid_argument("a process's envs are not whole train.rollout_blocks");
+    }
+  }
+}
+
+std::pair<torch::Tensor, torch::Tensor> Rollout::policy(const torch::Tensor& x) {
+  if (blocks_.size() == 1) return model_->policy(x);
+  std::vector<torch::Tensor> means, log_stds;
+  for (const auto& [lo, n] : blocks_) {
+    auto [m, s] = model_->policy(x.narrow(0, lo, n));
+    means.push_back(m), log_stds.push_back(s);
+  }
+  return {torch::cat(means), torch::cat(log_stds)};
+}
+
+torch::Tensor Rollout::value(const torch::Tensor& x) {
+  if (blocks_.size() == 1) return model_->value(x);
+  std::vector<torch::Tensor> values;
+  for (const auto& [lo, n] : blocks_) values.push_back(model_->value(x.narrow(0, lo, n)));
+  return torch::cat(values);
 }
 
 torch::Tensor Rollout::input() {
@@ -47,7 +74,7 @@ void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, fl
                   float* dist, float* logp, float* values) {
   torch::InferenceMode guard;
   auto x = input();
-  auto [mean_t, log_std_t] = model_->policy(x);
+  auto [mean_t, log_std_t] = policy(x);
   mean_t = mean_t.contiguous(), log_std_t = log_std_t.contiguous();
   const float* mean = mean_t.data_ptr<float>();
   const float* log_std = log_std_t.data_ptr<float>();
@@ -59,7 +86,8 @@ void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, fl
       const int64_t k = i * a_dim_ + a;
       double eps = 0.0;
       if (!deterministic) {
-        eps = rng.normal(sim::Stream::kPolicyAction, noise_key, static_cast<uint32_t>(k));
+        const int64_t counter = (first_env_ + i) * a_dim_ + a;
+        eps = rng.normal(sim::Stream::kPolicyAction, noise_key, static_cast<uint32_t>(counter));
       }
       const double sample = mean[k] + std::exp(static_cast<double>(log_std[k])) * eps;
       lp += -0.5 * eps * eps - log_std[k] - half_log_2pi;
@@ -75,7 +103,7 @@ void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, fl
     if (logp) logp[i] = static_cast<float>(lp);
   }
   if (values) {
-    auto v = model_->value(x).contiguous();
+    auto v = value(x).contiguous();
     std::copy_n(v.data_ptr<float>(), n_, values);
   }
 }
@@ -87,6 +115,7 @@ void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, 
   vec_.set_next_episode(first_episode);
   vec_.reset(batch_);
   stats.episodes.clear();
+  stats.finished_step.clear();
   for (int64_t t = 0; t < steps; ++t) {
     // Copy the observation each env acts on into its row of the batch.
     for (int64_t i = 0; i < n_; ++i) {
@@ -118,12 +147,15 @@ void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, 
       // The next observation already is the next episode's: V(s_T) ~ V(s_{T-1}), 0.1-0.5 s apart.
       out.next_values[s] = horizon_cut ? values_[i] : 0.0f;
     }
-    for (auto& f : vec_.take_finished()) stats.episodes.push_back(std::move(f));
+    for (auto& f : vec_.take_finished()) {
+      stats.episodes.push_back(std::move(f));
+      stats.finished_step.push_back(t);
+    }
   }
   // The segment ends mid-episode wherever the last step did not end one: bootstrap there.
   {
     torch::InferenceMode guard;
-    auto v = model_->value(input()).contiguous();
+    auto v = value(input()).contiguous();
     for (int64_t i = 0; i < n_; ++i) {
       const int64_t s = i * steps + steps - 1;
       if (!out.done[s] && !out.cut[s]) {

@@ -16,14 +16,19 @@ namespace mtc::rl {
 
 struct RolloutStats {
   std::vector<env::FinishedEpisode> episodes;  // finished during this rollout
+  std::vector<int64_t> finished_step;          // the step of the rollout each one ended at
   int64_t env_steps = 0;
 };
 
 class Rollout {
  public:
   // action_low/high: the env's action bounds; samples in [-1, 1] map linearly onto them.
-  Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double action_high,
-          uint64_t seed);
+  // first_env: the index of vec's first env among the run's total_envs (a process's slice
+  // of them, docs/distributed.md), so that its action noise is that env's. blocks
+  // (train.rollout_blocks): the forward passes run over blocks [b E / blocks, (b + 1) E /
+  // blocks) of the E = total_envs envs, one pass each; vec's envs must be whole blocks.
+  Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double action_high, uint64_t seed,
+          int64_t first_env = 0, int64_t total_envs = 0, int blocks = 1);
 
   // Resets every env into episode `first_episode` of its own seed stream (so an
   // iteration's data depends only on the iteration, not on what ran before), then runs
@@ -48,11 +53,16 @@ class Rollout {
 
  private:
   torch::Tensor input();  // the current observations as the network's input
+  // The policy's (mean, log-std) and the value of x's rows, block by block.
+  std::pair<torch::Tensor, torch::Tensor> policy(const torch::Tensor& x);
+  torch::Tensor value(const torch::Tensor& x);
 
   env::VecEnv& vec_;
   ActorCritic model_;
   double low_, high_;
   uint64_t seed_;
+  int64_t first_env_;
+  std::vector<std::pair<int64_t, int64_t>> blocks_;  // (first row, rows) of each forward pass
   bool bootstrap_horizon_ = false;
   int64_t n_, a_dim_;
   std::vector<uint8_t> images_, terminated_, truncated_;

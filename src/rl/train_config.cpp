@@ -76,6 +76,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("sgd_shards", T::kInt, &t.sgd_shards, 0, 1024,
       "minibatch gradient in this many parts, run in parallel (0: 2 for cnn, 1 for mlp); "
       "results depend on it, not on --threads");
+  add("rollout_blocks", T::kInt, &t.rollout_blocks, 1, 4096,
+      "rollout forward passes over this many fixed blocks of envs (1: one pass over all); "
+      "results depend on it; N processes need a multiple of N");
   add("channels_last", T::kBool, &t.channels_last, 0, 0,
       "fp32 SGD passes: convolutions in channels-last layout (faster here; changes rounding)");
   add("fused_adam", T::kBool, &t.fused_adam, 0, 0,
@@ -105,6 +108,9 @@ void check(const RunConfig& r) {
   const std::string model = resolved_model(r);
   if (model == "cnn" && r.env.observation != "image") {
     throw std::invalid_argument("model 'cnn' needs image observations");
+  }
+  if (r.train.rollout_blocks > r.train.envs) {
+    throw std::invalid_argument("train.rollout_blocks is larger than train.envs");
   }
   if (resolved_shards(r) > r.train.minibatch) {
     throw std::invalid_argument("train.sgd_shards is larger than train.minibatch");

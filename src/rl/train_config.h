@@ -49,6 +49,11 @@ struct TrainConfig {
   // Each minibatch's gradient as this many fixed parts (see ppo.h); 0 = auto: 2 for the CNN
   // (two cores' worth of work), 1 for the MLP (too small to split).
   int sgd_shards = 0;
+  // The rollouts' policy forward passes run over this many fixed blocks of the envs (1: all
+  // envs in one pass). libtorch's result for a row can depend on how many rows a pass has,
+  // so a run split over N processes (docs/distributed.md) needs a multiple of N here, and
+  // equals the one-process run with the same value.
+  int rollout_blocks = 1;
   // fp32 SGD passes run the convolutions channels-last (oneDNN's faster fp32 layout here).
   bool channels_last = true;
   // The optimizer step fused with the shards' gradient sum and the replicas' copies, split
