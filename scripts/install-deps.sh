@@ -11,6 +11,8 @@ PACKAGES=(
   # the trainer: libtorch, with OpenBLAS (OpenMP) under its dense layers instead of the
   # reference BLAS
   libtorch-dev libopenblas0-openmp
+  # distributed training: libtorch's c10d Gloo backend needs Gloo's headers and library
+  libgloo-dev
   # tests and micro-benchmarks; clang-format for the style check (the before-stop hook);
   # strace injects kills and full-disk errors at real system calls (tests/run_folder_test.sh)
   libgtest-dev libgmock-dev libbenchmark-dev clang-format strace

@@ -1,5 +1,5 @@
 # io: writers for results (CSV, figures, atomic files). No simulation logic.
-add_library(mtc_io atomic_file.cpp config.cpp csv_merge.cpp run_lock.cpp time_space_buffer.cpp emission.cpp gif.cpp image.cpp machine.cpp network_plot.cpp output_dir.cpp tfrecord.cpp time_space.cpp)
+add_library(mtc_io atomic_file.cpp config.cpp csv_merge.cpp process_launch.cpp run_lock.cpp time_space_buffer.cpp emission.cpp gif.cpp image.cpp machine.cpp network_plot.cpp output_dir.cpp tfrecord.cpp time_space.cpp)
 target_link_libraries(mtc_io PUBLIC mtc_sim fmt::fmt yaml-cpp PkgConfig::STB PkgConfig::CGIF)
 
 # The revision of the sources this binary was built from (io::git_revision), refreshed at

@@ -93,8 +93,10 @@ CheckpointHeader run_identity(const RunConfig& cfg, const NetSpec& spec, int64_t
   return h;
 }
 
-std::string save_checkpoint(const std::string& path, Ppo& ppo, const CheckpointMeta& meta,
-                            const CheckpointHeader& identity) {
+namespace {
+
+std::string encode_state(const std::string& path, Ppo& ppo, const CheckpointMeta& meta,
+                         const CheckpointHeader& identity) {
   std::ostringstream payload;
   try {
     torch::serialize::OutputArchive ar;
@@ -113,18 +115,11 @@ std::string save_checkpoint(const std::string& path, Ppo& ppo, const CheckpointM
   h.iteration = meta.iteration, h.env_steps = meta.env_steps, h.wall_s = meta.wall_s;
   h.best_eval = meta.best_eval, h.best_iteration = meta.best_iteration;
   h.weights_digest = weights_digest(ppo.model());
-  std::string bytes = encode_checkpoint(h, payload.str());
-  io::write_file_atomic(path, bytes, "checkpoint");
-  return bytes;
+  return encode_checkpoint(h, payload.str());
 }
 
-CheckpointFile read_checkpoint_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint at '" + path + "'");
-  return decode_checkpoint(io::read_file(path, "checkpoint"), path);
-}
-
-CheckpointMeta load_checkpoint(const std::string& path, Ppo& ppo, const CheckpointHeader* expect) {
-  const CheckpointFile f = open_checked(path, ppo.model(), expect);
+// The archive's weights, optimizer and KL coefficient into ppo.
+CheckpointMeta load_state(const CheckpointFile& f, const std::string& path, Ppo& ppo) {
   auto ar = archive_of(f, path);
   try {
     ppo.model()->load(ar);
@@ -140,6 +135,34 @@ CheckpointMeta load_checkpoint(const std::string& path, Ppo& ppo, const Checkpoi
   } catch (const c10::Error& e) {
     throw std::runtime_error("checkpoint '" + path + "' does not fit this run's model");
   }
+}
+
+}  // namespace
+
+std::string save_checkpoint(const std::string& path, Ppo& ppo, const CheckpointMeta& meta,
+                            const CheckpointHeader& identity) {
+  std::string bytes = encode_state(path, ppo, meta, identity);
+  io::write_file_atomic(path, bytes, "checkpoint");
+  return bytes;
+}
+
+std::string checkpoint_bytes(Ppo& ppo, const CheckpointMeta& meta,
+                             const CheckpointHeader& identity) {
+  return encode_state("(in memory)", ppo, meta, identity);
+}
+
+CheckpointMeta load_checkpoint_bytes(const std::string& bytes, const std::string& source,
+                                     Ppo& ppo) {
+  return load_state(decode_checkpoint(bytes, source), source, ppo);
+}
+
+CheckpointFile read_checkpoint_file(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("no checkpoint at '" + path + "'");
+  return decode_checkpoint(io::read_file(path, "checkpoint"), path);
+}
+
+CheckpointMeta load_checkpoint(const std::string& path, Ppo& ppo, const CheckpointHeader* expect) {
+  return load_state(open_checked(path, ppo.model(), expect), path, ppo);
 }
 
 CheckpointMeta load_weights(const std::string& path, ActorCritic& model,

@@ -34,6 +34,12 @@ CheckpointHeader run_identity(const RunConfig& cfg, const NetSpec& spec, int64_t
 // Throws one line naming the file on any failure (a full disk included).
 std::string save_checkpoint(const std::string& path, Ppo& ppo, const CheckpointMeta& meta,
                             const CheckpointHeader& identity = {});
+// The bytes save_checkpoint writes, without writing them (rank 0 sends its start state to
+// the other ranks of a distributed run as these).
+std::string checkpoint_bytes(Ppo& ppo, const CheckpointMeta& meta,
+                             const CheckpointHeader& identity = {});
+// Loads checkpoint bytes (checksum checked; `source` names them in errors).
+CheckpointMeta load_checkpoint_bytes(const std::string& bytes, const std::string& source, Ppo& ppo);
 // Checks the file (checksum, and against `expect` when given: env, observation, model,
 // config) before loading anything; throws std::runtime_error with one line naming the path.
 CheckpointMeta load_checkpoint(const std::string& path, Ppo& ppo,

@@ -9,7 +9,8 @@
 namespace mtc::rl {
 namespace {
 
-constexpr size_t kMaxShards = 8;
+// Up to 64: a distributed run needs a shard per rank at least (docs/distributed.md).
+constexpr size_t kMaxShards = 64;
 
 // Adam's constants for one parameter's step (the bias corrections depend on its step count).
 struct Hyper {
@@ -126,10 +127,10 @@ torch::optim::AdamParamState& adam_state(torch::optim::Adam& opt, const torch::T
 
 void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& master,
                      const std::vector<std::vector<torch::Tensor>>& replicas, int threads,
-                     float grad_scale) {
+                     float grad_scale, const float* summed) {
   torch::NoGradGuard no_grad;
   const size_t shards = replicas.size();
-  TORCH_CHECK(shards >= 1 && shards <= kMaxShards, "shard_adam_step: 1..8 shards");
+  TORCH_CHECK(shards >= 1 && shards <= kMaxShards, "shard_adam_step: 1..64 shards");
   const auto& o = static_cast<const torch::optim::AdamOptions&>(opt.param_groups()[0].options());
   TORCH_CHECK(o.weight_decay() == 0.0 && !o.amsgrad(), "shard_adam_step: plain Adam only");
   const double b1 = std::get<0>(o.betas()), b2 = std::get<1>(o.betas());
@@ -137,6 +138,7 @@ void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& 
   std::vector<Span> spans;
   std::vector<torch::Tensor> keep;  // precomputed gradients, alive until the loop ends
   std::vector<std::pair<size_t, size_t>> copy_after;  // (shard, param) not written in the loop
+  size_t summed_at = 0;                               // parameter i's offset in `summed`
   for (size_t i = 0; i < master.size(); ++i) {
     const torch::Tensor& p = master[i];
     auto& st = adam_state(opt, p);
@@ -153,12 +155,15 @@ void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& 
     // The fused path reads the shards' gradients where they lie like the master tensor
     // (all but channels-last convolution weights); otherwise they are summed here first.
     const auto dtype = replicas[0][i].scalar_type();
-    bool direct = true;
-    for (size_t k = 0; k < shards; ++k) {
+    bool direct = summed == nullptr;
+    for (size_t k = 0; k < shards && direct; ++k) {
       const auto& g = replicas[k][i].grad();
       direct = direct && g.defined() && g.is_contiguous() && g.scalar_type() == dtype;
     }
-    if (direct && (dtype == torch::kFloat32 || dtype == torch::kBFloat16)) {
+    if (summed) {
+      s.grad32 = summed + summed_at;
+      summed_at += static_cast<size_t>(p.numel());
+    } else if (direct && (dtype == torch::kFloat32 || dtype == torch::kBFloat16)) {
       s.grads_bf16 = dtype == torch::kBFloat16;
       for (size_t k = 0; k < shards; ++k) s.grads[k] = replicas[k][i].grad().data_ptr();
     } else {
@@ -222,6 +227,12 @@ double summed_grad_norm(const std::vector<std::vector<torch::Tensor>>& replicas)
     }
     for (size_t e = 0; e < n; ++e) sq += static_cast<double>(g[e]) * g[e];
   }
+  return std::sqrt(sq);
+}
+
+double flat_grad_norm(const std::vector<float>& summed) {
+  double sq = 0.0;
+  for (const float g : summed) sq += static_cast<double>(g) * g;
   return std::sqrt(sq);
 }
 

@@ -18,14 +18,19 @@ namespace mtc::rl {
 // master[i] is the fp32 master tensor of parameter i; replicas[s][i] the same parameter on
 // shard s, whose .grad() holds the shard's gradient.
 // grad_scale multiplies the summed gradient (global-norm clipping; 1 leaves it exact).
+// summed: when not null, the shards' gradient already summed (a distributed run's,
+// rl/shard_reduce.h), every parameter in order, flat fp32; the replicas' gradients are then
+// not read.
 void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& master,
                      const std::vector<std::vector<torch::Tensor>>& replicas, int threads,
-                     float grad_scale = 1.0f);
+                     float grad_scale = 1.0f, const float* summed = nullptr);
 
 // The global L2 norm of the shards' summed gradient, over every parameter: summed per
 // element in shard order, squares accumulated in double in parameter order (one thread, so
 // the same for any thread count).
 double summed_grad_norm(const std::vector<std::vector<torch::Tensor>>& replicas);
+// The same norm of an already summed gradient (the same additions in the same order).
+double flat_grad_norm(const std::vector<float>& summed);
 
 // Copies the master weights into every replica (after construction or a checkpoint load).
 void broadcast_weights(const std::vector<torch::Tensor>& master,
