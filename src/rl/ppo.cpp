@@ -1,6 +1,9 @@
 #include "rl/ppo.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 #include <thread>
 
@@ -176,6 +179,79 @@ void Ppo::torch_adam_step(const std::vector<torch::Tensor>& params,
   broadcast_weights(params, replica_params);
 }
 
+void Ppo::summed_torch_adam_step(const std::vector<torch::Tensor>& params,
+                                 const std::vector<std::vector<torch::Tensor>>& replica_params) {
+  {
+    torch::NoGradGuard no_grad;
+    size_t at = 0;
+    for (const auto& p : params) {
+      p.mutable_grad() = torch::from_blob(summed_.data() + at, p.sizes(), torch::kFloat32).clone();
+      at += static_cast<size_t>(p.numel());
+    }
+  }
+  opt_->step();
+  broadcast_weights(params, replica_params);
+}
+
+void Ppo::set_group(ProcessGroup* group) {
+  if (group && group->world() > static_cast<int>(replicas_.size())) {
+    throw std::invalid_argument(fmt::format(
+        "train.sgd_shards is {} but {} processes share the update: use --set "
+        "train.sgd_shards={} or more (the one-process run it should equal needs the same)",
+        replicas_.size(), group->world(), group->world()));
+  }
+  if (group && !cfg_.fused_adam && cfg_.grad_clip > 0) {
+    // That path scales every shard's gradient before the sum, which the ordered all-reduce
+    // (it sums first) does not reproduce.
+    throw std::invalid_argument(
+        "train.fused_adam: false with train.grad_clip runs in one process only");
+  }
+  group_ = group;
+  reducer_ = group ? std::make_unique<ShardReducer>(*group, static_cast<int64_t>(replicas_.size()))
+                   : nullptr;
+}
+
+namespace {
+constexpr size_t kSumFloats = 10;  // ShardSums' five doubles, bit for bit
+}  // namespace
+
+void Ppo::ShardSums::to(float* dst) const {
+  const double v[5] = {total, policy, vf, kl, entropy};
+  std::memcpy(dst, v, sizeof v);
+}
+
+void Ppo::ShardSums::from(const float* src) {
+  double v[5];
+  std::memcpy(v, src, sizeof v);
+  total = v[0], policy = v[1], vf = v[2], kl = v[3], entropy = v[4];
+}
+
+void Ppo::reduce_shards(std::vector<ShardSums>& sums,
+                        const std::vector<std::vector<torch::Tensor>>& replica_params) {
+  torch::NoGradGuard no_grad;
+  size_t numel = 0;
+  for (const auto& p : replica_params[0]) numel += static_cast<size_t>(p.numel());
+  const int me = group_->rank();
+  const int64_t first = reducer_->first(me), last = reducer_->first(me + 1);
+  flat_.resize(static_cast<size_t>(last - first));
+  std::vector<const float*> local;
+  for (int64_t s = first; s < last; ++s) {
+    std::vector<float>& f = flat_[static_cast<size_t>(s - first)];
+    f.resize(numel + kSumFloats);
+    float* dst = f.data();
+    for (const auto& p : replica_params[s]) {
+      // In logical order, as the one-process sum reads it; a bf16 gradient exactly.
+      const torch::Tensor g = p.grad().to(torch::kFloat32).contiguous();
+      std::memcpy(dst, g.data_ptr<float>(), sizeof(float) * static_cast<size_t>(g.numel()));
+      dst += g.numel();
+    }
+    sums[s].to(dst);
+    local.push_back(f.data());
+  }
+  reducer_->reduce(local, numel, kSumFloats, summed_, extras_);
+  for (size_t s = 0; s < sums.size(); ++s) sums[s].from(extras_.data() + s * kSumFloats);
+}
+
 void Ppo::set_lr(double lr) {
   for (auto& g : opt_->param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
 }
@@ -207,10 +283,14 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
         const int64_t lo = s * mb / shards, hi = (s + 1) * mb / shards;
         sums[s] = shard_grad(b, idx + lo, hi - lo, mb, static_cast<size_t>(s));
       };
-      const int64_t width = std::min<int64_t>(threads_, shards);
-      for (int64_t s0 = 0; s0 < shards; s0 += width) {
+      // This process's shards (all of them without a group).
+      const int me = group_ ? group_->rank() : 0;
+      const int64_t first = reducer_ ? reducer_->first(me) : 0;
+      const int64_t last = reducer_ ? reducer_->first(me + 1) : shards;
+      const int64_t width = std::min<int64_t>(threads_, last - first);
+      for (int64_t s0 = first; s0 < last; s0 += width) {
         std::vector<std::thread> pool;
-        for (int64_t s = s0 + 1; s < std::min(shards, s0 + width); ++s) {
+        for (int64_t s = s0 + 1; s < std::min(last, s0 + width); ++s) {
           pool.emplace_back([&run, s] {
             // OpenMP settings are per thread: libtorch, oneDNN and OpenBLAS run
             // single-threaded here, as on the calling thread (the trainer pins it), so a
@@ -222,6 +302,7 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
         run(s0);
         for (auto& t : pool) t.join();
       }
+      if (reducer_) reduce_shards(sums, replica_params);
       double mb_kl = 0.0;
       for (const auto& x : sums) {
         pass_stats.total_loss += x.total, pass_stats.policy_loss += x.policy;
@@ -237,12 +318,15 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
       }
       float scale = 1.0f;
       if (cfg_.grad_clip > 0) {
-        const double norm = summed_grad_norm(replica_params);
+        const double norm = reducer_ ? flat_grad_norm(summed_) : summed_grad_norm(replica_params);
         grad_norm_max = std::max(grad_norm_max, norm);
         if (norm > cfg_.grad_clip) scale = static_cast<float>(cfg_.grad_clip / (norm + 1e-6));
       }
       if (cfg_.fused_adam) {
-        shard_adam_step(*opt_, params, replica_params, threads_, scale);
+        shard_adam_step(*opt_, params, replica_params, threads_, scale,
+                        reducer_ ? summed_.data() : nullptr);
+      } else if (reducer_) {
+        summed_torch_adam_step(params, replica_params);
       } else {
         if (scale != 1.0f) {
           torch::NoGradGuard no_grad;

@@ -8,6 +8,11 @@
 // (train.sgd_shards, part of the config), each shard's loss and gradient are computed by a
 // single-threaded libtorch on its own replica of the networks, and the gradients are summed
 // in shard order. Threads only decide which shards run at the same time.
+//
+// Across processes (set_group): rank r of N computes shards [r S / N, (r + 1) S / N), and
+// per minibatch one fixed-order all-reduce of one flat buffer (rl/shard_reduce.h) sums
+// every rank's shards in shard order; every rank then takes the same Adam step from the
+// same sum: N processes x T threads give the weights of one process with the same S.
 #include <torch/torch.h>
 
 #include <cstdint>
@@ -15,7 +20,9 @@
 
 #include "rl/kl_controller.h"
 #include "rl/networks.h"
+#include "rl/process_group.h"
 #include "rl/sample_batch.h"
+#include "rl/shard_reduce.h"
 #include "rl/train_config.h"
 
 namespace mtc::rl {
@@ -42,6 +49,9 @@ class Ppo {
   PpoStats update(const SampleBatch& b, uint64_t shuffle_key);
   // Adam's learning rate from now on (train.lr_schedule).
   void set_lr(double lr);
+  // Shares the update with the other ranks of `group` (nullptr: this process alone).
+  // Needs at least as many shards as ranks.
+  void set_group(ProcessGroup* group);
 
   ActorCritic& model() { return model_; }
   torch::optim::Adam& optimizer() { return *opt_; }
@@ -58,6 +68,8 @@ class Ppo {
  private:
   struct ShardSums {
     double total = 0, policy = 0, vf = 0, kl = 0, entropy = 0;
+    void to(float* dst) const;  // as 10 floats' bytes (an exchange buffer's slot)
+    void from(const float* src);
   };
   // Loss and gradient of samples idx[0..n) on replica r, scaled by 1 / minibatch.
   ShardSums shard_grad(const SampleBatch& b, const int64_t* idx, int64_t n, int64_t minibatch,
@@ -67,6 +79,13 @@ class Ppo {
   // step, then copy the weights into the replicas.
   void torch_adam_step(const std::vector<torch::Tensor>& params,
                        const std::vector<std::vector<torch::Tensor>>& replica_params);
+  // The same with the gradient summed across ranks (summed_).
+  void summed_torch_adam_step(const std::vector<torch::Tensor>& params,
+                              const std::vector<std::vector<torch::Tensor>>& replica_params);
+  // This rank's shards' gradients and loss sums into the ordered all-reduce: summed_ holds
+  // the minibatch's gradient (every parameter, flat, fp32), sums every shard's sums.
+  void reduce_shards(std::vector<ShardSums>& sums,
+                     const std::vector<std::vector<torch::Tensor>>& replica_params);
 
   ActorCritic model_;
   TrainConfig cfg_;
@@ -76,6 +95,10 @@ class Ppo {
   std::vector<ActorCritic> replicas_;                  // one per shard
   std::vector<std::vector<float>> scratch_;            // one per shard
   std::vector<std::vector<c10::BFloat16>> scratch16_;  // one per shard (bf16 images)
+  ProcessGroup* group_ = nullptr;
+  std::unique_ptr<ShardReducer> reducer_;  // with a group
+  std::vector<std::vector<float>> flat_;   // this rank's shards, flat (reduce_shards)
+  std::vector<float> summed_, extras_;
 };
 
 // A permutation of 0..n-1, a pure function of (seed, key, pass).

@@ -21,6 +21,7 @@
 #include "io/output_dir.h"
 #include "io/run_lock.h"
 #include "io/tfrecord.h"
+#include "rl/batch_gather.h"
 #include "rl/checkpoint.h"
 #include "rl/networks.h"
 #include "rl/ppo.h"
@@ -213,8 +214,8 @@ struct Evaluation {
   std::unique_ptr<Rollout> rollout;
   SampleBatch batch;
 
-  Evaluation(const RunConfig& cfg, ActorCritic model, int threads) {
-    if (cfg.train.eval_every <= 0) return;
+  Evaluation(const RunConfig& cfg, ActorCritic model, int threads, bool enabled) {
+    if (!enabled || cfg.train.eval_every <= 0) return;
     env::EnvConfig eval_env = cfg.env;
     eval_env.randomize_network = false;
     vec = std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
@@ -244,18 +245,43 @@ struct Session {
   const CheckpointHeader& identity;
   std::string metric;
   CheckpointMeta meta;
+  ProcessGroup* group = nullptr;  // null: one process
+  SampleBatch mine;               // with a group: this rank's slice of the rollout
+  bool lead() const { return !group || group->rank() == 0; }
 };
+
+// Test hooks: MTC_TEST_KILL_AT_ITERATION=N SIGKILLs the process half-way through iteration N
+// (after its rollout), MTC_TEST_HANG_AT_ITERATION=N makes it stop there for good; with
+// MTC_TEST_RANK=r only rank r does.
+void test_fault_hooks(const Session& s, int64_t it) {
+  const char* rank = std::getenv("MTC_TEST_RANK");
+  if (rank && (!s.group || std::atoi(rank) != s.group->rank())) return;
+  const char* kill_at = std::getenv("MTC_TEST_KILL_AT_ITERATION");
+  if (kill_at && std::atoll(kill_at) == it + 1) ::kill(::getpid(), SIGKILL);
+  const char* hang_at = std::getenv("MTC_TEST_HANG_AT_ITERATION");
+  if (hang_at && std::atoll(hang_at) == it + 1) {
+    for (;;) ::pause();
+  }
+}
 
 IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutStats& rstats) {
   const int64_t steps = steps_per_env(s.cfg);
   const int64_t episodes_per_env =
       std::max<int64_t>(1, steps / env::decisions_per_episode(s.cfg.env));
-  // Test hook: SIGKILL this process half-way through iteration N (after its rollout), to
-  // check that a resumed run ends with the weights of an uninterrupted one.
-  const char* kill_at = std::getenv("MTC_TEST_KILL_AT_ITERATION");
   const auto t0 = std::chrono::steady_clock::now();
-  s.rollout.collect(steps, static_cast<uint64_t>(it), it * episodes_per_env, false, batch, rstats);
-  if (kill_at && std::atoll(kill_at) == it + 1) ::kill(::getpid(), SIGKILL);
+  s.rollout.collect(steps, static_cast<uint64_t>(it), it * episodes_per_env, false,
+                    s.group ? s.mine : batch, rstats);
+  test_fault_hooks(s, it);
+  std::vector<EpisodeResult> episodes;
+  for (size_t i = 0; i < rstats.episodes.size(); ++i) {
+    const env::FinishedEpisode& e = rstats.episodes[i];
+    episodes.push_back(
+        {rstats.finished_step[i], e.env, e.episode_return, e.metrics.paper_value(s.metric)});
+  }
+  if (s.group) {
+    gather_batch(*s.group, s.cfg.train.envs, s.mine, batch);
+    episodes = gather_episodes(*s.group, episodes);
+  }
   const auto t1 = std::chrono::steady_clock::now();
   s.ppo.compute_advantages(batch);
   const double lr = scheduled_lr(s.cfg.train, it);
@@ -265,13 +291,14 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
 
   IterationLog l;
   l.iteration = it + 1;
-  s.meta.env_steps += rstats.env_steps;
+  const int64_t env_steps = steps * s.cfg.train.envs;  // all ranks'
+  s.meta.env_steps += env_steps;
   l.env_steps = s.meta.env_steps;
-  l.episodes = static_cast<int64_t>(rstats.episodes.size());
+  l.episodes = static_cast<int64_t>(episodes.size());
   double rsum = 0.0, msum = 0.0;
-  for (const auto& e : rstats.episodes) {
+  for (const auto& e : episodes) {
     rsum += e.episode_return;
-    msum += e.metrics.paper_value(s.metric);
+    msum += e.paper_metric;
   }
   l.reward_mean = l.episodes ? rsum / static_cast<double>(l.episodes) : NAN;
   l.metric_mean = l.episodes ? msum / static_cast<double>(l.episodes) : NAN;
@@ -284,7 +311,7 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
   l.rollout_s = std::chrono::duration<double>(t1 - t0).count();
   l.update_s = std::chrono::duration<double>(t2 - t1).count();
   const double iter_s = l.rollout_s + l.update_s;
-  l.samples_per_s = static_cast<double>(rstats.env_steps) / iter_s;
+  l.samples_per_s = static_cast<double>(env_steps) / iter_s;
   s.meta.wall_s += iter_s;
   l.wall_s = s.meta.wall_s;
   s.meta.iteration = it + 1;
@@ -324,10 +351,21 @@ void save_iteration(Session& s, const IterationLog& l, io::AppendFile& progress,
   }
 }
 
+int64_t parameter_count(ActorCritic& model) {
+  int64_t n = 0;
+  for (const auto& p : model->parameters()) n += p.numel();
+  return n;
+}
+
 TrainResult run_session(Session& s, const std::string& git_rev, const std::string& model) {
-  io::EventWriter events(s.files.dir, now_s());
-  io::AppendFile progress(s.files.progress, "progress log");
+  std::unique_ptr<io::EventWriter> events;
+  std::unique_ptr<io::AppendFile> progress;
+  if (s.lead()) {
+    events = std::make_unique<io::EventWriter>(s.files.dir, now_s());
+    progress = std::make_unique<io::AppendFile>(s.files.progress, "progress log");
+  }
   const bool tty = isatty(fileno(stderr));
+  const uint64_t bytes_before = s.group ? s.group->bytes_out() : 0;
   SampleBatch batch;
   RolloutStats rstats;
   TrainResult result;
@@ -335,17 +373,35 @@ TrainResult run_session(Session& s, const std::string& git_rev, const std::strin
   int64_t session_iters = 0;
   for (int64_t it = s.meta.iteration; it < s.cfg.train.iterations; ++it) {
     const IterationLog l = run_iteration(s, it, batch, rstats);
-    save_iteration(s, l, progress, events);
+    if (s.lead()) save_iteration(s, l, *progress, *events);
     session_s += l.rollout_s + l.update_s;
     ++session_iters;
     const double eta = session_s / static_cast<double>(session_iters) *
                        static_cast<double>(s.cfg.train.iterations - l.iteration);
-    if (s.opt.progress) print_progress(l, s.cfg.train.iterations, eta, tty);
+    if (s.opt.progress && s.lead()) print_progress(l, s.cfg.train.iterations, eta, tty);
     result.last = l;
   }
-  if (s.opt.progress && tty) fmt::print(stderr, "\n");
+  if (s.opt.progress && tty && s.lead()) fmt::print(stderr, "\n");
   result.iterations = s.meta.iteration;
   result.weights_digest = weights_digest(s.ppo.model());
+  int world = 1;
+  double received_per_iteration = 0.0;  // bytes rank 0's collectives delivered (own included)
+  if (s.group) {
+    // Every rank took the same steps from the same gradients: check that it holds.
+    world = s.group->world();
+    received_per_iteration = session_iters == 0
+                                 ? 0.0
+                                 : static_cast<double>(s.group->bytes_out() - bytes_before) /
+                                       static_cast<double>(session_iters);
+    const auto digests = s.group->allgather_strings(result.weights_digest, "weights check");
+    for (int r = 0; r < world; ++r) {
+      if (digests[r] != digests[0]) {
+        throw std::runtime_error(fmt::format("rank {}'s weights ({}) differ from rank 0's ({})", r,
+                                             digests[r], digests[0]));
+      }
+    }
+  }
+  if (!s.lead()) return result;
   const RunConfig& cfg = s.cfg;
   nlohmann::json summary = {{"env", cfg.env.env},
                             {"observation", cfg.env.observation},
@@ -360,6 +416,9 @@ TrainResult run_session(Session& s, const std::string& git_rev, const std::strin
                             {"last_episode_reward_mean", result.last.reward_mean},
                             {"weights_digest", result.weights_digest},
                             {"threads", s.opt.threads},
+                            {"processes", world},
+                            {"parameters", parameter_count(s.ppo.model())},
+                            {"received_bytes_per_iteration", received_per_iteration},
                             {"engine", cfg.train.engine},
                             {"git_rev", git_rev},
                             {"machine", io::machine_name()},
@@ -383,34 +442,110 @@ std::unique_ptr<io::RunLock> lock_folder(const TrainOptions& opt, const RunFiles
 
 }  // namespace
 
+namespace {
+
+// What a distributed run needs beyond a one-process run's checks.
+void check_world(const RunConfig& cfg, int world) {
+  if (cfg.train.engine != "native") {
+    throw std::invalid_argument("training on the " + cfg.train.engine +
+                                " engine runs in one process (no --nproc)");
+  }
+  if (cfg.train.envs < world) {
+    throw std::invalid_argument(
+        fmt::format("{} processes need at least {} rollout envs (have train.envs {})", world, world,
+                    cfg.train.envs));
+  }
+  if (cfg.train.rollout_blocks % world != 0) {
+    throw std::invalid_argument(fmt::format(
+        "train.rollout_blocks is {} but {} processes split the rollouts: use --set "
+        "train.rollout_blocks={} (a multiple of {}; a one-process run it should equal needs "
+        "the same)",
+        cfg.train.rollout_blocks, world, world, world));
+  }
+  if (resolved_shards(cfg) < world) {
+    throw std::invalid_argument(fmt::format(
+        "train.sgd_shards is {} but {} processes share the update: use --set "
+        "train.sgd_shards={} or more (a one-process run it should equal needs the same)",
+        resolved_shards(cfg), world, world));
+  }
+}
+
+// Rank 0's resolved config on every rank, through a private file (the config loader reads
+// files; the text is the run's config.yaml).
+RunConfig shared_config(ProcessGroup& g, const RunConfig& mine) {
+  const std::string text = g.broadcast(g.rank() == 0 ? to_yaml(mine) : "", "config broadcast");
+  if (g.rank() == 0) return mine;
+  char path[] = "/tmp/mtc-rank-config-XXXXXX";
+  const int fd = ::mkstemp(path);
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file for rank 0's config");
+  ::close(fd);
+  RunConfig cfg;
+  try {
+    io::write_file_atomic(path, text, "rank 0's config");
+    cfg = load_run_config(path);
+  } catch (...) {
+    fs::remove(path);
+    throw;
+  }
+  fs::remove(path);
+  return cfg;
+}
+
+}  // namespace
+
 TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
   if (opt.out.empty()) throw std::invalid_argument("train needs an output folder (--out)");
+  ProcessGroup* const group = opt.group;
+  const bool lead = !group || group->rank() == 0;
   const RunFiles files(opt.out);
-  const auto lock = lock_folder(opt, files);
-  RunConfig cfg = resolve_config(cfg_in, opt, files);
-  check(cfg);
-  check_engine(cfg, opt);
-  const std::string git_rev = io::git_revision();  // of the code that starts the run
-  cfg.train.sgd_shards = resolved_shards(cfg);  // saved resolved: the run does not depend on "auto"
+  std::unique_ptr<io::RunLock> lock;
+  RunConfig cfg;
+  std::string git_rev;
+  if (lead) {
+    lock = lock_folder(opt, files);
+    cfg = resolve_config(cfg_in, opt, files);
+    check(cfg);
+    check_engine(cfg, opt);
+    if (group) check_world(cfg, group->world());
+    git_rev = io::git_revision();  // of the code that starts the run
+    cfg.train.sgd_shards =
+        resolved_shards(cfg);  // saved resolved: the run does not depend on "auto"
+  }
+  if (group) cfg = shared_config(*group, cfg);
 
   // libtorch itself runs single-threaded; parallelism comes from the env threads and the
   // PPO shards, whose results do not depend on the thread count.
   at::set_num_threads(1);
-  env::VecEnv vec(cfg.env, cfg.train.envs, static_cast<uint64_t>(cfg.train.seed), opt.threads);
+  const EnvSlice slice = group ? env_slice(cfg.train.envs, group->rank(), group->world())
+                               : EnvSlice{0, cfg.train.envs};
+  env::VecEnv vec(cfg.env, slice.count, static_cast<uint64_t>(cfg.train.seed), opt.threads,
+                  slice.first);
   if (cfg.train.engine != "native") vec.set_engine(0, opt.engine_factory());  // before any reset
   const NetSpec spec =
       net_spec(cfg, vec.image_observation() ? vec.image_bytes() : 0, vec.vector_dim());
   Ppo ppo(make_actor_critic(spec, vec.num_slots(), static_cast<uint64_t>(cfg.train.seed)),
           cfg.train, opt.threads);
+  if (group) ppo.set_group(group);
   Rollout rollout(vec, ppo.model(), cfg.env.action_range[0], cfg.env.action_range[1],
-                  static_cast<uint64_t>(cfg.train.seed));
+                  static_cast<uint64_t>(cfg.train.seed), slice.first, cfg.train.envs,
+                  cfg.train.rollout_blocks);
   rollout.set_bootstrap_horizon(cfg.train.bootstrap_horizon);
-  Evaluation eval(cfg, ppo.model(), opt.threads);
+  Evaluation eval(cfg, ppo.model(), opt.threads, lead);
   const CheckpointHeader identity = run_identity(cfg, spec, vec.num_slots(), ppo.model());
   const std::string metric = vec.env(0).scenario().paper_metric;
-  const StartState st = read_start_state(files, cfg, opt, ppo, identity);
-  commit_start(files, cfg, st, metric);
-  Session s{cfg, opt, files, vec, ppo, rollout, eval, identity, metric, st.meta};
+  StartState st;
+  if (lead) {
+    st = read_start_state(files, cfg, opt, ppo, identity);
+    commit_start(files, cfg, st, metric);
+  }
+  if (group) {
+    // Rank 0's weights, Adam state, KL coefficient and counters (a new run's or the
+    // checkpoint's) on every rank.
+    const std::string state = group->broadcast(
+        lead ? checkpoint_bytes(ppo, st.meta, identity) : std::string(), "start state broadcast");
+    if (!lead) st.meta = load_checkpoint_bytes(state, "rank 0's start state", ppo);
+  }
+  Session s{cfg, opt, files, vec, ppo, rollout, eval, identity, metric, st.meta, group, {}};
   return run_session(s, git_rev, spec.model);
 }
 

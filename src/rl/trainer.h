@@ -11,6 +11,7 @@
 #include <string>
 
 #include "env/engine.h"
+#include "rl/process_group.h"
 #include "rl/progress_log.h"
 #include "rl/train_config.h"
 
@@ -27,6 +28,10 @@ struct TrainOptions {
   std::function<std::unique_ptr<env::Engine>()> engine_factory;
   // With resume: the config to run given the folder's (rl/run_flags.h, for the CLI).
   std::function<RunConfig(const RunConfig& stored)> resume_config;
+  // A distributed run (docs/distributed.md): this process is one rank of `group`. Rank 0
+  // does everything above with the folder (lock, config, checkpoints, logs, evaluation)
+  // and sends the config and the start state to the others, which touch no file.
+  ProcessGroup* group = nullptr;
 };
 
 struct TrainResult {
