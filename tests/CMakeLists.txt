@@ -35,6 +35,12 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 # Run folders under kills at every rename and write, a second writer, refused resumes,
 # damaged checkpoints and a full disk (strace's fault injection; docs/reliability.md).
 add_test(NAME run_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_test.sh $<TARGET_FILE:mtc>)
+# Distributed training over loopback: 2 ranks = 1 rank x 2 threads, kills, hangs, bad
+# rendezvous (docs/distributed.md).
+add_test(NAME distributed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/distributed_test.sh $<TARGET_FILE:mtc>)
+# Two hosts simulated by two network namespaces and a veth pair (skipped without root).
+add_test(NAME distributed_netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/distributed_netns_test.sh $<TARGET_FILE:mtc>)
+set_tests_properties(distributed_netns PROPERTIES SKIP_RETURN_CODE 77)
 
 # The SUMO backend, run for real (only when it was built). Each test starts its own
 # process (gtest_discover_tests), as libsumo allows one simulation per process.
