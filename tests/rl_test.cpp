@@ -387,6 +387,40 @@ TEST(Ppo, SummedGradNormIsTheNormOfTheShardsSum) {
   EXPECT_DOUBLE_EQ(n, std::sqrt(16.0 + 1.0 + 4.0));
 }
 
+// A distributed run hands the optimizer step the shards' sum (rl/shard_reduce.h) instead
+// of the shards' gradients: the same weights bit for bit, replicas included, and the same
+// clipping norm.
+TEST(Ppo, AdamFromThePreSummedGradientIsTheShardPathsStep) {
+  torch::manual_seed(3);
+  const std::vector<torch::Tensor> init = {torch::randn({5, 3}), torch::randn({7})};
+  auto params = [&] {
+    std::vector<torch::Tensor> p;
+    for (const auto& t : init) p.push_back(t.clone().requires_grad_(true));
+    return p;
+  };
+  std::vector<torch::Tensor> m1 = params(), m2 = params();
+  std::vector<std::vector<torch::Tensor>> r1 = {params(), params()}, r2 = {params(), params()};
+  torch::optim::Adam o1(m1, torch::optim::AdamOptions(1e-2)),
+      o2(m2, torch::optim::AdamOptions(1e-2));
+  for (int step = 0; step < 3; ++step) {
+    std::vector<float> summed;
+    for (size_t i = 0; i < init.size(); ++i) {
+      const torch::Tensor g0 = torch::randn_like(init[i]), g1 = torch::randn_like(init[i]) * 1e-3;
+      r1[0][i].mutable_grad() = g0.clone(), r1[1][i].mutable_grad() = g1.clone();
+      const torch::Tensor sum = g0 + g1;  // in shard order, element by element
+      summed.insert(summed.end(), sum.data_ptr<float>(), sum.data_ptr<float>() + sum.numel());
+    }
+    EXPECT_EQ(flat_grad_norm(summed), summed_grad_norm(r1));
+    shard_adam_step(o1, m1, r1, 1, 0.5f);
+    shard_adam_step(o2, m2, r2, 2, 0.5f, summed.data());
+    for (size_t i = 0; i < init.size(); ++i) {
+      EXPECT_TRUE(torch::equal(m1[i], m2[i])) << "step " << step << " parameter " << i;
+      EXPECT_TRUE(torch::equal(r2[1][i], m2[i]));
+      EXPECT_FALSE(torch::equal(m1[i], init[i]));
+    }
+  }
+}
+
 TEST(Ppo, SwitchesKeepSameSeedSameWeightsForAnyThreadCount) {
   at::set_num_threads(1);
   auto train = [](int threads) {
