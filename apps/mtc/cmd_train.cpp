@@ -2,6 +2,7 @@
 // (configs/<env>.yaml) plus the `train:` keys, into a run folder that --resume continues.
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -105,7 +106,19 @@ void run_train(const TrainFlags& f) {
     make_engine(engine).reset();  // fails here, clearly, when SUMO is not built in
     opt.engine_factory = [engine] { return make_engine(engine); };
   }
-  const rl::TrainResult r = rl::train(cfg, opt);
+  rl::TrainResult r;
+  try {
+    r = rl::train(cfg, opt);
+  } catch (const std::exception& e) {
+    if (!group) throw;
+    // A rank of a failed job ends now: c10d's Gloo threads may still wait on a dead or hung
+    // peer, and tearing them down can block. The folder is as safe as after a SIGKILL
+    // (docs/reliability.md); the launcher or the scheduler sees the exit status.
+    const std::string what = e.what();
+    fmt::print(stderr, "mtc: {}\n", what.substr(0, what.find('\n')));
+    std::fflush(stderr);
+    std::_Exit(1);
+  }
   if (!lead) return;  // rank 0 speaks for the job
   fmt::print("trained {} iterations into {} (weights {})\n", r.iterations, opt.out,
              r.weights_digest);
