@@ -144,7 +144,10 @@ void walk(const YAML::Node& node, const std::string& prefix, const std::string& 
       continue;
     }
     const std::string hint = closest_key(key, schema);
-    throw ConfigError(fmt::format("{}: unknown key '{}'{}", where(name, it->first), key,
+    // A key can span lines (a multi-line plain scalar in a damaged file; found by
+    // tests/fuzz/config_fuzz): shown escaped, the refusal stays one line.
+    throw ConfigError(fmt::format("{}: unknown key '{}'{}", where(name, it->first),
+                                  escape_control(key),
                                   hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
   }
 }
@@ -285,6 +288,19 @@ YamlDifference first_yaml_difference(const std::string& a, const std::string& b,
     }
   }
   return {};
+}
+
+std::string escape_control(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= 0x20 && u != 0x7f) {
+      out += ch;
+      continue;
+    }
+    out += fmt::format("\\x{:02x}", u);
+  }
+  return out;
 }
 
 std::string first_duplicate_yaml_key(const std::string& text) {

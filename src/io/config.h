@@ -37,6 +37,9 @@ std::vector<std::string> load_yaml_string(const std::string& text, const std::st
 // quotes the argument in a message, so every refusal stays one line.
 void check_key_value(const std::string& key_value, const std::string& source = "--set");
 
+// `text` with control characters shown as \xNN, for quoting user input in a one-line error.
+std::string escape_control(const std::string& text);
+
 // Applies one "dotted.key=value" (the CLI's --set) through the schema, with the same checks
 // and hints as a file. `source` names where the override came from in error messages
 // (the CLI's "--set", the Python API's "overrides").

@@ -19,10 +19,11 @@ artifacts="$PWD/$name-"  # e.g. config_fuzz-crash-<sha1>
 log="$scratch/log"
 # ASan's leak check stays on (the parsers hold no global state worth leaking); UBSan's
 # findings abort (-fno-sanitize-recover), so either stops the run with the input kept.
-# In the test suite the run is a fixed sequence (-seed=1) so that a CI failure is a property
-# of the code, reproducible here, not of the draw; MTC_FUZZ_SECONDS (fuzzing longer by hand)
-# draws a fresh sequence each time.
-seed_flag=(-seed=1)
+# In the test suite the run is a fixed sequence of a fixed length (-seed=1, -runs) so that a
+# CI failure is a property of the code, reproducible here, not of the draw or of the
+# machine's speed; MTC_FUZZ_SECONDS (fuzzing longer by hand) draws a fresh sequence each
+# time and runs for that long.
+seed_flag=(-seed=1 "-runs=${MTC_FUZZ_RUNS:-1500}")
 if [[ -n "${MTC_FUZZ_SECONDS:-}" ]]; then seed_flag=(); fi
 status=0
 "$fuzzer" "${seed_flag[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
