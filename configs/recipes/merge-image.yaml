@@ -8,6 +8,6 @@ reward:
   # probes/merge_slow.csv); train on the paper's metric itself, the mean speed / v_des.
   kind: mean_speed
 train:
-  # Returns of ~260 at gamma 0.999 are too large for the value network to fit in a quick
+  # Returns in the hundreds at gamma 0.999 are too large for the value network to fit in a quick
   # budget (mean speed without this: -16 to -0 % vs all-HV on seed 0; with it +0 to +11 %).
   reward_scale: 0.01
