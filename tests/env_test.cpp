@@ -603,14 +603,15 @@ TEST(Reward, MergeMeanSpeedCountsTheBacklogAtZero) {
   for (int32_t id = 0; id < s.capacity(); ++id) {
     if (s.active[id]) s.speed_mps[id] = 10.0, v += 10.0, ++n;
   }
+  ASSERT_GT(n, 0);  // the merge starts with five HVs at rest
   s.backlog = 0;
   const std::vector<float> actions(c.slots, 0.0f);
   const double none = env::compute_reward(env::reward_kind(c), c, sc, s, slots, actions.data(), 0);
   s.backlog = 7;
   const double seven = env::compute_reward(env::reward_kind(c), c, sc, s, slots, actions.data(), 0);
-  if (n > 0) EXPECT_NEAR(none, 10.0 / c.desired_velocity_mps, 1e-12);
+  EXPECT_NEAR(none, 10.0 / c.desired_velocity_mps, 1e-12);
   EXPECT_NEAR(seven, v / (n + 7) / c.desired_velocity_mps, 1e-12);
-  EXPECT_LT(seven, n > 0 ? none : 1.0);
+  EXPECT_LT(seven, none);
 }
 
 }  // namespace
