@@ -183,6 +183,24 @@ else
   echo "FAIL: train ring did not succeed"; fails=$((fails+1))
 fi
 
+# train.select_by: the same weights evaluated by the merge's in-network mean speed and by the
+# speed with the waiting vehicles at 0; the latter is lower (vehicles wait to enter at
+# iteration 1), and best.json says which one ranked.
+for m in paper mean_speed_with_backlog; do
+  "$MTC" train merge --obs precise --profile fast --iterations 1 --set train.eval_every=1 \
+    --set train.select_by=$m --seed 3 --threads 2 --quiet --out "$TMP/sel-$m" >/dev/null
+done
+e_paper=$(cut -d, -f12 "$TMP/sel-paper/progress.csv" | tail -1)
+e_back=$(cut -d, -f12 "$TMP/sel-mean_speed_with_backlog/progress.csv" | tail -1)
+if python3 -c "import sys; sys.exit(not 0 < $e_back < $e_paper)" &&
+   grep -q '"selected_by": "mean_speed_with_backlog"' "$TMP/sel-mean_speed_with_backlog/best.json" &&
+   grep -q '"selected_by": "mean_speed"' "$TMP/sel-paper/best.json"; then
+  echo "ok: select_by ranks merge by the backlog-inclusive speed ($e_back < $e_paper)"
+else
+  echo "FAIL: select_by: eval $e_back (with backlog) vs $e_paper (paper), best.json:"; cat "$TMP"/sel-*/best.json
+  fails=$((fails+1))
+fi
+
 # Same seed, same result; another seed, another result.
 h1=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/a" --json | grep state_hash)
 h2=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/b" --json | grep state_hash)

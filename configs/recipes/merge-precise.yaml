@@ -11,3 +11,7 @@ train:
   # Returns in the hundreds at gamma 0.999 are too large for the value network to fit in a quick
   # budget (mean speed without this: -16 to -0 % vs all-HV on seed 0; with it +0 to +11 %).
   reward_scale: 0.01
+  # best.pt is the iteration whose evaluation ranks first. By the paper's in-network speed a
+  # policy that holds the inflow outside the network ranks first (seeds 0 and 2 of the image
+  # runs kept 49-67 vehicles out); rank by the speed with the waiting vehicles at 0 instead.
+  select_by: mean_speed_with_backlog

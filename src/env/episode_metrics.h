@@ -35,6 +35,11 @@ struct EpisodeMetrics {
   double paper_value(const std::string& metric) const {
     return metric == "outflow" ? outflow_vph : mean_speed_mps;
   }
+  // paper_value, or the backlog-inclusive mean speed for "mean_speed_with_backlog".
+  double value(const std::string& metric) const {
+    return metric == "mean_speed_with_backlog" ? mean_speed_with_backlog_mps
+                                               : paper_value(metric);
+  }
 };
 
 // Stopped = slower than this (m/s): SUMO's halting threshold.

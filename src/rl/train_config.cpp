@@ -95,6 +95,10 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("iterations", T::kInt, &t.iterations, 1, 1e9, "training iterations");
   add("eval_every", T::kInt, &t.eval_every, 0, 1e9,
       "deterministic evaluation every N iterations (0: never)");
+  add("select_by", T::kChoice, &t.select_by, 0, 0,
+      "what the evaluation during training and best.pt rank by: paper (the environment's "
+      "metric) or mean_speed_with_backlog (waiting vehicles at speed 0)",
+      {"paper", "mean_speed_with_backlog"});
   add("eval_envs", T::kInt, &t.eval_envs, 1, 4096, "episodes per evaluation");
   add("seed", T::kInt, &t.seed, 0, 2147483647, "the run's seed (mtc train --seed)");
   return s;

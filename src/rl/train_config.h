@@ -71,6 +71,10 @@ struct TrainConfig {
   // the environment's evaluation setting (network randomisation off): progress.csv's
   // eval_metric. 0 = never (the reference had no evaluation during training).
   int eval_every = 0;
+  // What that evaluation (and so best.pt) ranks by: paper (the environment's reported
+  // metric) or mean_speed_with_backlog (vehicles waiting to enter count at speed 0, so a
+  // policy that holds traffic out of the network does not rank first; equal on loops).
+  std::string select_by = "paper";
   int eval_envs = 2;  // the reference stopped at 200 training iterations
   int seed = 0;
 };

@@ -111,9 +111,10 @@ void check_engine(const RunConfig& cfg, const TrainOptions& opt) {
   }
 }
 
-std::string best_json_text(int64_t iteration, double eval, const std::string& metric) {
+// selected_by: the metric the evaluations rank by (train.select_by resolved).
+std::string best_json_text(int64_t iteration, double eval, const std::string& selected_by) {
   return nlohmann::json{
-             {"iteration", iteration}, {"eval_metric_mean", eval}, {"paper_metric", metric}}
+             {"iteration", iteration}, {"eval_metric_mean", eval}, {"selected_by", selected_by}}
              .dump(2) +
          "\n";
 }
@@ -156,7 +157,8 @@ StartState read_start_state(const RunFiles& f, const RunConfig& cfg, const Train
 
 // best.pt must hold the checkpoint's best iteration: a kill after checkpoint.pt and before
 // best.pt (or best.json) landed is repaired here, as that iteration is checkpoint.pt itself.
-void reconcile_best(const RunFiles& f, const CheckpointMeta& m, const std::string& metric) {
+void reconcile_best(const RunFiles& f, const CheckpointMeta& m,
+                    const std::string& selected_by) {
   if (m.legacy || m.best_iteration == 0) return;
   int64_t have = -1;  // best.pt's iteration; -1 missing or damaged, -2 from before format 2
   try {
@@ -176,7 +178,7 @@ void reconcile_best(const RunFiles& f, const CheckpointMeta& m, const std::strin
                        m.best_iteration));
     return;
   }
-  const std::string text = best_json_text(m.best_iteration, m.best_eval, metric);
+  const std::string text = best_json_text(m.best_iteration, m.best_eval, selected_by);
   std::string old;
   try {
     old = io::read_file(f.best_json, "best.json");
@@ -187,7 +189,7 @@ void reconcile_best(const RunFiles& f, const CheckpointMeta& m, const std::strin
 
 // The first writes of a session, once every check has passed.
 void commit_start(const RunFiles& f, const RunConfig& cfg, const StartState& st,
-                  const std::string& metric) {
+                  const std::string& selected_by) {
   io::write_file_atomic(f.config, to_yaml(cfg), "run config");
   if (st.progress.dropped > 0) {
     warn(fmt::format("{}: dropped {} line(s) that are not rows of iterations 1..{}", f.progress,
@@ -196,7 +198,7 @@ void commit_start(const RunFiles& f, const RunConfig& cfg, const StartState& st,
   std::string old;
   if (fs::exists(f.progress)) old = io::read_file(f.progress, "progress log");
   if (old != st.progress.text) io::write_file_atomic(f.progress, st.progress.text, "progress log");
-  reconcile_best(f, st.meta, metric);
+  reconcile_best(f, st.meta, selected_by);
 }
 
 }  // namespace
@@ -228,7 +230,7 @@ struct Evaluation {
     RolloutStats es;
     rollout->collect(env::decisions_per_episode(cfg.env), 0, 0, true, batch, es);
     double sum = 0.0;
-    for (const auto& e : es.episodes) sum += e.metrics.paper_value(metric);
+    for (const auto& e : es.episodes) sum += e.metrics.value(metric);
     return es.episodes.empty() ? NAN : sum / static_cast<double>(es.episodes.size());
   }
 };
@@ -243,7 +245,8 @@ struct Session {
   Rollout& rollout;
   Evaluation& eval;
   const CheckpointHeader& identity;
-  std::string metric;
+  std::string metric;  // the paper's, for progress.csv
+  std::string select;  // what the evaluations and best.pt rank by
   CheckpointMeta meta;
   ProcessGroup* group = nullptr;  // null: one process
   SampleBatch mine;               // with a group: this rank's slice of the rollout
@@ -306,7 +309,7 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
   l.policy_loss = ps.policy_loss, l.vf_loss = ps.vf_loss, l.total_loss = ps.total_loss;
   l.sgd_steps = ps.steps, l.lr = lr, l.grad_norm = ps.grad_norm_max;
   if (s.eval.rollout && (it + 1) % s.cfg.train.eval_every == 0) {
-    l.eval_metric = s.eval.run(s.cfg, s.metric);
+    l.eval_metric = s.eval.run(s.cfg, s.select);
   }
   l.rollout_s = std::chrono::duration<double>(t1 - t0).count();
   l.update_s = std::chrono::duration<double>(t2 - t1).count();
@@ -346,7 +349,7 @@ void save_iteration(Session& s, const IterationLog& l, io::AppendFile& progress,
   // evaluations that want the selected policy (its iteration is in best.json too).
   if (improved) {
     io::write_file_atomic(s.files.best, bytes, "best checkpoint");
-    io::write_file_atomic(s.files.best_json, best_json_text(l.iteration, l.eval_metric, s.metric),
+    io::write_file_atomic(s.files.best_json, best_json_text(l.iteration, l.eval_metric, s.select),
                           "best.json");
   }
 }
@@ -412,6 +415,7 @@ TrainResult run_session(Session& s, const std::string& git_rev, const std::strin
                             {"env_steps", s.meta.env_steps},
                             {"train_seconds", s.meta.wall_s},
                             {"paper_metric", s.metric},
+                            {"selected_by", s.select},
                             {"last_paper_metric_mean", result.last.metric_mean},
                             {"last_episode_reward_mean", result.last.reward_mean},
                             {"weights_digest", result.weights_digest},
@@ -533,10 +537,11 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
   Evaluation eval(cfg, ppo.model(), opt.threads, lead);
   const CheckpointHeader identity = run_identity(cfg, spec, vec.num_slots(), ppo.model());
   const std::string metric = vec.env(0).scenario().paper_metric;
+  const std::string select = cfg.train.select_by == "paper" ? metric : cfg.train.select_by;
   StartState st;
   if (lead) {
     st = read_start_state(files, cfg, opt, ppo, identity);
-    commit_start(files, cfg, st, metric);
+    commit_start(files, cfg, st, select);
   }
   if (group) {
     // Rank 0's weights, Adam state, KL coefficient and counters (a new run's or the
@@ -545,7 +550,7 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
         lead ? checkpoint_bytes(ppo, st.meta, identity) : std::string(), "start state broadcast");
     if (!lead) st.meta = load_checkpoint_bytes(state, "rank 0's start state", ppo);
   }
-  Session s{cfg, opt, files, vec, ppo, rollout, eval, identity, metric, st.meta, group, {}};
+  Session s{cfg, opt, files, vec, ppo, rollout, eval, identity, metric, select, st.meta, group, {}};
   return run_session(s, git_rev, spec.model);
 }
 
