@@ -61,7 +61,9 @@ int quick_iterations(const std::string& env) {
   if (env == "ring") return 25;
   if (env == "figure_eight") return 40;
   if (env == "intersection") return 60;
-  if (env == "merge") return 30;
+  // merge: the image policy first holds the inflow out (in-network speed up, iterations
+  // 10-30) and lets it in again later (results/learning/README.md, "Merge: selection").
+  if (env == "merge") return 90;
   if (env == "bottleneck") return 20;
   return 20;
 }
