@@ -50,6 +50,9 @@ add_test(NAME run_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_tes
 # Distributed training over loopback: 2 ranks = 1 rank x 2 threads, kills, hangs, bad
 # rendezvous (docs/distributed.md).
 add_test(NAME distributed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/distributed_test.sh $<TARGET_FILE:mtc>)
+# Runs and sweep settings spread over ranks: reproduce and sweep --nproc 2 = one process,
+# a killed rank, a dead rank of a launcher's job.
+add_test(NAME distributed_jobs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/distributed_jobs_test.sh $<TARGET_FILE:mtc>)
 # Two hosts simulated by two network namespaces and a veth pair (skipped without root).
 add_test(NAME distributed_netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/distributed_netns_test.sh $<TARGET_FILE:mtc>)
 set_tests_properties(distributed_netns PROPERTIES SKIP_RETURN_CODE 77)

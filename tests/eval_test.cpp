@@ -173,6 +173,35 @@ TEST(EvalMetrics, WindowLengths) {
   }
 }
 
+// A distributed sweep sends its results as JSON (rl/work_queue.h): eval_result_from_json
+// undoes to_json byte for byte, lane-group queues (intersection), backlogs (merge) and a
+// NaN (written as null) included.
+TEST(EvalResults, JsonRoundTripIsExact) {
+  eval::EvalOptions o;
+  o.rollouts = 2;
+  for (const std::string env : {"intersection", "merge", "ring"}) {
+    rl::RunConfig c = tiny_config(env, "precise");
+    c.env.horizon_steps = 120;
+    eval::EvalResult r = eval::evaluate(c, eval::at_setting(c.env, {}), nullptr, o);
+    if (env == "ring") r.rollouts[1].episode_return = NAN;
+    const nlohmann::json j = eval::to_json(r);
+    const eval::EvalResult back = eval::eval_result_from_json(nlohmann::json::parse(j.dump()));
+    EXPECT_EQ(eval::to_json(back).dump(), j.dump()) << env;
+    EXPECT_EQ(back.rollouts.size(), 2u) << env;
+    EXPECT_EQ(back.stopped.size(), r.stopped.size()) << env;
+    if (env == "ring") EXPECT_TRUE(std::isnan(back.rollouts[1].episode_return));
+  }
+  {
+    bool present = false;
+    rl::RunConfig c = tiny_config("intersection", "precise");
+    c.env.horizon_steps = 120;
+    const eval::EvalResult r = eval::evaluate(c, eval::at_setting(c.env, {}), nullptr, o);
+    eval::east_west_queue(eval::eval_result_from_json(eval::to_json(r)), &present);
+    EXPECT_TRUE(present);  // the lane groups survive the round trip
+  }
+  EXPECT_THROW(eval::eval_result_from_json(nlohmann::json::object()), std::exception);
+}
+
 TEST(EvalMetrics, MomentsAreAcrossTheRollouts) {
   rl::RunConfig c = tiny_config("ring", "precise");
   c.env.randomize_network = false;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "dist_flags.h"
 #include "engine_flag.h"
 #include "eval/reproduce.h"
 
@@ -20,7 +21,11 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return s;
 }
 
-void run_reproduce(eval::ReproduceOptions o) {
+void run_reproduce(eval::ReproduceOptions o, const DistFlags& dist) {
+  bool launched = false;
+  const std::unique_ptr<rl::ProcessGroup> group = join_job(dist, &launched);
+  if (launched) return;
+  o.group = group.get();
   std::string cmd = fmt::format("mtc reproduce --budget {} --out {}", o.budget, o.out);
   if (!o.envs.empty()) cmd += " --envs " + join(o.envs, ",");
   cmd += fmt::format(" --threads {}", o.threads);
@@ -31,15 +36,17 @@ void run_reproduce(eval::ReproduceOptions o) {
   if (o.transfer_rollouts != 3) cmd += fmt::format(" --transfer-rollouts {}", o.transfer_rollouts);
   if (o.iterations > 0) cmd += fmt::format(" --iterations {}", o.iterations);
   for (const std::string& s : o.set) cmd += " --set " + s;
+  if (group) cmd += fmt::format(" --nproc {}", group->world());
   o.command = cmd;
   if (sumo_built()) o.sumo_engine = [] { return make_engine("sumo"); };
-  eval::reproduce(o);
+  run_as_rank(group.get(), [&] { eval::reproduce(o); });
 }
 
 }  // namespace
 
 void add_reproduce_command(CLI::App& app) {
   auto o = std::make_shared<eval::ReproduceOptions>();
+  auto dist = std::make_shared<DistFlags>();
   auto* cmd = app.add_subcommand(
       "reproduce",
       "train, evaluate and sweep image and precise policies, write figures and REPORT.md");
@@ -75,10 +82,13 @@ void add_reproduce_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000000))
       ->group("");
   cmd->add_option("--set", o->set, "config override for every run (smoke tests)")->group("");
-  cmd->callback([o, transfer, no_transfer] {
+  add_dist_flags(cmd, *dist,
+                 "the runs spread over them, each trained and evaluated by one; the same "
+                 "results as one process");
+  cmd->callback([o, dist, transfer, no_transfer] {
     if (*transfer && *no_transfer) throw CLI::ValidationError("--transfer and --no-transfer");
     if (*transfer || *no_transfer) o->transfer = *transfer ? 1 : 0;
-    run_reproduce(*o);
+    run_reproduce(*o, *dist);
   });
 }
 

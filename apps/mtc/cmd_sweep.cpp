@@ -6,14 +6,17 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.h"
+#include "dist_flags.h"
 #include "eval/evaluator.h"
 #include "eval/reproduce.h"
 #include "eval/results.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
+#include "rl/work_queue.h"
 #include "seed_flag.h"
 
 namespace mtc::app {
@@ -24,9 +27,14 @@ struct SweepFlags {
   int32_t rollouts = 10, threads = 1;
   uint64_t seed = 0;
   bool stochastic = false;
+  DistFlags dist;
 };
 
-void run_sweep_cmd(const SweepFlags& f) {
+// This process's share of the sweep (all of it without a job); rank 0 writes the files.
+void sweep_ranks_share(const SweepFlags& f, rl::ProcessGroup* group) {
+  std::optional<rl::WorkQueue> queue;
+  if (group) queue.emplace(group, "sweep");
+  const std::string who = group ? fmt::format("rank {}: ", group->rank()) : "";
   const rl::RunConfig cfg = eval::load_run(f.run);
   const auto policy = eval::load_policy(f.run, cfg, f.checkpoint);
   io::ensure_writable_dir(f.run);
@@ -35,12 +43,16 @@ void run_sweep_cmd(const SweepFlags& f) {
   o.threads = f.threads;
   o.seed = f.seed;
   o.stochastic = f.stochastic;
-  const bool tty = isatty(fileno(stderr));
-  const auto rows = eval::run_sweep(cfg, *policy, o, [&](size_t k, size_t n, const std::string& l) {
-    fmt::print(stderr, "{}sweep {} {}/{}: {}{}", tty ? "\r\033[K" : "", cfg.env.env, k + 1, n, l,
-               tty ? "" : "\n");
-  });
+  const bool tty = isatty(fileno(stderr)) && !group;  // ranks' lines interleave: no rewriting
+  const auto rows = eval::run_sweep(
+      cfg, *policy, o,
+      [&](size_t k, size_t n, const std::string& l) {
+        fmt::print(stderr, "{}{}sweep {} {}/{}: {}{}", tty ? "\r\033[K" : "", who, cfg.env.env,
+                   k + 1, n, l, tty ? "" : "\n");
+      },
+      queue ? &*queue : nullptr);
   if (tty) fmt::print(stderr, "\r\033[K");
+  if (group && group->rank() != 0) return;
   nlohmann::json j = {{"run", f.run},
                       {"env", cfg.env.env},
                       {"observation", cfg.env.observation},
@@ -63,6 +75,15 @@ void run_sweep_cmd(const SweepFlags& f) {
   fmt::print("wrote {}/sweep.csv, sweep.json{}\n", f.run, png.empty() ? "" : ", sweep_figure.png");
 }
 
+void run_sweep_cmd(const SweepFlags& f) {
+  bool launched = false;
+  const std::unique_ptr<rl::ProcessGroup> group = join_job(f.dist, &launched);
+  if (launched) return;
+  // A job of several ranks: the settings spread over them; rank 0 writes the files.
+  run_as_rank(group.get(), [&] { sweep_ranks_share(f, group.get()); });
+}
+
+
 }  // namespace
 
 void add_sweep_command(CLI::App& app) {
@@ -80,6 +101,8 @@ void add_sweep_command(CLI::App& app) {
                   "checkpoint.pt (the last iteration) or best.pt (best deterministic evaluation "
                   "during training)")
       ->check(CLI::IsMember({"checkpoint.pt", "best.pt"}));
+  add_dist_flags(cmd, f->dist,
+                 "the settings spread over them; the same files as one process");
   cmd->callback([f] { run_sweep_cmd(*f); });
 }
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "commands.h"
+#include "dist_flags.h"
 #include "engine_flag.h"
-#include "io/process_launch.h"
 #include "rl/process_group.h"
 #include "rl/run_flags.h"
 #include "rl/train_config.h"
@@ -29,11 +29,7 @@ struct TrainFlags {
   std::string out;
   int threads = 1;
   bool resume = false, quiet = false;
-  // Distributed training (docs/distributed.md).
-  int nproc = 1;
-  std::string store = "file";
-  int master_port = 0;
-  double dist_timeout = 300;
+  DistFlags dist;  // distributed training (docs/distributed.md)
 
   rl::RunFlags given() const {
     rl::RunFlags r = run;
@@ -44,38 +40,11 @@ struct TrainFlags {
   }
 };
 
-// --nproc N without a job around it: start the N ranks (this command again, each told its
-// rank) and wait for them.
-void launch_ranks(const TrainFlags& f) {
-  io::LaunchSpec l;
-  l.nproc = f.nproc;
-  l.argv = io::own_command_line();
-  l.grace_s = 10;
-  char dir[] = "/tmp/mtc-store-XXXXXX";
-  if (f.store == "tcp") {
-    const int port = f.master_port > 0 ? f.master_port : io::free_local_port();
-    l.env = {{"MASTER_ADDR", "127.0.0.1"}, {"MASTER_PORT", std::to_string(port)}};
-    l.unset = {"MTC_STORE_FILE"};
-  } else {
-    if (!::mkdtemp(dir)) throw std::runtime_error("cannot create a folder for the FileStore");
-    l.env = {{"MTC_STORE_FILE", std::string(dir) + "/store"}};
-    l.unset = {"MASTER_ADDR", "MASTER_PORT"};
-  }
-  const std::string failed = io::launch_local(l);
-  if (f.store != "tcp") std::filesystem::remove_all(dir);
-  if (!failed.empty()) throw std::runtime_error(failed);
-}
-
 void run_train(const TrainFlags& f) {
   scenarios::require_environment(f.run.env);
-  const std::optional<rl::DistSpec> job = rl::dist_spec_from_environment(f.dist_timeout);
-  if (f.nproc > 1 && !job) return launch_ranks(f);
-  if (job && f.nproc > 1 && job->world != f.nproc) {
-    throw std::invalid_argument(
-        fmt::format("--nproc {} inside a job of {} ranks (WORLD_SIZE)", f.nproc, job->world));
-  }
-  std::unique_ptr<rl::ProcessGroup> group;
-  if (job) group = std::make_unique<rl::ProcessGroup>(*job);
+  bool launched = false;
+  std::unique_ptr<rl::ProcessGroup> group = join_job(f.dist, &launched);
+  if (launched) return;
   const bool lead = !group || group->rank() == 0;
   const rl::RunFlags flags = f.given();
   rl::TrainOptions opt;
@@ -107,18 +76,7 @@ void run_train(const TrainFlags& f) {
     opt.engine_factory = [engine] { return make_engine(engine); };
   }
   rl::TrainResult r;
-  try {
-    r = rl::train(cfg, opt);
-  } catch (const std::exception& e) {
-    if (!group) throw;
-    // A rank of a failed job ends now: c10d's Gloo threads may still wait on a dead or hung
-    // peer, and tearing them down can block. The folder is as safe as after a SIGKILL
-    // (docs/reliability.md); the launcher or the scheduler sees the exit status.
-    const std::string what = e.what();
-    fmt::print(stderr, "mtc: {}\n", what.substr(0, what.find('\n')));
-    std::fflush(stderr);
-    std::_Exit(1);
-  }
+  run_as_rank(group.get(), [&] { r = rl::train(cfg, opt); });
   if (!lead) return;  // rank 0 speaks for the job
   fmt::print("trained {} iterations into {} (weights {})\n", r.iterations, opt.out,
              r.weights_digest);
@@ -150,22 +108,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--out", f->out, "run folder (default runs/<env>-<obs>-s<seed>)");
   cmd->add_flag("--resume", f->resume, "continue the run in --out from its last checkpoint");
   cmd->add_flag("--quiet", f->quiet, "no progress output");
-  cmd->add_option("--nproc", f->nproc,
-                  "processes on this host (data-parallel, the same weights as one process "
-                  "with the same train.sgd_shards); a launcher's RANK / WORLD_SIZE or "
-                  "SLURM_PROCID / SLURM_NTASKS join a job instead")
-      ->check(CLI::Range(1, 4096));
-  cmd->add_option("--store", f->store,
-                  "with --nproc: rendezvous through a FileStore (file) or a TCPStore on "
-                  "127.0.0.1 (tcp)")
-      ->check(CLI::IsMember({"file", "tcp"}));
-  cmd->add_option("--master-port", f->master_port,
-                  "with --nproc --store tcp: the TCPStore's port (default: a free one)")
-      ->check(CLI::Range(1, 65535));
-  cmd->add_option("--dist-timeout", f->dist_timeout,
-                  "seconds a rank waits for the others at start-up and at each exchange before "
-                  "the job fails naming the missing rank")
-      ->check(CLI::Range(0.1, 86400.0));
+  add_dist_flags(cmd, f->dist,
+                 "data-parallel, the same weights as one process with the same "
+                 "train.sgd_shards");
   add_engine_flag(cmd, f->run.engine);
   cmd->callback([f] { run_train(*f); });
 }

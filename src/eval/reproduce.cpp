@@ -18,6 +18,7 @@
 #include "io/machine.h"
 #include "io/output_dir.h"
 #include "rl/trainer.h"
+#include "rl/work_queue.h"
 #include "scenarios/registry.h"
 
 namespace mtc::eval {
@@ -213,9 +214,10 @@ namespace {
 
 struct Stage {
   int k = 0, n = 0;
+  std::string who;  // "rank r: " in a job of several ranks
   void say(const std::string& what) {
     ++k;
-    fmt::print(stderr, "reproduce [{}/{}] {}\n", k, n, what);
+    fmt::print(stderr, "reproduce {}[{}/{}] {}\n", who, k, n, what);
   }
 };
 
@@ -551,20 +553,33 @@ void reproduce(const ReproduceOptions& o) {
   }
   io::ensure_writable_dir(p.figs.string());
   io::ensure_writable_dir(p.runs.string());
-  for (const std::string& e : envs) {
-    p.st.n += static_cast<int>(observations_for(e).size()) * p.seeds * (sumo ? 3 : 2) + 1;
-  }
+  // Every (env, obs, seed) run is one job: train, evaluate and sweep, transfer.
+  struct Job {
+    std::string env, obs;
+    int seed;
+  };
+  std::vector<Job> jobs;
   for (const std::string& e : envs) {
     for (const std::string& obs : observations_for(e)) {
-      for (int s = 0; s < p.seeds; ++s) {
-        const fs::path dir = run_dir(p.runs, e, obs, s);
-        train_run(p, e, obs, s, dir);
-        evaluate_run(p, e, obs, s, dir);
-        if (sumo) transfer_run(p, e, obs, s, dir);
-      }
+      for (int s = 0; s < p.seeds; ++s) jobs.push_back({e, obs, s});
     }
-    figures_for(p, e);
   }
+  const int per_job = sumo ? 3 : 2;
+  rl::WorkQueue queue(o.group, "reproduce-runs");
+  if (queue.world() > 1) p.st.who = fmt::format("rank {}: ", queue.rank());
+  p.st.n = static_cast<int>(jobs.size()) * per_job + static_cast<int>(envs.size());
+  for (int64_t k; (k = queue.claim(static_cast<int64_t>(jobs.size()))) >= 0;) {
+    const Job& j = jobs[static_cast<size_t>(k)];
+    p.st.k = static_cast<int>(k) * per_job;  // the job's own stage numbers, whoever runs it
+    const fs::path dir = run_dir(p.runs, j.env, j.obs, j.seed);
+    train_run(p, j.env, j.obs, j.seed, dir);
+    evaluate_run(p, j.env, j.obs, j.seed, dir);
+    if (sumo) transfer_run(p, j.env, j.obs, j.seed, dir);
+  }
+  queue.finish(0);
+  if (!queue.lead()) return;  // rank 0 draws and writes for the job
+  p.st.k = static_cast<int>(jobs.size()) * per_job;
+  for (const std::string& e : envs) figures_for(p, e);
   write_report({&o, envs, p.seeds, p.transfer, sumo, p.out});
 }
 

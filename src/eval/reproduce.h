@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "rl/process_group.h"
+
 #include "env/engine.h"
 #include "eval/results.h"
 #include "rl/train_config.h"
@@ -63,6 +65,11 @@ struct ReproduceOptions {
   std::vector<std::string> set;  // --set overrides for every run (smoke runs)
   std::string recipes;           // recipes folder (empty: recipes_dir(), configs/recipes)
   std::string command;           // the command line, for REPORT.md
+  // A job of several ranks (mtc reproduce --nproc N, or a launcher): the (env, obs, seed)
+  // runs, each trained, evaluated and transferred by whichever rank claims it next
+  // (rl/work_queue.h); rank 0 then draws the figures and writes REPORT.md. The run folders
+  // must be on a file system every rank sees. Null: one process.
+  rl::ProcessGroup* group = nullptr;
 };
 
 // Training iterations per environment: quick (sized for two cores with the fast profile),

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "eval/protocol.h"
@@ -21,6 +22,12 @@ std::optional<nlohmann::json> read_json_file(const std::filesystem::path& p) {
 namespace {
 
 nlohmann::json moments_json(const env::Moments& m) { return {{"mean", m.mean}, {"std", m.std}}; }
+
+// JSON writes NaN as null.
+double number(const nlohmann::json& v) { return v.is_null() ? NAN : v.get<double>(); }
+env::Moments moments_from(const nlohmann::json& j) {
+  return {number(j.at("mean")), number(j.at("std"))};
+}
 
 }  // namespace
 
@@ -80,6 +87,50 @@ nlohmann::json to_json(const EvalResult& r) {
   return j;
 }
 
+EvalResult eval_result_from_json(const nlohmann::json& j) {
+  EvalResult r;
+  r.env = j.at("env").get<std::string>();
+  r.observation = j.at("observation").get<std::string>();
+  r.all_hv = j.at("controller").get<std::string>() == "all_hv";
+  r.stochastic = j.at("stochastic").get<bool>();
+  r.paper_metric = j.at("paper_metric").get<std::string>();
+  r.metric = {number(j.at("metric_mean")), number(j.at("metric_std"))};
+  r.mean_speed = moments_from(j.at("mean_speed"));
+  r.outflow = moments_from(j.at("outflow_vph"));
+  r.episode_return = moments_from(j.at("episode_return"));
+  r.backlog = moments_from(j.at("backlog_at_end"));
+  r.mean_speed_with_backlog = moments_from(j.at("mean_speed_with_backlog"));
+  r.speed_window_s = number(j.at("speed_window_s"));
+  r.outflow_window_s = number(j.at("outflow_window_s"));
+  r.vehicles = j.at("vehicles").get<int32_t>();
+  r.network_length_m = number(j.at("network_length_m"));
+  r.density_veh_per_km = number(j.at("density_veh_per_km"));
+  r.terminated = j.at("terminated").get<int32_t>();
+  r.stalled = j.at("stalled").get<int32_t>();
+  r.collisions = j.at("collisions").get<int64_t>();
+  for (const auto& [g, m] : j.at("stopped_at_end").items()) r.stopped.emplace_back(g, moments_from(m));
+  for (const auto& jr : j.at("rollouts")) {
+    RolloutResult rr;
+    rr.seed = jr.at("seed").get<uint64_t>();
+    rr.metric = number(jr.at("metric"));
+    rr.mean_speed_mps = number(jr.at("mean_speed_mps"));
+    rr.outflow_vph = number(jr.at("outflow_vph"));
+    rr.episode_return = number(jr.at("episode_return"));
+    rr.length = jr.at("length").get<int32_t>();
+    rr.terminated = jr.at("terminated").get<bool>();
+    rr.collisions = jr.at("collisions").get<int64_t>();
+    rr.inserted = jr.at("inserted").get<int64_t>();
+    rr.backlog = jr.at("backlog_at_end").get<int64_t>();
+    rr.mean_speed_with_backlog_mps = number(jr.at("mean_speed_with_backlog_mps"));
+    const std::string prefix = "stopped_";
+    for (const auto& [k, v] : jr.items()) {
+      if (k.rfind(prefix, 0) == 0) rr.stopped.emplace_back(k.substr(prefix.size()), v.get<int32_t>());
+    }
+    r.rollouts.push_back(std::move(rr));
+  }
+  return r;
+}
+
 std::string summary_line(const EvalResult& r) {
   const bool outflow = r.paper_metric == "outflow";
   std::string s = fmt::format(
@@ -101,16 +152,32 @@ std::string summary_line(const EvalResult& r) {
 
 std::vector<SweepRow> run_sweep(
     const rl::RunConfig& run, const Policy& policy, const EvalOptions& o,
-    const std::function<void(size_t, size_t, const std::string&)>& progress) {
+    const std::function<void(size_t, size_t, const std::string&)>& progress,
+    rl::WorkQueue* queue) {
   const std::vector<env::BaselineSetting> settings = sweep_settings(run.env.env);
-  std::vector<SweepRow> rows;
-  for (size_t k = 0; k < settings.size(); ++k) {
+  EvalOptions plain = o;
+  plain.record_time_space = plain.record_final_frame = false;
+  auto evaluate_setting = [&](size_t k) {
     if (progress) progress(k, settings.size(), settings[k].label);
     const env::EnvConfig c = at_setting(run.env, settings[k]);
-    EvalOptions plain = o;
-    plain.record_time_space = plain.record_final_frame = false;
-    SweepRow row{settings[k], evaluate(run, c, &policy, plain), evaluate(run, c, nullptr, plain)};
-    rows.push_back(std::move(row));
+    return SweepRow{settings[k], evaluate(run, c, &policy, plain), evaluate(run, c, nullptr, plain)};
+  };
+  std::vector<SweepRow> rows;
+  if (!queue) {
+    for (size_t k = 0; k < settings.size(); ++k) rows.push_back(evaluate_setting(k));
+    return rows;
+  }
+  const auto n = static_cast<int64_t>(settings.size());
+  for (int64_t k; (k = queue->claim(n)) >= 0;) {
+    const SweepRow row = evaluate_setting(static_cast<size_t>(k));
+    queue->put(k, nlohmann::json{{"policy", to_json(row.policy)}, {"all_hv", to_json(row.hv)}}.dump());
+  }
+  const std::vector<std::string> results = queue->finish(n);
+  if (!queue->lead()) return rows;
+  for (int64_t k = 0; k < n; ++k) {
+    const auto j = nlohmann::json::parse(results[static_cast<size_t>(k)]);
+    rows.push_back({settings[static_cast<size_t>(k)], eval_result_from_json(j.at("policy")),
+                    eval_result_from_json(j.at("all_hv"))});
   }
   return rows;
 }

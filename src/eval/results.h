@@ -9,6 +9,7 @@
 
 #include "env/baseline.h"
 #include "eval/evaluator.h"
+#include "rl/work_queue.h"
 
 namespace mtc::eval {
 
@@ -18,6 +19,9 @@ std::optional<nlohmann::json> read_json_file(const std::filesystem::path& p);
 // Everything in an EvalResult but the recorded time-space samples and final frame.
 // Deterministic: no timings or dates, so equal inputs give equal files.
 nlohmann::json to_json(const EvalResult& r);
+// to_json's inverse (without the recorded time-space samples and final frame): to_json of
+// the result is to_json's input again, byte for byte. Throws on a malformed object.
+EvalResult eval_result_from_json(const nlohmann::json& j);
 // "ring image: mean_speed 4.123 ± 0.051 (10 rollouts, last 100 s)" and so on.
 std::string summary_line(const EvalResult& r);
 // E/W vehicles stopped at the last step (intersection), -1 elsewhere.
@@ -31,9 +35,13 @@ struct SweepRow {
 // Evaluates policy and all-HV at every sweep setting of the run's environment (same seeds
 // for both, so each pair differs only by the control). progress(k, n, label) is called
 // before setting k.
+// With a queue (a job of several ranks, rl/work_queue.h): each rank evaluates the settings
+// it claims; rank 0 returns every row, in grid order, equal to one process's; the other
+// ranks an empty vector.
 std::vector<SweepRow> run_sweep(
     const rl::RunConfig& run, const Policy& policy, const EvalOptions& o,
-    const std::function<void(size_t, size_t, const std::string&)>& progress = nullptr);
+    const std::function<void(size_t, size_t, const std::string&)>& progress = nullptr,
+    rl::WorkQueue* queue = nullptr);
 
 // sweep.csv: env,observation,setting,x,density_veh_per_km,paper_metric,policy_mean,
 // policy_std,hv_mean,hv_std,gain_pct,policy_terminated,(intersection) queues.

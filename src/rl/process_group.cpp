@@ -131,6 +131,7 @@ void ProcessGroup::fail(const char* what, const std::string& cause) {
   // Which ranks had not reached this collective? Ask the store, briefly: a dead rank 0
   // takes the TCPStore with it.
   std::string culprits;
+  const std::lock_guard<std::mutex> lock(store_mutex_);
   try {
     impl_->store->setTimeout(std::chrono::milliseconds(2000));
     for (int r = 0; r < spec_.world; ++r) {
@@ -160,6 +161,7 @@ void ProcessGroup::run(const char* what, const std::function<void()>& collective
   ++seq_;
   try {
     const std::string at = std::to_string(seq_);
+    const std::lock_guard<std::mutex> lock(store_mutex_);
     impl_->store->set(at_key(spec_.rank), std::vector<uint8_t>(at.begin(), at.end()));
   } catch (const std::exception& e) {
     fail(what, e.what());
@@ -239,6 +241,43 @@ std::string ProcessGroup::broadcast(const std::string& mine, const char* what) {
   bytes_in_ += spec_.rank == 0 ? len : 0;
   bytes_out_ += len;
   return out;
+}
+
+void ProcessGroup::store_failed(const std::exception& e) {
+  throw std::runtime_error(fmt::format(
+      "rank {} of {}: {} ({})", spec_.rank, spec_.world,
+      spec_.master_addr.empty() ? "the FileStore is unreachable"
+                                : "rank 0 (it serves the TCPStore) is gone",
+      first_line(e.what())));
+}
+
+int64_t ProcessGroup::store_add(const std::string& key, int64_t delta) {
+  const std::lock_guard<std::mutex> lock(store_mutex_);
+  try {
+    return impl_->store->add(key, delta);
+  } catch (const std::exception& e) {
+    store_failed(e);
+  }
+}
+
+void ProcessGroup::store_set(const std::string& key, const std::string& value) {
+  const std::lock_guard<std::mutex> lock(store_mutex_);
+  try {
+    impl_->store->set(key, std::vector<uint8_t>(value.begin(), value.end()));
+  } catch (const std::exception& e) {
+    store_failed(e);
+  }
+}
+
+std::optional<std::string> ProcessGroup::store_get(const std::string& key) {
+  const std::lock_guard<std::mutex> lock(store_mutex_);
+  try {
+    if (!impl_->store->check({key})) return std::nullopt;
+    const std::vector<uint8_t> v = impl_->store->get(key);
+    return std::string(v.begin(), v.end());
+  } catch (const std::exception& e) {
+    store_failed(e);
+  }
 }
 
 }  // namespace mtc::rl

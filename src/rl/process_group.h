@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,13 @@ class ProcessGroup {
   // Rank 0's string on every rank (`mine` is ignored elsewhere).
   std::string broadcast(const std::string& mine, const char* what);
 
+  // The rendezvous store, for coordination beside the collectives (rl/work_queue.h). Safe
+  // from several threads. Failures throw one line naming the store.
+  int64_t store_add(const std::string& key, int64_t delta);
+  void store_set(const std::string& key, const std::string& value);
+  std::optional<std::string> store_get(const std::string& key);  // nullopt: not set (yet)
+  double timeout_s() const { return spec_.timeout_s; }
+
   // Bytes this rank sent into and received from collectives so far (the benchmark's
   // message sizes; the wire traffic of a ring all-gather is (world - 1) / world of `in`).
   uint64_t bytes_in() const { return bytes_in_; }
@@ -74,10 +82,13 @@ class ProcessGroup {
   void run(const char* what, const std::function<void()>& collective);
   [[noreturn]] void fail(const char* what, const std::string& cause);
 
+  [[noreturn]] void store_failed(const std::exception& e);
+
   struct Impl;  // c10d's store and Gloo group (their headers stay in process_group.cpp)
   DistSpec spec_;
   std::unique_ptr<Impl> impl_;
   uint64_t seq_ = 0, bytes_in_ = 0, bytes_out_ = 0;
+  std::mutex store_mutex_;  // c10d's store clients are not for concurrent calls
 };
 
 }  // namespace mtc::rl

@@ -255,10 +255,13 @@ struct Session {
 
 // Test hooks: MTC_TEST_KILL_AT_ITERATION=N SIGKILLs the process half-way through iteration N
 // (after its rollout), MTC_TEST_HANG_AT_ITERATION=N makes it stop there for good; with
-// MTC_TEST_RANK=r only rank r does.
+// MTC_TEST_RANK=r only rank r does (of the training's own job, else of the job whose RANK
+// this process is: a one-process training inside `mtc reproduce --nproc`).
 void test_fault_hooks(const Session& s, int64_t it) {
   const char* rank = std::getenv("MTC_TEST_RANK");
-  if (rank && (!s.group || std::atoi(rank) != s.group->rank())) return;
+  const char* job_rank = std::getenv("RANK");
+  const int mine = s.group ? s.group->rank() : job_rank ? std::atoi(job_rank) : -1;
+  if (rank && std::atoi(rank) != mine) return;
   const char* kill_at = std::getenv("MTC_TEST_KILL_AT_ITERATION");
   if (kill_at && std::atoll(kill_at) == it + 1) ::kill(::getpid(), SIGKILL);
   const char* hang_at = std::getenv("MTC_TEST_HANG_AT_ITERATION");

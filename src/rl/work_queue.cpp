@@ -1,0 +1,107 @@
+#include "rl/work_queue.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <stdexcept>
+
+namespace mtc::rl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+}  // namespace
+
+WorkQueue::WorkQueue(ProcessGroup* group, std::string name)
+    : group_(group), name_(std::move(name)) {
+  if (!group_) return;
+  heartbeat_ = std::thread([this] {
+    // A failing store is reported by the main thread's next call; the beat just stops.
+    try {
+      for (int64_t beat = 1; !stop_; ++beat) {
+        group_->store_set(key("alive", group_->rank()), std::to_string(beat));
+        for (int i = 0; i < 10 && !stop_; ++i) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+      }
+    } catch (const std::exception&) {
+    }
+  });
+}
+
+WorkQueue::~WorkQueue() {
+  stop_ = true;
+  if (heartbeat_.joinable()) heartbeat_.join();
+}
+
+std::string WorkQueue::key(const std::string& what, int64_t i) const {
+  return fmt::format("mtc-queue/{}/{}/{}", name_, what, i);
+}
+
+int64_t WorkQueue::claim(int64_t n) {
+  // store_add returns the counter after the add: the first claim gets 0.
+  const int64_t k = group_ ? group_->store_add(key("next", 0), 1) - 1 : next_++;
+  return k < n ? k : -1;
+}
+
+void WorkQueue::put(int64_t k, const std::string& result) {
+  if (!group_) {
+    if (static_cast<int64_t>(local_.size()) <= k) local_.resize(static_cast<size_t>(k) + 1);
+    local_[static_cast<size_t>(k)] = result;
+    return;
+  }
+  group_->store_set(key("result", k), result);
+}
+
+void WorkQueue::wait_for(const std::string& what) {
+  const int world = group_->world();
+  std::vector<std::string> beat(static_cast<size_t>(world));
+  std::vector<Clock::time_point> seen(static_cast<size_t>(world), Clock::now());
+  for (;;) {
+    bool all = true;
+    for (int r = 0; r < world; ++r) {
+      if (group_->store_get(key(what, r))) continue;
+      all = false;
+      const std::string b = group_->store_get(key("alive", r)).value_or("");
+      if (b != beat[static_cast<size_t>(r)]) {
+        beat[static_cast<size_t>(r)] = b;
+        seen[static_cast<size_t>(r)] = Clock::now();
+      } else if (seconds_since(seen[static_cast<size_t>(r)]) > group_->timeout_s()) {
+        throw std::runtime_error(fmt::format(
+            "rank {} of {}: rank {} stopped its heartbeat for {:.0f} s before finishing its share "
+            "of {}: died or hung",
+            group_->rank(), world, r, group_->timeout_s(), name_));
+      }
+    }
+    if (all) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+}
+
+std::vector<std::string> WorkQueue::finish(int64_t n) {
+  std::vector<std::string> out;
+  if (!group_) {
+    out = local_;
+    out.resize(static_cast<size_t>(n));
+    return out;
+  }
+  group_->store_set(key("done", group_->rank()), "1");
+  wait_for("done");
+  if (!lead()) {
+    // Rank 0 may end (and, serving the TCPStore, take it along) only once every rank has
+    // seen that all are done.
+    group_->store_set(key("left", group_->rank()), "1");
+    return out;
+  }
+  for (int64_t k = 0; k < n; ++k) out.push_back(group_->store_get(key("result", k)).value_or(""));
+  // Rank 0's own "left" key, then everyone's.
+  group_->store_set(key("left", 0), "1");
+  wait_for("left");
+  return out;
+}
+
+}  // namespace mtc::rl
