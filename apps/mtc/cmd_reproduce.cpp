@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "dist_flags.h"
 #include "engine_flag.h"
+#include "test_hooks.h"
 #include "eval/reproduce.h"
 
 namespace mtc::app {
@@ -26,6 +27,7 @@ void run_reproduce(eval::ReproduceOptions o, const DistFlags& dist) {
   const std::unique_ptr<rl::ProcessGroup> group = join_job(dist, &launched);
   if (launched) return;
   o.group = group.get();
+  o.after_rollout = fault_hook_from_environment(group ? group->rank() : 0);
   std::string cmd = fmt::format("mtc reproduce --budget {} --out {}", o.budget, o.out);
   if (!o.envs.empty()) cmd += " --envs " + join(o.envs, ",");
   cmd += fmt::format(" --threads {}", o.threads);

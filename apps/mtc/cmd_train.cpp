@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "dist_flags.h"
 #include "engine_flag.h"
+#include "test_hooks.h"
 #include "rl/process_group.h"
 #include "rl/run_flags.h"
 #include "rl/train_config.h"
@@ -52,6 +53,7 @@ void run_train(const TrainFlags& f) {
   opt.threads = f.threads;
   opt.progress = !f.quiet && lead;
   opt.group = group.get();
+  opt.after_rollout = fault_hook_from_environment(group ? group->rank() : 0);
   rl::RunConfig cfg;
   if (f.resume) {
     if (f.out.empty()) throw std::invalid_argument("--resume needs --out <run folder>");

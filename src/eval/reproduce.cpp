@@ -297,6 +297,7 @@ void train_run(Pipeline& p, const std::string& e, const std::string& obs, int se
   t.out = dir.string();
   t.resume = fs::exists(dir / "config.yaml");
   t.threads = p.o.threads;
+  t.after_rollout = p.o.after_rollout;
   rl::train(cfg, t);
 }
 

@@ -70,6 +70,7 @@ struct ReproduceOptions {
   // (rl/work_queue.h); rank 0 then draws the figures and writes REPORT.md. The run folders
   // must be on a file system every rank sees. Null: one process.
   rl::ProcessGroup* group = nullptr;
+  std::function<void(int64_t)> after_rollout;  // every training's (rl::TrainOptions)
 };
 
 // Training iterations per environment: quick (sized for two cores with the fast profile),

@@ -1,13 +1,10 @@
 #include "rl/trainer.h"
 
 #include <fmt/format.h>
-#include <signal.h>
 #include <torch/torch.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -253,23 +250,6 @@ struct Session {
   bool lead() const { return !group || group->rank() == 0; }
 };
 
-// Test hooks: MTC_TEST_KILL_AT_ITERATION=N SIGKILLs the process half-way through iteration N
-// (after its rollout), MTC_TEST_HANG_AT_ITERATION=N makes it stop there for good; with
-// MTC_TEST_RANK=r only rank r does (of the training's own job, else of the job whose RANK
-// this process is: a one-process training inside `mtc reproduce --nproc`).
-void test_fault_hooks(const Session& s, int64_t it) {
-  const char* rank = std::getenv("MTC_TEST_RANK");
-  const char* job_rank = std::getenv("RANK");
-  const int mine = s.group ? s.group->rank() : job_rank ? std::atoi(job_rank) : -1;
-  if (rank && std::atoi(rank) != mine) return;
-  const char* kill_at = std::getenv("MTC_TEST_KILL_AT_ITERATION");
-  if (kill_at && std::atoll(kill_at) == it + 1) ::kill(::getpid(), SIGKILL);
-  const char* hang_at = std::getenv("MTC_TEST_HANG_AT_ITERATION");
-  if (hang_at && std::atoll(hang_at) == it + 1) {
-    for (;;) ::pause();
-  }
-}
-
 IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutStats& rstats) {
   const int64_t steps = steps_per_env(s.cfg);
   const int64_t episodes_per_env =
@@ -277,7 +257,7 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
   const auto t0 = std::chrono::steady_clock::now();
   s.rollout.collect(steps, static_cast<uint64_t>(it), it * episodes_per_env, false,
                     s.group ? s.mine : batch, rstats);
-  test_fault_hooks(s, it);
+  if (s.opt.after_rollout) s.opt.after_rollout(it + 1);
   std::vector<EpisodeResult> episodes;
   for (size_t i = 0; i < rstats.episodes.size(); ++i) {
     const env::FinishedEpisode& e = rstats.episodes[i];

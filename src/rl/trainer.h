@@ -32,6 +32,10 @@ struct TrainOptions {
   // does everything above with the folder (lock, config, checkpoints, logs, evaluation)
   // and sends the config and the start state to the others, which touch no file.
   ProcessGroup* group = nullptr;
+  // Called half-way through each iteration (after its rollout, before the update) with the
+  // iteration's number from 1: the fault-injection tests kill or hang a rank there
+  // (apps/mtc/test_hooks.h).
+  std::function<void(int64_t iteration)> after_rollout;
 };
 
 struct TrainResult {
