@@ -1,16 +1,20 @@
 // The SUMO backend run for real (libsumo in this process): every network builds and runs
 // without teleports or collisions, the State mirror is consistent, and the agreement
 // checks of issue 7: every environment's all-HV traffic within the issue's tolerances.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "backends/sumo/network_export.h"
 #include "backends/sumo/sumo_engine.h"
 #include "env/baseline.h"
 #include "scenarios/build.h"
+#include "sim/fnv.h"
 
 namespace mtc {
 namespace {
@@ -50,6 +54,22 @@ TEST(SumoExport, NodesEdgesAndConnectionsCoverTheNetwork) {
 }
 
 // One engine for the whole test (libsumo: one simulation per process).
+// The exported plain XML of every network, pinned: a refactoring of the export must keep
+// it byte for byte (a deliberate change updates the digests, printed on failure, and says
+// why in its commit).
+TEST(SumoExport, ExportedXmlIsPinned) {
+  const std::vector<std::pair<std::string, std::string>> golden = {
+      {"ring", "dc71fd5c853f037b"},         {"figure_eight", "168a55e4ae9a858a"},
+      {"intersection", "ff6a478ec410e836"}, {"merge", "b7a4fcae6474c640"},
+      {"bottleneck", "909317de0598ed95"}};
+  for (const auto& [env, digest] : golden) {
+    const sumo::NetworkExport x =
+        sumo::export_network(scenarios::build_scenario(env, all_hv(), 1).network);
+    const std::string all = x.nodes_xml + x.edges_xml + x.connections_xml;
+    EXPECT_EQ(fmt::format("{:016x}", sim::fnv1a(all.data(), all.size())), digest) << env;
+  }
+}
+
 TEST(SumoEngine, EveryNetworkRunsWithoutTeleportsOrCollisions) {
   sumo::SumoEngine engine;
   for (const char* env : {"ring", "figure_eight", "intersection", "merge", "bottleneck"}) {

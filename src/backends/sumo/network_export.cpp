@@ -110,19 +110,13 @@ std::string node_name_from_internal(std::string id) {
   return id;
 }
 
-}  // namespace
-
-NetworkExport export_network(const sim::Network& net) {
-  NetworkExport out;
-  const int32_t n_lanes = net.num_lanes();
-  out.sumo_lane.assign(n_lanes, "");
-  out.chain_of_lane.assign(n_lanes, -1);
-
-  // Edges: normal lanes grouped by edge id, in order of first appearance.
+// Normal lanes grouped by edge id, in order of first appearance; edge_of[lane] is its edge
+// (-1: internal), out.sumo_lane its SUMO lane id.
+std::vector<Edge> group_edges(const sim::Network& net, std::vector<int32_t>& edge_of,
+                              NetworkExport& out) {
   std::vector<Edge> edges;
   std::map<std::string, int32_t> edge_index;
-  std::vector<int32_t> edge_of(n_lanes, -1);
-  for (int32_t l = 0; l < n_lanes; ++l) {
+  for (int32_t l = 0; l < net.num_lanes(); ++l) {
     const sim::Lane& lane = net.lanes[l];
     if (lane.internal) continue;
     auto [it, fresh] = edge_index.emplace(lane.edge_id, static_cast<int32_t>(edges.size()));
@@ -142,10 +136,13 @@ NetworkExport export_network(const sim::Network& net) {
       }
     }
   }
+  return edges;
+}
 
-  // Link chains: normal lane -> internal lanes -> normal lane.
-  std::vector<int32_t> chain_of_link(net.links.size(), -1);
-  for (int32_t l = 0; l < n_lanes; ++l) {
+// Link chains: normal lane -> internal lanes -> normal lane, into out.chains and
+// out.chain_of_lane.
+void link_chains(const sim::Network& net, NetworkExport& out) {
+  for (int32_t l = 0; l < net.num_lanes(); ++l) {
     if (net.lanes[l].internal) continue;
     for (int32_t k = net.lanes[l].links.begin; k < net.lanes[l].links.end(); ++k) {
       LinkChain c;
@@ -161,69 +158,82 @@ NetworkExport export_network(const sim::Network& net) {
         x = net.links[net.lanes[x].links.begin].to_lane;
       }
       c.to_lane = x;
-      chain_of_link[k] = static_cast<int32_t>(out.chains.size());
       for (int32_t i : c.internal) out.chain_of_lane[i] = static_cast<int32_t>(out.chains.size());
       out.chains.push_back(std::move(c));
     }
   }
+}
 
-  // Nodes.
-  Nodes uf(2 * edges.size());
+struct Node {
+  std::string id;
+  std::vector<sim::Vec2> ends, hull_points;
+  bool zipper = false, junction = false;
+};
+
+// The nodes: edge ends (2 e: start, 2 e + 1: end) joined when a link chain or a conflict
+// connects them.
+struct NodeTable {
+  Nodes uf;
+  std::map<int32_t, Node> nodes;  // by union-find root
+  std::vector<int32_t> roots;     // in order of first appearance (deterministic ids)
+
+  explicit NodeTable(size_t endpoints) : uf(endpoints) {}
+  Node& at(int32_t endpoint) {
+    const int32_t r = uf.find(endpoint);
+    if (!nodes.count(r)) roots.push_back(r);
+    return nodes[r];
+  }
+  const std::string& id(int32_t endpoint) { return nodes[uf.find(endpoint)].id; }
+};
+
+NodeTable find_nodes(const sim::Network& net, const std::vector<Edge>& edges,
+                     const std::vector<int32_t>& edge_of, const NetworkExport& out) {
+  NodeTable t(2 * edges.size());
   for (const LinkChain& c : out.chains)
-    uf.unite(2 * edge_of[c.from_lane] + 1, 2 * edge_of[c.to_lane]);
+    t.uf.unite(2 * edge_of[c.from_lane] + 1, 2 * edge_of[c.to_lane]);
   for (size_t k = 0; k < net.links.size(); ++k) {
     const sim::Link& a = net.links[k];
     for (int32_t j = a.conflicts.begin; j < a.conflicts.end(); ++j) {
       const sim::Link& b = net.links[net.conflicts[j].other_link];
-      uf.unite(2 * edge_of[a.from_lane] + 1, 2 * edge_of[b.from_lane] + 1);
+      t.uf.unite(2 * edge_of[a.from_lane] + 1, 2 * edge_of[b.from_lane] + 1);
     }
   }
-  struct Node {
-    std::string id;
-    std::vector<sim::Vec2> ends, hull_points;
-    bool zipper = false, junction = false;
-  };
-  std::map<int32_t, Node> nodes;  // by union-find root
-  std::vector<int32_t> roots;     // in order of first appearance (deterministic ids)
-  auto node_at = [&](int32_t endpoint) -> Node& {
-    const int32_t r = uf.find(endpoint);
-    if (!nodes.count(r)) roots.push_back(r);
-    return nodes[r];
-  };
   for (size_t e = 0; e < edges.size(); ++e) {
     for (int side = 0; side < 2; ++side) {
-      Node& n = node_at(static_cast<int32_t>(2 * e) + side);
+      Node& n = t.at(static_cast<int32_t>(2 * e) + side);
       for (int32_t l : edges[e].lanes) {
         n.ends.push_back(side ? last_point(net, l) : first_point(net, l));
         add_lane_end(net, l, side == 1, n.hull_points);
       }
     }
   }
-  for (size_t k = 0; k < out.chains.size(); ++k) {
-    const LinkChain& c = out.chains[k];
-    Node& n = node_at(2 * edge_of[c.from_lane] + 1);
+  for (const LinkChain& c : out.chains) {
+    Node& n = t.at(2 * edge_of[c.from_lane] + 1);
     if (n.id.empty() && !c.internal.empty())
       n.id = node_name_from_internal(net.lanes[c.internal[0]].edge_id);
     n.junction |= c.internal_length_m > 1.0;
   }
   for (size_t k = 0; k < net.links.size(); ++k) {
     if (net.links[k].rule == sim::LinkRule::kZipper) {
-      node_at(2 * edge_of[net.links[k].from_lane] + 1).zipper = true;
+      t.at(2 * edge_of[net.links[k].from_lane] + 1).zipper = true;
     }
   }
   std::set<std::string> used;
-  for (int32_t r : roots) {
-    Node& n = nodes[r];
+  for (int32_t r : t.roots) {
+    Node& n = t.nodes[r];
     std::string base = n.id.empty() ? "n" + std::to_string(used.size()) : n.id;
     std::string id = base;
     for (int k = 1; used.count(id); ++k) id = base + "_" + std::to_string(k);
     n.id = id;
     used.insert(id);
   }
+  return t;
+}
 
-  out.nodes_xml = "<nodes>\n";
-  for (int32_t r : roots) {
-    const Node& n = nodes[r];
+std::string nodes_xml(const sim::Network& net, const NodeTable& t) {
+  std::string xml = "<nodes>\n";
+  for (int32_t r : t.roots) {
+    const Node& n = t.nodes.at(r);
     sim::Vec2 c{0, 0};
     for (const sim::Vec2& p : n.ends) c.x += p.x, c.y += p.y;
     c.x /= static_cast<double>(n.ends.size());
@@ -245,62 +255,90 @@ NetworkExport export_network(const sim::Network& net) {
       if (shape.empty()) shape = convex_hull(n.hull_points);
       a.emplace_back("shape", shape_attr(shape));
     }
-    out.nodes_xml += xml_element("node", a);
+    xml += xml_element("node", a);
   }
-  out.nodes_xml += "</nodes>\n";
+  return xml + "</nodes>\n";
+}
 
-  out.edges_xml = "<edges>\n";
+// An edge's priority: 3 with a major link, 1 with a minor one, else 2.
+int edge_priority(const sim::Network& net, const Edge& ed) {
+  int priority = 2;
+  for (int32_t l : ed.lanes) {
+    for (int32_t k = net.lanes[l].links.begin; k < net.lanes[l].links.end(); ++k) {
+      if (net.links[k].rule == sim::LinkRule::kMajor) priority = 3;
+      if (net.links[k].rule == sim::LinkRule::kMinor) priority = std::min(priority, 1);
+    }
+  }
+  return priority;
+}
+
+// The edge's line is the mean of its lane centres (all lanes have the same points, or only
+// their ends are used).
+std::vector<sim::Vec2> edge_line(const sim::Network& net, const Edge& ed) {
+  const sim::Lane& l0 = net.lanes[ed.lanes[0]];
+  bool same_points = true;
+  for (int32_t l : ed.lanes) same_points &= net.lanes[l].shape.count == l0.shape.count;
+  std::vector<sim::Vec2> line;
+  const int32_t n_pts = same_points ? l0.shape.count : 2;
+  for (int32_t i = 0; i < n_pts; ++i) {
+    sim::Vec2 p{0, 0};
+    for (int32_t l : ed.lanes) {
+      const sim::Range r = net.lanes[l].shape;
+      const int32_t idx = same_points ? r.begin + i : (i == 0 ? r.begin : r.end() - 1);
+      p.x += net.shape_points[idx].x, p.y += net.shape_points[idx].y;
+    }
+    p.x /= static_cast<double>(ed.lanes.size());
+    p.y /= static_cast<double>(ed.lanes.size());
+    line.push_back(p);
+  }
+  return line;
+}
+
+std::string edges_xml(const sim::Network& net, const std::vector<Edge>& edges, NodeTable& t) {
+  std::string xml = "<edges>\n";
   for (size_t e = 0; e < edges.size(); ++e) {
     const Edge& ed = edges[e];
     const sim::Lane& l0 = net.lanes[ed.lanes[0]];
-    int priority = 2;
-    for (int32_t l : ed.lanes) {
-      for (int32_t k = net.lanes[l].links.begin; k < net.lanes[l].links.end(); ++k) {
-        if (net.links[k].rule == sim::LinkRule::kMajor) priority = 3;
-        if (net.links[k].rule == sim::LinkRule::kMinor) priority = std::min(priority, 1);
-      }
-    }
-    // The edge's line is the mean of its lane centres (all lanes have the same points, or
-    // only their ends are used).
-    bool same_points = true;
-    for (int32_t l : ed.lanes) same_points &= net.lanes[l].shape.count == l0.shape.count;
-    std::vector<sim::Vec2> line;
-    const int32_t n_pts = same_points ? l0.shape.count : 2;
-    for (int32_t i = 0; i < n_pts; ++i) {
-      sim::Vec2 p{0, 0};
-      for (int32_t l : ed.lanes) {
-        const sim::Range r = net.lanes[l].shape;
-        const int32_t idx = same_points ? r.begin + i : (i == 0 ? r.begin : r.end() - 1);
-        p.x += net.shape_points[idx].x, p.y += net.shape_points[idx].y;
-      }
-      p.x /= static_cast<double>(ed.lanes.size());
-      p.y /= static_cast<double>(ed.lanes.size());
-      line.push_back(p);
-    }
-    out.edges_xml +=
-        xml_element("edge", {{"id", ed.id},
-                             {"from", nodes[uf.find(static_cast<int32_t>(2 * e))].id},
-                             {"to", nodes[uf.find(static_cast<int32_t>(2 * e + 1))].id},
-                             {"numLanes", std::to_string(ed.lanes.size())},
-                             {"speed", num(l0.speed_limit_mps)},
-                             {"priority", std::to_string(priority)},
-                             {"length", num(l0.length_m)},
-                             {"width", num(l0.width_m)},
-                             {"spreadType", "center"},
-                             {"shape", shape_attr(line)}});
+    xml += xml_element("edge", {{"id", ed.id},
+                                {"from", t.id(static_cast<int32_t>(2 * e))},
+                                {"to", t.id(static_cast<int32_t>(2 * e + 1))},
+                                {"numLanes", std::to_string(ed.lanes.size())},
+                                {"speed", num(l0.speed_limit_mps)},
+                                {"priority", std::to_string(edge_priority(net, ed))},
+                                {"length", num(l0.length_m)},
+                                {"width", num(l0.width_m)},
+                                {"spreadType", "center"},
+                                {"shape", shape_attr(edge_line(net, ed))}});
   }
-  out.edges_xml += "</edges>\n";
+  return xml + "</edges>\n";
+}
 
-  out.connections_xml = "<connections>\n";
-  for (const LinkChain& c : out.chains) {
+std::string connections_xml(const sim::Network& net, const std::vector<LinkChain>& chains) {
+  std::string xml = "<connections>\n";
+  for (const LinkChain& c : chains) {
     const sim::Lane& a = net.lanes[c.from_lane];
     const sim::Lane& b = net.lanes[c.to_lane];
-    out.connections_xml += xml_element("connection", {{"from", a.edge_id},
-                                                      {"to", b.edge_id},
-                                                      {"fromLane", std::to_string(a.lane_number)},
-                                                      {"toLane", std::to_string(b.lane_number)}});
+    xml += xml_element("connection", {{"from", a.edge_id},
+                                      {"to", b.edge_id},
+                                      {"fromLane", std::to_string(a.lane_number)},
+                                      {"toLane", std::to_string(b.lane_number)}});
   }
-  out.connections_xml += "</connections>\n";
+  return xml + "</connections>\n";
+}
+
+}  // namespace
+
+NetworkExport export_network(const sim::Network& net) {
+  NetworkExport out;
+  out.sumo_lane.assign(net.num_lanes(), "");
+  out.chain_of_lane.assign(net.num_lanes(), -1);
+  std::vector<int32_t> edge_of(net.num_lanes(), -1);
+  const std::vector<Edge> edges = group_edges(net, edge_of, out);
+  link_chains(net, out);
+  NodeTable nodes = find_nodes(net, edges, edge_of, out);
+  out.nodes_xml = nodes_xml(net, nodes);
+  out.edges_xml = edges_xml(net, edges, nodes);
+  out.connections_xml = connections_xml(net, out.chains);
   return out;
 }
 
