@@ -10,22 +10,16 @@
 
 namespace mtc::scenarios {
 
-Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
+namespace {
+
+// The two loops, their crossing and the closed route; returns the route's lanes in
+// driving order.
+std::vector<int32_t> figure_eight_network(const FigureEightDef& def, sim::NetworkBuilder& b) {
   const double r = def.radius_m;
   const double j = def.crossing_length_m / 2.0;
-  const int32_t n = def.num_hv + def.num_rv;
-  if (!(r > j + 1.0)) throw std::invalid_argument("figure eight radius must exceed the junction");
-  if (n <= 0) throw std::invalid_argument("figure eight needs at least one vehicle");
-  const double normal_length = 4.0 * r + 1.5 * std::numbers::pi * r * 2.0;
-  if (normal_length / n <= 5.0) {
-    throw std::invalid_argument("figure eight of radius " + std::to_string(r) + " m cannot hold " +
-                                std::to_string(n) + " vehicles");
-  }
   const double v = def.speed_limit_mps;
   const double pi = std::numbers::pi;
   const double arc_len = 1.5 * pi * r;
-
-  sim::NetworkBuilder b;
   // Driving order of the closed route; edge lengths are FLOW's explicit ones.
   const int32_t bottom = b.add_lane("bottom", 0, r, v, {{0, -r}, {0, -j}});
   const int32_t c_ns =
@@ -65,14 +59,11 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
   // The centre node's junction area (netconvert radius 3.1 m): a square around the crossing.
   b.add_junction_shape(
       {{-j, -1.6}, {-1.6, -j}, {1.6, -j}, {j, -1.6}, {j, 1.6}, {1.6, j}, {-1.6, j}, {-j, 1.6}});
+  return loop;
+}
 
-  Scenario sc;
-  sc.name = "figure_eight";
-  sc.network = b.build();
-  sc.params.dt_s = def.dt_s;
-  // FLOW drives these vehicles with speed mode 1, under which SUMO's minor-road crawl does
-  // not apply.
-  sc.params.minor_visibility_m = 0.0;
+// The HV and RV types as FLOW drives them here.
+std::vector<sim::VehicleType> figure_eight_types(const FigureEightDef& def) {
   sim::VehicleType hv = ring_human_type(def.hv_noise);
   hv.safe_decel_mps2 = 1.5;  // the reference's SUMO decel for these HVs
   sim::VehicleType rv = ring_robot_type(def.hv_noise, RvWarmup::kHuman);
@@ -88,16 +79,13 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
     t->sumo_cf = kSumoDefaultIdm;
     t->sumo_cf.decel_mps2 = t->safe_decel_mps2;
   }
-  sc.params.types = {hv, rv};
-  sc.warmup_steps = def.warmup_steps;
-  sc.horizon_steps = def.horizon_steps;
-  sc.paper_metric = "mean_speed";
-  sc.speed_window_s = def.horizon_steps * def.dt_s;
-  sc.outflow_window_s = def.horizon_steps * def.dt_s;
-  sc.loop_length_m = sc.network.routes[0].loop_length_m;
-  sc.initial = sim::make_state(sc.network, 2, n, seed);
+  return {hv, rv};
+}
 
-  // Uniform spacing over the normal lanes, in driving order from the start of "bottom".
+// n vehicles at uniform spacing over the normal lanes, in driving order from the start of
+// "bottom" (the last num_rv are the RVs).
+void place_vehicles(const FigureEightDef& def, const std::vector<int32_t>& loop, int32_t n,
+                    double normal_length, Scenario& sc) {
   std::vector<int32_t> normal_pos;  // route positions of non-internal lanes
   for (int32_t k = 0; k < static_cast<int32_t>(loop.size()); ++k) {
     if (!sc.network.lanes[loop[k]].internal) normal_pos.push_back(k);
@@ -122,6 +110,40 @@ Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
     spec.pos_m = x;
     sim::add_vehicle(sc.network, sc.initial, spec);
   }
+}
+
+}  // namespace
+
+Scenario build_figure_eight(const FigureEightDef& def, uint64_t seed) {
+  const double r = def.radius_m;
+  const double j = def.crossing_length_m / 2.0;
+  const int32_t n = def.num_hv + def.num_rv;
+  if (!(r > j + 1.0)) throw std::invalid_argument("figure eight radius must exceed the junction");
+  if (n <= 0) throw std::invalid_argument("figure eight needs at least one vehicle");
+  const double normal_length = 4.0 * r + 1.5 * std::numbers::pi * r * 2.0;
+  if (normal_length / n <= 5.0) {
+    throw std::invalid_argument("figure eight of radius " + std::to_string(r) + " m cannot hold " +
+                                std::to_string(n) + " vehicles");
+  }
+  sim::NetworkBuilder b;
+  const std::vector<int32_t> loop = figure_eight_network(def, b);
+  Scenario sc;
+  sc.name = "figure_eight";
+  sc.network = b.build();
+  sc.params.dt_s = def.dt_s;
+  // FLOW drives these vehicles with speed mode 1, under which SUMO's minor-road crawl does
+  // not apply.
+  sc.params.minor_visibility_m = 0.0;
+  sc.params.types = figure_eight_types(def);
+  sc.warmup_steps = def.warmup_steps;
+  sc.horizon_steps = def.horizon_steps;
+  sc.paper_metric = "mean_speed";
+  sc.speed_window_s = def.horizon_steps * def.dt_s;
+  sc.outflow_window_s = def.horizon_steps * def.dt_s;
+  sc.loop_length_m = sc.network.routes[0].loop_length_m;
+  sc.initial = sim::make_state(sc.network, 2, n, seed);
+
+  place_vehicles(def, loop, n, normal_length, sc);
   finish(sc);
   return sc;
 }

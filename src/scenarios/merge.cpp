@@ -6,13 +6,16 @@
 
 namespace mtc::scenarios {
 
-Scenario build_merge(const MergeDef& def, uint64_t seed) {
-  if (!(def.highway_inflow_vph >= 0.0) || !(def.ramp_inflow_vph >= 0.0)) {
-    throw std::invalid_argument("merge inflows must be >= 0");
-  }
+namespace {
+
+struct MergeRoutes {
+  int32_t highway, top, bottom;
+};
+
+// The lanes, links and merges; the three routes.
+MergeRoutes merge_network(const MergeDef& def, sim::NetworkBuilder& b) {
   const double v = def.speed_limit_mps;
   const double c45 = 0.70710678118654752;
-  sim::NetworkBuilder b;
   // Highway along y = 0; junctions of radius 10 around x = 150 and x = 350 (netconvert
   // gives 24.5 m internal lanes for the highway, 23.3 m for the ramps).
   const int32_t inflow_hw = b.add_lane("inflow_highway", 0, 100, v, {{-100, 0}, {0, 0}});
@@ -68,17 +71,12 @@ Scenario build_merge(const MergeDef& def, uint64_t seed) {
   const int32_t r_top = b.add_route("top_ramp", top_route);
   const int32_t r_bot =
       b.add_route("bottom_ramp", {inflow_bot, j_bot, bottom, j_center_ramp, center});
+  return {r_hw, r_top, r_bot};
+}
 
-  Scenario sc;
-  sc.name = "merge";
-  sc.network = b.build();
-  sc.params.dt_s = def.dt_s;
-  sim::VehicleType hv = sumo_idm_type("human", 5.0, def.hv_noise);
-  sim::VehicleType rv = hv;
-  rv.name = "rl";
-  sc.params.types = {hv, rv};
-
-  sim::Demand& d = sc.params.demand;
+// The highway flow (HVs and RVs) and the two ramps' HV flows, one insertion queue each.
+void merge_demand(const MergeDef& def, const MergeRoutes& r, sim::Demand& d) {
+  const int32_t r_hw = r.highway, r_top = r.top, r_bot = r.bottom;
   // all_hv keeps the RV flow (and so the departure times) but drives it with HVs.
   const double rv_rate = def.rv_share * def.highway_inflow_vph;
   sim::Flow f;
@@ -105,6 +103,27 @@ Scenario build_merge(const MergeDef& def, uint64_t seed) {
   f.queue = 2;
   f.name = "top_ramp_human";
   d.add_flow(f, {r_top});
+}
+
+}  // namespace
+
+Scenario build_merge(const MergeDef& def, uint64_t seed) {
+  if (!(def.highway_inflow_vph >= 0.0) || !(def.ramp_inflow_vph >= 0.0)) {
+    throw std::invalid_argument("merge inflows must be >= 0");
+  }
+  sim::NetworkBuilder b;
+  const MergeRoutes routes = merge_network(def, b);
+  const int32_t r_hw = routes.highway, r_top = routes.top, r_bot = routes.bottom;
+  Scenario sc;
+  sc.name = "merge";
+  sc.network = b.build();
+  sc.params.dt_s = def.dt_s;
+  sim::VehicleType hv = sumo_idm_type("human", 5.0, def.hv_noise);
+  sim::VehicleType rv = hv;
+  rv.name = "rl";
+  sc.params.types = {hv, rv};
+  sim::Demand& d = sc.params.demand;
+  merge_demand(def, routes, d);
 
   sc.warmup_steps = def.warmup_steps;
   sc.horizon_steps = def.horizon_steps;
