@@ -2,13 +2,23 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "scenarios/common.h"
 
 namespace mtc::scenarios {
 
-Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
-  if (!(def.inflow_vph >= 0.0)) throw std::invalid_argument("bottleneck inflow must be >= 0");
+namespace {
+
+// The normal lanes the rest of the builder refers to, and the four routes (one per lane of
+// edge 1).
+struct BottleneckLanes {
+  int32_t e1[4], e2[4], e3[4], e4[2], e5;
+  std::vector<int32_t> routes;
+};
+
+// Edges 1-3 of four lanes, zipper to edge 4 of two, zipper to edge 5 of one.
+BottleneckLanes bottleneck_network(const BottleneckDef& def, sim::NetworkBuilder& b) {
   const double v = def.speed_limit_mps;
   const double zl = def.zipper_length_m;
   // Lane centres: spread symmetrically about y = 0, lane 0 rightmost (southmost).
@@ -16,8 +26,9 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
   auto y2 = [](int k) { return -1.6 + 3.2 * k; };
   // Drawn x ranges (netconvert): edge 3 ends at 530, the zipper junctions span 530-570 and
   // 810-850; driving lengths are the edges' explicit ones.
-  sim::NetworkBuilder b;
-  int32_t e1[4], j2[4], e2[4], j3[4], e3[4], z4[4], e4[2], z5[2];
+  BottleneckLanes out;
+  int32_t(&e1)[4] = out.e1, (&e2)[4] = out.e2, (&e3)[4] = out.e3, (&e4)[2] = out.e4;
+  int32_t j2[4], j3[4], z4[4], z5[2];
   for (int k = 0; k < 4; ++k) {
     const std::string lane = "_" + std::to_string(k);
     e1[k] = b.add_lane("1", k, 100, v, {{0, y4(k)}, {100, y4(k)}});
@@ -32,7 +43,7 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
     e4[k] = b.add_lane("4", k, 280, v, {{570, y2(k)}, {810, y2(k)}});
     z5[k] = b.add_lane(":5_0" + lane, k, zl, v, {{810, y2(k)}, {850, 0}}, true);
   }
-  const int32_t e5 = b.add_lane("5", 0, 155, v, {{850, 0}, {985, 0}});
+  const int32_t e5 = out.e5 = b.add_lane("5", 0, 155, v, {{850, 0}, {985, 0}});
   int32_t zip4[4], zip5[2];
   for (int k = 0; k < 4; ++k) {
     b.connect(e1[k], j2[k]);
@@ -49,23 +60,17 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
   b.add_merge(zip4[0], zip4[1]);
   b.add_merge(zip4[2], zip4[3]);
   b.add_merge(zip5[0], zip5[1]);
-  std::vector<int32_t> routes;
   for (int k = 0; k < 4; ++k) {
-    routes.push_back(b.add_route("lane_" + std::to_string(k), {e1[k], j2[k], e2[k], j3[k], e3[k],
-                                                               z4[k], e4[k / 2], z5[k / 2], e5}));
+    out.routes.push_back(
+        b.add_route("lane_" + std::to_string(k),
+                    {e1[k], j2[k], e2[k], j3[k], e3[k], z4[k], e4[k / 2], z5[k / 2], e5}));
   }
+  return out;
+}
 
-  Scenario sc;
-  sc.name = "bottleneck";
-  sc.network = b.build();
-  sc.params.dt_s = def.dt_s;
-  for (const HvShare& h : kBottleneckHvMix) {
-    sc.params.types.push_back(sumo_idm_type(h.name, h.length_m, def.hv_noise));
-  }
-  sc.params.types.push_back(sumo_idm_type("rl", 5.0, def.hv_noise));
-  const int32_t rl_type = static_cast<int32_t>(sc.params.types.size()) - 1;
-
-  sim::Demand& d = sc.params.demand;
+// The five HV classes' flows and the RV flow, on every route.
+void bottleneck_demand(const BottleneckDef& def, const std::vector<int32_t>& routes,
+                       int32_t rl_type, sim::Demand& d) {
   // all_hv keeps the RV flow (and so the departure times) but drives it with passenger HVs.
   const double rv_rate = def.rv_share * def.inflow_vph;
   const double hv_rate = def.inflow_vph - rv_rate;
@@ -88,25 +93,23 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
     f.depart_lane = sim::DepartLane::kRandom;
     d.add_flow(f, routes);
   }
-  // The precise observation's lane segments: edges 1..5 split into 1, 3, 3, 3, 1 segments.
-  scenarios::LaneGroup seg{"obs_segments", {}, {}};
-  for (int k = 0; k < 4; ++k) seg.lanes.push_back(e1[k]), seg.segments.push_back(1);
-  for (int k = 0; k < 4; ++k) seg.lanes.push_back(e2[k]), seg.segments.push_back(3);
-  for (int k = 0; k < 4; ++k) seg.lanes.push_back(e3[k]), seg.segments.push_back(3);
-  for (int k = 0; k < 2; ++k) seg.lanes.push_back(e4[k]), seg.segments.push_back(3);
-  seg.lanes.push_back(e5), seg.segments.push_back(1);
-  sc.lane_groups.push_back(seg);
-  sc.warmup_steps = def.warmup_steps;
-  sc.horizon_steps = def.horizon_steps;
-  sc.paper_metric = "outflow";
-  sc.speed_window_s = 500.0;
-  sc.outflow_window_s = 500.0;
-  // Motorcycles (1.5 m) at 2.5 m gaps are the densest packing.
-  const int32_t capacity = capacity_for(sc.network, 4.0);
-  sc.initial = sim::make_state(sc.network, static_cast<int32_t>(sc.params.types.size()), capacity,
-                               seed, static_cast<int32_t>(d.flows.size()));
-  // One initial vehicle of each type (FLOW's uniform placement on edges 2-5, approximately):
-  // four side by side 5 m into edge 2, two at 96 m on edge 4.
+}
+
+// The precise observation's lane segments: edges 1..5 split into 1, 3, 3, 3, 1 segments.
+LaneGroup obs_segments(const BottleneckLanes& l) {
+  LaneGroup seg{"obs_segments", {}, {}};
+  for (int k = 0; k < 4; ++k) seg.lanes.push_back(l.e1[k]), seg.segments.push_back(1);
+  for (int k = 0; k < 4; ++k) seg.lanes.push_back(l.e2[k]), seg.segments.push_back(3);
+  for (int k = 0; k < 4; ++k) seg.lanes.push_back(l.e3[k]), seg.segments.push_back(3);
+  for (int k = 0; k < 2; ++k) seg.lanes.push_back(l.e4[k]), seg.segments.push_back(3);
+  seg.lanes.push_back(l.e5), seg.segments.push_back(1);
+  return seg;
+}
+
+// One initial vehicle of each type (FLOW's uniform placement on edges 2-5, approximately):
+// four side by side 5 m into edge 2, two at 96 m on edge 4.
+void place_initial(const BottleneckDef& def, const std::vector<int32_t>& routes, int32_t rl_type,
+                   uint64_t seed, Scenario& sc) {
   const int32_t types[6] = {0, 1, 2, 3, 4, def.all_hv ? 0 : rl_type};
   for (int k = 0; k < 6; ++k) {
     sim::VehicleSpec spec;
@@ -119,6 +122,37 @@ Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
     spec.speed_factor = initial_speed_factor(sc.params.types[types[k]], seed, k);
     sim::add_vehicle(sc.network, sc.initial, spec);
   }
+}
+
+}  // namespace
+
+Scenario build_bottleneck(const BottleneckDef& def, uint64_t seed) {
+  if (!(def.inflow_vph >= 0.0)) throw std::invalid_argument("bottleneck inflow must be >= 0");
+  sim::NetworkBuilder b;
+  const BottleneckLanes lanes = bottleneck_network(def, b);
+  Scenario sc;
+  sc.name = "bottleneck";
+  sc.network = b.build();
+  sc.params.dt_s = def.dt_s;
+  for (const HvShare& h : kBottleneckHvMix) {
+    sc.params.types.push_back(sumo_idm_type(h.name, h.length_m, def.hv_noise));
+  }
+  sc.params.types.push_back(sumo_idm_type("rl", 5.0, def.hv_noise));
+  const int32_t rl_type = static_cast<int32_t>(sc.params.types.size()) - 1;
+
+  sim::Demand& d = sc.params.demand;
+  bottleneck_demand(def, lanes.routes, rl_type, d);
+  sc.lane_groups.push_back(obs_segments(lanes));
+  sc.warmup_steps = def.warmup_steps;
+  sc.horizon_steps = def.horizon_steps;
+  sc.paper_metric = "outflow";
+  sc.speed_window_s = 500.0;
+  sc.outflow_window_s = 500.0;
+  // Motorcycles (1.5 m) at 2.5 m gaps are the densest packing.
+  const int32_t capacity = capacity_for(sc.network, 4.0);
+  sc.initial = sim::make_state(sc.network, static_cast<int32_t>(sc.params.types.size()), capacity,
+                               seed, static_cast<int32_t>(d.flows.size()));
+  place_initial(def, lanes.routes, rl_type, seed, sc);
   finish(sc);
   return sc;
 }
