@@ -21,134 +21,157 @@ double arg(int argc, char** argv, int i, double fallback) {
   return argc > i ? std::atof(argv[i]) : fallback;
 }
 
+constexpr int kSeeds = 10;
+using namespace mtc::probes;
+
+// The yielding controller (FOE_M DECIDE_M STOP_M) vs never yielding over the radii.
+int probe_figure_eight(int argc, char** argv) {
+  const double foe = arg(argc, argv, 2, 30), decide = arg(argc, argv, 3, 40),
+               stop = arg(argc, argv, 4, 6);
+  std::printf("radius_m,never_yields_mps,yields_mps,gain_pct,collisions\n");
+  for (double r = 18; r <= 32; r += 2) {
+    double base = 0, ctl = 0;
+    long coll = 0;
+    for (int s = 0; s < kSeeds; ++s) {
+      base += figure_eight_yield(r, 0, 0, 0, 1000 + s).mean_speed_mps;
+      const ProbeResult p = figure_eight_yield(r, foe, decide, stop, 1000 + s);
+      ctl += p.mean_speed_mps;
+      coll += p.collisions;
+    }
+    std::printf("%.0f,%.3f,%.3f,%+.1f,%ld\n", r, base / kSeeds, ctl / kSeeds,
+                100.0 * (ctl / base - 1.0), coll);
+  }
+  return 0;
+}
+
+int probe_figure_eight_explore(int /*argc*/, char** /*argv*/) {
+  // What a stochastic policy near the yielding controller would see (r = 25): the mean
+  // speed when it yields on only some approaches, and with exploration noise on top.
+  std::printf("yield_prob,noise_mps2,mean_speed_mps,std_mps,collisions\n");
+  const int n = 40;
+  for (const double noise : {0.0, 0.5, 1.0, 2.0}) {
+    for (const double p : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      double v = 0, v2 = 0;
+      long coll = 0;
+      for (int s = 0; s < n; ++s) {
+        const ProbeResult r = figure_eight_yield(25, 30, 40, 6, 1000 + s, p, noise);
+        v += r.mean_speed_mps, v2 += r.mean_speed_mps * r.mean_speed_mps;
+        coll += r.collisions;
+      }
+      const double m = v / n;
+      std::printf("%.2f,%.1f,%.3f,%.3f,%ld\n", p, noise, m,
+                  std::sqrt(std::max(0.0, v2 / n - m * m)), coll);
+    }
+  }
+  return 0;
+}
+
+int probe_figure_eight_reward(int /*argc*/, char** /*argv*/) {
+  // Which controllers the paper's desired-velocity reward prefers, beside their mean speed.
+  std::printf("controller,mean_speed_mps,episode_return\n");
+  auto row = [&](const char* name, auto run) {
+    double v = 0, ret = 0;
+    for (int s = 0; s < kSeeds; ++s) {
+      const ProbeResult p = run(1000 + s);
+      v += p.mean_speed_mps, ret += p.episode_return;
+    }
+    std::printf("%s,%.3f,%.1f\n", name, v / kSeeds, ret / kSeeds);
+  };
+  row("never_yields", [](uint64_t s) { return figure_eight_yield(25, 0, 0, 0, s); });
+  row("yields", [](uint64_t s) { return figure_eight_yield(25, 30, 40, 6, s); });
+  row("random_caps_mean0_std0.5",
+      [](uint64_t s) { return figure_eight_random_caps(25, 0.0, 0.5, s); });
+  row("constant_cap_7.5", [](uint64_t s) { return figure_eight_random_caps(25, 0.0, 0.0, s); });
+  return 0;
+}
+
+// RVs holding STOP_M before the junction for HOLD_S vs never holding.
+int probe_intersection(int argc, char** argv) {
+  const double stop = arg(argc, argv, 2, 30), hold = arg(argc, argv, 3, 5);
+  std::printf("controller,mean_speed_mps,ew_stopped,collisions\n");
+  for (const double h : {0.0, hold}) {
+    double speed = 0, ew = 0;
+    long coll = 0;
+    for (int s = 0; s < kSeeds; ++s) {
+      const ProbeResult p = intersection_hold(stop, h, 1000 + s);
+      speed += p.mean_speed_mps;
+      ew += p.ew_stopped;
+      coll += p.collisions;
+    }
+    std::printf("%s,%.3f,%.1f,%ld\n", h > 0 ? "hold" : "never_holds", speed / kSeeds, ew / kSeeds,
+                coll);
+  }
+  return 0;
+}
+
+int probe_merge(int /*argc*/, char** /*argv*/) {
+  // The paper's five inflow pairs; RVs slowing to V m/s in the last Z m before each merge.
+  std::printf(
+      "inflow_vph,ramp_vph,zone_m,target_mps,mean_speed_mps,base_mps,gain_pct,collisions,"
+      "episode_return,base_return\n");
+  const double pairs[5][2] = {{1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
+  for (const auto& fm : pairs) {
+    double base = 0, base_ret = 0;
+    for (int s = 0; s < kSeeds; ++s) {
+      const ProbeResult p = merge_slow(fm[0], fm[1], 0, 0, 1000 + s);
+      base += p.mean_speed_mps, base_ret += p.episode_return;
+    }
+    for (const double zone : {-1.0, 50.0, 100.0}) {
+      for (const double target : {5.0, 10.0, 15.0}) {
+        if (zone < 0 && target != 5.0) continue;
+        double v = 0, ret = 0;
+        long coll = 0;
+        for (int s = 0; s < kSeeds; ++s) {
+          const ProbeResult p = merge_slow(fm[0], fm[1], zone, target, 1000 + s);
+          v += p.mean_speed_mps, coll += p.collisions, ret += p.episode_return;
+        }
+        std::printf("%.0f,%.0f,%.0f,%.0f,%.3f,%.3f,%+.1f,%ld,%.1f,%.1f\n", fm[0], fm[1], zone,
+                    target, v / kSeeds, base / kSeeds, 100.0 * (v / base - 1.0), coll, ret / kSeeds,
+                    base_ret / kSeeds);
+      }
+    }
+  }
+  return 0;
+}
+
+// RV speed caps at the paper's two inflows (the outflow in mean_speed_mps's place).
+int probe_bottleneck(int /*argc*/, char** /*argv*/) {
+  std::printf("inflow_vph,rv_cap_mps,outflow_vph,collisions\n");
+  for (const double f : {2300.0, 2500.0}) {
+    for (const double cap : {4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 18.0, 23.0}) {
+      double out = 0;
+      long coll = 0;
+      for (int s = 0; s < kSeeds; ++s) {
+        const ProbeResult p = bottleneck_cap(f, cap, 1000 + s);
+        out += p.mean_speed_mps;
+        coll += p.collisions;
+      }
+      std::printf("%.0f,%.0f,%.1f,%ld\n", f, cap, out / kSeeds, coll);
+    }
+  }
+  return 0;
+}
+
+struct Probe {
+  const char* name;
+  int (*run)(int argc, char** argv);
+};
+constexpr Probe kProbes[] = {{"figure_eight", probe_figure_eight},
+                             {"figure_eight_explore", probe_figure_eight_explore},
+                             {"figure_eight_reward", probe_figure_eight_reward},
+                             {"intersection", probe_intersection},
+                             {"merge", probe_merge},
+                             {"bottleneck", probe_bottleneck}};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace mtc::probes;
-  const std::string env = argc > 1 ? argv[1] : "";
-  const int seeds = 10;
-  if (env == "figure_eight") {
-    const double foe = arg(argc, argv, 2, 30), decide = arg(argc, argv, 3, 40),
-                 stop = arg(argc, argv, 4, 6);
-    std::printf("radius_m,never_yields_mps,yields_mps,gain_pct,collisions\n");
-    for (double r = 18; r <= 32; r += 2) {
-      double base = 0, ctl = 0;
-      long coll = 0;
-      for (int s = 0; s < seeds; ++s) {
-        base += figure_eight_yield(r, 0, 0, 0, 1000 + s).mean_speed_mps;
-        const ProbeResult p = figure_eight_yield(r, foe, decide, stop, 1000 + s);
-        ctl += p.mean_speed_mps;
-        coll += p.collisions;
-      }
-      std::printf("%.0f,%.3f,%.3f,%+.1f,%ld\n", r, base / seeds, ctl / seeds,
-                  100.0 * (ctl / base - 1.0), coll);
-    }
-    return 0;
+  const std::string name = argc > 1 ? argv[1] : "";
+  std::string names;
+  for (const Probe& p : kProbes) {
+    if (name == p.name) return p.run(argc, argv);
+    names += std::string(names.empty() ? "" : "|") + p.name;
   }
-  if (env == "figure_eight_explore") {
-    // What a stochastic policy near the yielding controller would see (r = 25): the mean
-    // speed when it yields on only some approaches, and with exploration noise on top.
-    std::printf("yield_prob,noise_mps2,mean_speed_mps,std_mps,collisions\n");
-    const int n = 40;
-    for (const double noise : {0.0, 0.5, 1.0, 2.0}) {
-      for (const double p : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        double v = 0, v2 = 0;
-        long coll = 0;
-        for (int s = 0; s < n; ++s) {
-          const ProbeResult r = figure_eight_yield(25, 30, 40, 6, 1000 + s, p, noise);
-          v += r.mean_speed_mps, v2 += r.mean_speed_mps * r.mean_speed_mps;
-          coll += r.collisions;
-        }
-        const double m = v / n;
-        std::printf("%.2f,%.1f,%.3f,%.3f,%ld\n", p, noise, m,
-                    std::sqrt(std::max(0.0, v2 / n - m * m)), coll);
-      }
-    }
-    return 0;
-  }
-  if (env == "figure_eight_reward") {
-    // Which controllers the paper's desired-velocity reward prefers, beside their mean speed.
-    std::printf("controller,mean_speed_mps,episode_return\n");
-    auto row = [&](const char* name, auto run) {
-      double v = 0, ret = 0;
-      for (int s = 0; s < seeds; ++s) {
-        const ProbeResult p = run(1000 + s);
-        v += p.mean_speed_mps, ret += p.episode_return;
-      }
-      std::printf("%s,%.3f,%.1f\n", name, v / seeds, ret / seeds);
-    };
-    row("never_yields", [](uint64_t s) { return figure_eight_yield(25, 0, 0, 0, s); });
-    row("yields", [](uint64_t s) { return figure_eight_yield(25, 30, 40, 6, s); });
-    row("random_caps_mean0_std0.5",
-        [](uint64_t s) { return figure_eight_random_caps(25, 0.0, 0.5, s); });
-    row("constant_cap_7.5", [](uint64_t s) { return figure_eight_random_caps(25, 0.0, 0.0, s); });
-    return 0;
-  }
-  if (env == "intersection") {
-    const double stop = arg(argc, argv, 2, 30), hold = arg(argc, argv, 3, 5);
-    std::printf("controller,mean_speed_mps,ew_stopped,collisions\n");
-    for (const double h : {0.0, hold}) {
-      double speed = 0, ew = 0;
-      long coll = 0;
-      for (int s = 0; s < seeds; ++s) {
-        const ProbeResult p = intersection_hold(stop, h, 1000 + s);
-        speed += p.mean_speed_mps;
-        ew += p.ew_stopped;
-        coll += p.collisions;
-      }
-      std::printf("%s,%.3f,%.1f,%ld\n", h > 0 ? "hold" : "never_holds", speed / seeds, ew / seeds,
-                  coll);
-    }
-    return 0;
-  }
-  if (env == "merge") {
-    // The paper's five inflow pairs; RVs slowing to V m/s in the last Z m before each merge.
-    std::printf(
-        "inflow_vph,ramp_vph,zone_m,target_mps,mean_speed_mps,base_mps,gain_pct,collisions,"
-        "episode_return,base_return\n");
-    const double pairs[5][2] = {{1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
-    for (const auto& fm : pairs) {
-      double base = 0, base_ret = 0;
-      for (int s = 0; s < seeds; ++s) {
-        const ProbeResult p = merge_slow(fm[0], fm[1], 0, 0, 1000 + s);
-        base += p.mean_speed_mps, base_ret += p.episode_return;
-      }
-      for (const double zone : {-1.0, 50.0, 100.0}) {
-        for (const double target : {5.0, 10.0, 15.0}) {
-          if (zone < 0 && target != 5.0) continue;
-          double v = 0, ret = 0;
-          long coll = 0;
-          for (int s = 0; s < seeds; ++s) {
-            const ProbeResult p = merge_slow(fm[0], fm[1], zone, target, 1000 + s);
-            v += p.mean_speed_mps, coll += p.collisions, ret += p.episode_return;
-          }
-          std::printf("%.0f,%.0f,%.0f,%.0f,%.3f,%.3f,%+.1f,%ld,%.1f,%.1f\n", fm[0], fm[1], zone,
-                      target, v / seeds, base / seeds, 100.0 * (v / base - 1.0), coll, ret / seeds,
-                      base_ret / seeds);
-        }
-      }
-    }
-    return 0;
-  }
-  if (env == "bottleneck") {
-    std::printf("inflow_vph,rv_cap_mps,outflow_vph,collisions\n");
-    for (const double f : {2300.0, 2500.0}) {
-      for (const double cap : {4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 18.0, 23.0}) {
-        double out = 0;
-        long coll = 0;
-        for (int s = 0; s < seeds; ++s) {
-          const ProbeResult p = bottleneck_cap(f, cap, 1000 + s);
-          out += p.mean_speed_mps;
-          coll += p.collisions;
-        }
-        std::printf("%.0f,%.0f,%.1f,%ld\n", f, cap, out / seeds, coll);
-      }
-    }
-    return 0;
-  }
-  std::fprintf(stderr,
-               "usage: mtc_probe "
-               "figure_eight|figure_eight_explore|figure_eight_reward|intersection|bottleneck "
-               "[parameters]\n");
+  std::fprintf(stderr, "usage: mtc_probe %s [parameters]\n", names.c_str());
   return 2;
 }
