@@ -185,15 +185,8 @@ void write_train_results(const std::vector<Row>& rows, const std::string& dir,
   fmt::print("wrote {}\n", path);
 }
 
-void run_bench(const BenchOptions& o) {
-  if (o.engine == "both") {
-    run_engine_bench(o);
-    return;
-  }
-  const std::string machine = io::machine_name();
-  const std::string dir = (std::filesystem::path(o.results_dir) / machine).string();
-  io::ensure_writable_dir(dir);
-
+// The registered cases run through google-benchmark, collected as rows.
+std::vector<Row> run_cases(const BenchOptions& o) {
   if (o.train) {
     bench::register_train_cases();
   } else {
@@ -215,19 +208,47 @@ void run_bench(const BenchOptions& o) {
   collector.SetErrorStream(&quiet);
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::ClearRegisteredBenchmarks();
-
   require_rows(collector.rows.size(), o);
-  const std::string rev = io::git_revision();
-  const std::string when = io::utc_timestamp();
-  if (o.train) {
-    write_train_results(collector.rows, dir, o, machine, rev, when);
-    return;
+  return collector.rows;
+}
+
+// vs_sumo.csv: the cases that have a SUMO 1.15 time on this machine type, with the ratio.
+// Not in this process yet (the SUMO backend will time it in-process): ring from
+// ../shared/spec/DEPENDENCIES.md, bottleneck from tools/sumo_reference/time_bottleneck.sh
+// (libsumo, simulationStep only).
+std::string vs_sumo_csv(const std::vector<Row>& rows, const std::string& machine,
+                        const std::string& rev, const std::string& when, nlohmann::json& j) {
+  const std::vector<std::pair<std::string, double>> sumo = {{"ring_step", 27000.0},
+                                                            {"episode/bottleneck_2300", 2900.0},
+                                                            {"episode/bottleneck_2500", 2330.0}};
+  std::string csv =
+      "case,mtc_steps_per_s,sumo_1_15_steps_per_s,ratio,sumo_source,machine,git_rev,date\n";
+  for (const auto& [name, sumo_sps] : sumo) {
+    for (const Row& r : rows) {
+      if (r.name != name) continue;
+      const char* source = name == "ring_step"
+                               ? "DEPENDENCIES.md (libsumo)"
+                               : "tools/sumo_reference/time_bottleneck.sh (libsumo)";
+      csv += fmt::format("{},{:.0f},{:.0f},{:.1f},{},{},{},{}\n", name, r.steps_per_s, sumo_sps,
+                         r.steps_per_s / sumo_sps, source, machine, rev, when);
+      j["vs_sumo"].push_back({{"case", name},
+                              {"mtc_steps_per_s", r.steps_per_s},
+                              {"sumo_steps_per_s", sumo_sps},
+                              {"ratio", r.steps_per_s / sumo_sps}});
+    }
   }
+  return csv;
+}
+
+// ring.csv and vs_sumo.csv (the simulator's cases), then the table or --json.
+void write_sim_results(const std::vector<Row>& rows, const std::string& dir, const BenchOptions& o,
+                       const std::string& machine, const std::string& rev,
+                       const std::string& when) {
   std::string csv =
       "case,iterations,ns_per_iteration,steps_per_s,vehicle_steps_per_s,repetitions_best_of,"
       "machine,git_rev,date\n";
   nlohmann::json j = {{"machine", machine}, {"git_rev", rev}, {"date", when}, {"cases", {}}};
-  for (const Row& r : collector.rows) {
+  for (const Row& r : rows) {
     csv +=
         fmt::format("{},{},{:.2f},{:.0f},{:.0f},{},{},{},{}\n", r.name, r.iterations, r.ns_per_iter,
                     r.steps_per_s, r.vehicle_steps_per_s, o.repetitions, machine, rev, when);
@@ -237,40 +258,34 @@ void run_bench(const BenchOptions& o) {
                           {"steps_per_s", r.steps_per_s},
                           {"vehicle_steps_per_s", r.vehicle_steps_per_s}});
   }
-  // SUMO 1.15 on the same scenarios, this machine type. Not in this process yet (the SUMO
-  // backend will time it in-process): ring from ../shared/spec/DEPENDENCIES.md, bottleneck
-  // from tools/sumo_reference/time_bottleneck.sh (libsumo, simulationStep only).
-  const std::vector<std::pair<std::string, double>> sumo = {{"ring_step", 27000.0},
-                                                            {"episode/bottleneck_2300", 2900.0},
-                                                            {"episode/bottleneck_2500", 2330.0}};
-  std::string ratio_csv =
-      "case,mtc_steps_per_s,sumo_1_15_steps_per_s,ratio,sumo_source,machine,git_rev,date\n";
-  for (const auto& [name, sumo_sps] : sumo) {
-    for (const Row& r : collector.rows) {
-      if (r.name != name) continue;
-      const char* source = name == "ring_step"
-                               ? "DEPENDENCIES.md (libsumo)"
-                               : "tools/sumo_reference/time_bottleneck.sh (libsumo)";
-      ratio_csv += fmt::format("{},{:.0f},{:.0f},{:.1f},{},{},{},{}\n", name, r.steps_per_s,
-                               sumo_sps, r.steps_per_s / sumo_sps, source, machine, rev, when);
-      j["vs_sumo"].push_back({{"case", name},
-                              {"mtc_steps_per_s", r.steps_per_s},
-                              {"sumo_steps_per_s", sumo_sps},
-                              {"ratio", r.steps_per_s / sumo_sps}});
-    }
-  }
+  const std::string ratio_csv = vs_sumo_csv(rows, machine, rev, when, j);
   const std::string path = (std::filesystem::path(dir) / "ring.csv").string();
   write_results(path, csv, o);
   write_results((std::filesystem::path(dir) / "vs_sumo.csv").string(), ratio_csv, o);
   if (o.json) {
     fmt::print("{}\n", j.dump(2));
   } else {
-    for (const Row& r : collector.rows) {
+    for (const Row& r : rows) {
       fmt::print("{:<22} {:>12.1f} ns/iter  {:>14.0f} steps/s  {:>14.0f} vehicle-steps/s\n", r.name,
                  r.ns_per_iter, r.steps_per_s, r.vehicle_steps_per_s);
     }
     fmt::print("wrote {} and vs_sumo.csv\n", path);
   }
+}
+
+void run_bench(const BenchOptions& o) {
+  if (o.engine == "both") {
+    run_engine_bench(o);
+    return;
+  }
+  const std::string machine = io::machine_name();
+  const std::string dir = (std::filesystem::path(o.results_dir) / machine).string();
+  io::ensure_writable_dir(dir);
+  const std::vector<Row> rows = run_cases(o);
+  const std::string rev = io::git_revision();
+  const std::string when = io::utc_timestamp();
+  if (o.train) return write_train_results(rows, dir, o, machine, rev, when);
+  write_sim_results(rows, dir, o, machine, rev, when);
 }
 
 }  // namespace
