@@ -144,10 +144,8 @@ void NetworkBuilder::add_junction_shape(const std::vector<Vec2>& polygon) {
   net_.junction_points.insert(net_.junction_points.end(), polygon.begin(), polygon.end());
 }
 
-Network NetworkBuilder::build() {
-  Network net = std::move(net_);
-  // Links grouped by source lane (stable: insertion order within a lane is kept); the
-  // indices returned by connect() are remapped through `final_index`.
+std::vector<int32_t> NetworkBuilder::build_links(Network& net) const {
+  // Stable: insertion order within a lane is kept.
   std::vector<int32_t> order(pending_links_.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int32_t>(k);
   std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
@@ -163,21 +161,10 @@ Network NetworkBuilder::build() {
     final_index[k] = static_cast<int32_t>(net.links.size());
     net.links.push_back({p.from, p.to, p.rule, {0, 0}, p.wait_m});
   }
-  // Incoming links grouped by to_lane.
-  for (Lane& l : net.lanes) l.in_links = {0, 0};
-  for (size_t k = 0; k < net.links.size(); ++k) ++net.lanes[net.links[k].to_lane].in_links.count;
-  int32_t begin = 0;
-  for (Lane& l : net.lanes) {
-    l.in_links.begin = begin;
-    begin += l.in_links.count;
-    l.in_links.count = 0;
-  }
-  net.in_links.assign(net.links.size(), -1);
-  for (size_t k = 0; k < net.links.size(); ++k) {
-    Lane& to = net.lanes[net.links[k].to_lane];
-    net.in_links[to.in_links.begin + to.in_links.count++] = static_cast<int32_t>(k);
-  }
-  // Conflicts grouped by link.
+  return final_index;
+}
+
+void NetworkBuilder::build_conflicts(Network& net, const std::vector<int32_t>& final_index) const {
   std::vector<PendingConflict> conflicts = pending_conflicts_;
   for (PendingConflict& c : conflicts) {
     c.link = final_index[c.link];
@@ -193,35 +180,69 @@ Network NetworkBuilder::build() {
     ++link.conflicts.count;
     net.conflicts.push_back({c.other, c.dist, c.other_dist, c.half, c.other_half, c.merge});
   }
+}
+
+namespace {
+
+// Incoming links grouped by to_lane.
+void index_in_links(Network& net) {
+  for (Lane& l : net.lanes) l.in_links = {0, 0};
+  for (size_t k = 0; k < net.links.size(); ++k) ++net.lanes[net.links[k].to_lane].in_links.count;
+  int32_t begin = 0;
+  for (Lane& l : net.lanes) {
+    l.in_links.begin = begin;
+    begin += l.in_links.count;
+    l.in_links.count = 0;
+  }
+  net.in_links.assign(net.links.size(), -1);
+  for (size_t k = 0; k < net.links.size(); ++k) {
+    Lane& to = net.lanes[net.links[k].to_lane];
+    net.in_links[to.in_links.begin + to.in_links.count++] = static_cast<int32_t>(k);
+  }
+}
+
+// A route's lanes, offsets and links appended to the network's flat arrays; every step of
+// it (and the loop's closing step) must be a link.
+Route build_route(Network& net, const std::vector<int32_t>& lanes, const std::string& name,
+                  int32_t loop_to) {
+  Route route;
+  route.name = name;
+  route.loop_to = loop_to;
+  route.lanes = {static_cast<int32_t>(net.route_lanes.size()), static_cast<int32_t>(lanes.size())};
+  double offset = 0.0;
+  for (size_t k = 0; k < lanes.size(); ++k) {
+    const int32_t lane = lanes[k];
+    if (lane < 0 || lane >= net.num_lanes()) {
+      throw std::invalid_argument("route '" + route.name + "': lane index out of range");
+    }
+    const bool last = k + 1 == lanes.size();
+    const int32_t next = last ? (route.loop_to >= 0 ? lanes[route.loop_to] : -1) : lanes[k + 1];
+    if (next >= 0 && net.find_link(lane, next) < 0) {
+      throw std::invalid_argument("route '" + route.name + "': no link from lane '" +
+                                  net.lanes[lane].edge_id + "' to '" + net.lanes[next].edge_id +
+                                  "'");
+    }
+    net.route_lanes.push_back(lane);
+    net.route_offsets_m.push_back(offset);
+    net.route_links.push_back(next >= 0 ? net.find_link(lane, next) : -1);
+    offset += net.lanes[lane].length_m;
+  }
+  if (route.loop_to >= 0) {
+    route.loop_length_m = offset - net.route_offsets_m[route.lanes.begin + route.loop_to];
+  }
+  return route;
+}
+
+}  // namespace
+
+Network NetworkBuilder::build() {
+  Network net = std::move(net_);
+  const std::vector<int32_t> final_index = build_links(net);
+  index_in_links(net);
+  build_conflicts(net, final_index);
   for (size_t r = 0; r < pending_routes_.size(); ++r) {
-    const std::vector<int32_t>& lanes = pending_routes_[r];
-    Route route;
-    route.name = route_meta_[r].first;
-    route.loop_to = route_meta_[r].second;
-    route.lanes = {static_cast<int32_t>(net.route_lanes.size()),
-                   static_cast<int32_t>(lanes.size())};
-    double offset = 0.0;
-    for (size_t k = 0; k < lanes.size(); ++k) {
-      const int32_t lane = lanes[k];
-      if (lane < 0 || lane >= net.num_lanes()) {
-        throw std::invalid_argument("route '" + route.name + "': lane index out of range");
-      }
-      const bool last = k + 1 == lanes.size();
-      const int32_t next = last ? (route.loop_to >= 0 ? lanes[route.loop_to] : -1) : lanes[k + 1];
-      if (next >= 0 && net.find_link(lane, next) < 0) {
-        throw std::invalid_argument("route '" + route.name + "': no link from lane '" +
-                                    net.lanes[lane].edge_id + "' to '" + net.lanes[next].edge_id +
-                                    "'");
-      }
-      net.route_lanes.push_back(lane);
-      net.route_offsets_m.push_back(offset);
-      net.route_links.push_back(next >= 0 ? net.find_link(lane, next) : -1);
-      offset += net.lanes[lane].length_m;
-    }
-    if (route.loop_to >= 0) {
-      route.loop_length_m = offset - net.route_offsets_m[route.lanes.begin + route.loop_to];
-    }
-    net.routes.push_back(std::move(route));
+    net.routes.push_back(
+        build_route(net, pending_routes_[r], route_meta_[r].first, route_meta_[r].second));
   }
   return net;
 }

@@ -142,6 +142,11 @@ class NetworkBuilder {
   Network build();
 
  private:
+  // build()'s steps: links grouped by source lane (returns each connect() index's final
+  // index), then conflicts grouped by link.
+  std::vector<int32_t> build_links(Network& net) const;
+  void build_conflicts(Network& net, const std::vector<int32_t>& final_index) const;
+
   struct PendingLink {
     int32_t from, to;
     LinkRule rule;
