@@ -113,3 +113,9 @@ else()
   message(STATUS "fuzz targets skipped: MTC_FUZZ is OFF or clang++-14 / libclang-rt-14-dev "
                  "missing (bash scripts/install-deps.sh)")
 endif()
+# No function over 80 lines outside tests but those still listed (issue 16 goal 6).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME function_length
+         COMMAND ${Python3_EXECUTABLE} tools/lint/function_length.py --max 80
+                 --allow tools/lint/long_functions_allowed.txt src apps tools bench
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
