@@ -6,18 +6,14 @@
 
 #include "scenarios/build.h"
 #include "sim/rng.h"
+#include "sim/splitmix.h"
 #include "sim/step.h"
 
 namespace mtc::env {
 namespace {
 
-// SplitMix64: decorrelates (seed, episode) into a scenario seed.
-uint64_t mix(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+// Decorrelates (seed, episode) into a scenario seed.
+uint64_t mix(uint64_t x) { return sim::splitmix64(x); }
 
 }  // namespace
 

@@ -2,14 +2,13 @@
 
 #include <algorithm>
 
+#include "sim/splitmix.h"
+
 namespace mtc::env {
 namespace {
 
 uint64_t env_seed(uint64_t seed, int32_t i) {
-  uint64_t x = seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(i) + 1;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
+  return sim::splitmix64_finalize(seed * sim::kGoldenGamma + static_cast<uint64_t>(i) + 1);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "sim/splitmix.h"
+
 namespace mtc::eval {
 
 double density_veh_per_km(int vehicles, double length_m) {
@@ -22,11 +24,8 @@ std::vector<double> paper_ring_lengths_m() {
 
 uint64_t rollout_seed(uint64_t eval_seed, int32_t k) {
   // SplitMix64 over (salt, seed, k).
-  uint64_t x = (eval_seed ^ 0x5EEDE7A1C0FFEEull) * 0x9E3779B97F4A7C15ull +
-               static_cast<uint64_t>(k) * 0xD1B54A32D192ED03ull + 1;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
+  return sim::splitmix64_finalize((eval_seed ^ 0x5EEDE7A1C0FFEEull) * sim::kGoldenGamma +
+                                  static_cast<uint64_t>(k) * 0xD1B54A32D192ED03ull + 1);
 }
 
 std::vector<env::BaselineSetting> sweep_settings(std::string_view env) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "sim/fnv.h"
 
 namespace mtc::rl {
 namespace {
@@ -183,13 +184,10 @@ CheckpointMeta load_weights(const std::string& path, ActorCritic& model,
 }
 
 std::string weights_digest(ActorCritic& model) {
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = sim::kFnvOffsetBasis;
   for (const auto& p : model->parameters()) {
     auto c = p.detach().contiguous();
-    const auto* bytes = static_cast<const uint8_t*>(c.data_ptr());
-    for (size_t i = 0; i < static_cast<size_t>(c.nbytes()); ++i) {
-      h = (h ^ bytes[i]) * 1099511628211ull;
-    }
+    h = sim::fnv1a(c.data_ptr(), static_cast<size_t>(c.nbytes()), h);
   }
   return fmt::format("{:016x}", h);
 }

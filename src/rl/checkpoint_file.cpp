@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "io/config.h"
+#include "sim/fnv.h"
 
 namespace mtc::rl {
 namespace {
@@ -15,10 +16,9 @@ constexpr const char* kMagic = "mtc-checkpoint 2\n";
 constexpr const char* kChecksumTag = "fnv1a64 ";
 
 uint64_t fnv1a64(uint64_t h, const std::string& bytes) {
-  for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  return h;
+  return sim::fnv1a(bytes.data(), bytes.size(), h);
 }
-constexpr uint64_t kFnvBasis = 1469598103934665603ull;
+constexpr uint64_t kFnvBasis = sim::kFnvOffsetBasis;
 
 // JSON has no infinities: "no evaluation yet" is written as null.
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }

@@ -10,13 +10,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/fnv.h"
+
 namespace mtc::sumo {
 namespace fs = std::filesystem;
 namespace {
 
-uint64_t fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
+uint64_t fnv1a(const std::string& s, uint64_t h = sim::kFnvOffsetBasis) {
+  return sim::fnv1a(s.data(), s.size(), h);
 }
 
 std::string quoted(const std::string& p) {
