@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <torch/torch.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -24,34 +25,12 @@
 #include "rl/ppo.h"
 #include "rl/rollout.h"
 #include "rl/run_folder.h"
+#include "rl/train_log.h"
 
 namespace mtc::rl {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string duration(double s) {
-  if (!std::isfinite(s) || s < 0) return "--";
-  const auto t = static_cast<int64_t>(s);
-  if (t >= 3600) return fmt::format("{}h{:02}m", t / 3600, t / 60 % 60);
-  return fmt::format("{}m{:02}s", t / 60, t % 60);
-}
-
-void print_progress(const IterationLog& l, int64_t total, double eta_s, bool tty) {
-  const int width = 24;
-  const int filled = static_cast<int>(width * l.iteration / std::max<int64_t>(total, 1));
-  const std::string bar = std::string(filled, '=') + std::string(width - filled, ' ');
-  const std::string eval =
-      std::isnan(l.eval_metric) ? "" : fmt::format(" eval {:.4g}", l.eval_metric);
-  const std::string text = fmt::format(
-      "it {}/{} {:.0f} samples/s reward {:.4g} metric {:.4g}{} kl {:.3g} ETA {}", l.iteration,
-      total, l.samples_per_s, l.reward_mean, l.metric_mean, eval, l.kl, duration(eta_s));
-  if (tty) {
-    fmt::print(stderr, "\r\033[K[{}] {}", bar, text);
-  } else {
-    fmt::print(stderr, "train: {}\n", text);
-  }
-}
 
 void warn(const std::string& text) { fmt::print(stderr, "mtc: warning: {}\n", text); }
 
@@ -73,10 +52,6 @@ void check_engine(const RunConfig& cfg, const TrainOptions& opt) {
 }  // namespace
 
 namespace {
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 // Deterministic evaluation on the environment's evaluation setting, seeds apart from
 // training's.
@@ -179,26 +154,10 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
 // Log first, then checkpoint, then best.pt and best.json: a kill before checkpoint.pt lands
 // redoes the iteration on resume (keep_progress_rows drops its row); a kill after it is
 // repaired by reconcile_best, as checkpoint.pt then is the best iteration itself.
-void save_iteration(Session& s, const IterationLog& l, io::AppendFile& progress,
-                    io::EventWriter& events) {
+void save_iteration(Session& s, const IterationLog& l, TrainLog& log) {
   const bool improved = !std::isnan(l.eval_metric) && !(l.eval_metric <= s.meta.best_eval);
   if (improved) s.meta.best_eval = l.eval_metric, s.meta.best_iteration = l.iteration;
-  progress.append(progress_csv_row(l));
-  events.add_scalars(l.iteration, now_s(),
-                     {{"episode_reward_mean", static_cast<float>(l.reward_mean)},
-                      {"paper_metric_mean", static_cast<float>(l.metric_mean)},
-                      {"kl", static_cast<float>(l.kl)},
-                      {"kl_coeff", static_cast<float>(l.kl_coeff)},
-                      {"entropy", static_cast<float>(l.entropy)},
-                      {"policy_loss", static_cast<float>(l.policy_loss)},
-                      {"vf_loss", static_cast<float>(l.vf_loss)},
-                      {"total_loss", static_cast<float>(l.total_loss)},
-                      {"samples_per_s", static_cast<float>(l.samples_per_s)}});
-  if (!std::isnan(l.eval_metric)) {
-    events.add_scalars(l.iteration, now_s(),
-                       {{"eval_metric_mean", static_cast<float>(l.eval_metric)}});
-  }
-  events.flush();
+  log.record(l);
   const std::string bytes = save_checkpoint(s.files.ckpt, s.ppo, s.meta, s.identity);
   // best.pt: the checkpoint with the highest deterministic evaluation so far, for
   // evaluations that want the selected policy (its iteration is in best.json too).
@@ -212,13 +171,7 @@ int64_t parameter_count(ActorCritic& model) {
 }
 
 TrainResult run_session(Session& s, const std::string& git_rev, const std::string& model) {
-  std::unique_ptr<io::EventWriter> events;
-  std::unique_ptr<io::AppendFile> progress;
-  if (s.lead()) {
-    events = std::make_unique<io::EventWriter>(s.files.dir, now_s());
-    progress = std::make_unique<io::AppendFile>(s.files.progress, "progress log");
-  }
-  const bool tty = isatty(fileno(stderr));
+  TrainLog log(s.files.dir, s.files.progress, s.lead(), s.opt.progress && s.lead());
   const uint64_t bytes_before = s.group ? s.group->bytes_out() : 0;
   SampleBatch batch;
   RolloutStats rstats;
@@ -227,15 +180,15 @@ TrainResult run_session(Session& s, const std::string& git_rev, const std::strin
   int64_t session_iters = 0;
   for (int64_t it = s.meta.iteration; it < s.cfg.train.iterations; ++it) {
     const IterationLog l = run_iteration(s, it, batch, rstats);
-    if (s.lead()) save_iteration(s, l, *progress, *events);
+    if (s.lead()) save_iteration(s, l, log);
     session_s += l.rollout_s + l.update_s;
     ++session_iters;
     const double eta = session_s / static_cast<double>(session_iters) *
                        static_cast<double>(s.cfg.train.iterations - l.iteration);
-    if (s.opt.progress && s.lead()) print_progress(l, s.cfg.train.iterations, eta, tty);
+    log.show(l, s.cfg.train.iterations, eta);
     result.last = l;
   }
-  if (s.opt.progress && tty && s.lead()) fmt::print(stderr, "\n");
+  log.end();
   result.iterations = s.meta.iteration;
   result.weights_digest = weights_digest(s.ppo.model());
   int world = 1;
