@@ -55,12 +55,14 @@ train:
   minibatch: 512  # SGD minibatch size
   precision: fp32  # fp32, or bf16 for the SGD passes (fp32 master weights and Adam; see docs/training.md)
   sgd_shards: 2  # minibatch gradient in this many parts, run in parallel (0: 2 for cnn, 1 for mlp); results depend on it, not on --threads
+  rollout_blocks: 1  # rollout forward passes over this many fixed blocks of envs (1: one pass over all); results depend on it; N processes need a multiple of N
   channels_last: true  # fp32 SGD passes: convolutions in channels-last layout (faster here; changes rounding)
   fused_adam: true  # one fused, threaded pass for gradient sum + Adam + replica copies (false: libtorch's Adam; same formula, different rounding)
   engine: native  # the rollouts' simulator: native, or sumo (one env, no evaluations during training)
   episodes_per_batch: 6  # train batch = horizon x this
   envs: 6  # rollout environments
-  iterations: 30  # training iterations
+  iterations: 90  # training iterations
   eval_every: 2  # deterministic evaluation every N iterations (0: never)
+  select_by: mean_speed_with_backlog  # what the evaluation during training and best.pt rank by: paper (the environment's metric) or mean_speed_with_backlog (waiting vehicles at speed 0)
   eval_envs: 2  # episodes per evaluation
   seed: 1  # the run's seed (mtc train --seed)
