@@ -8,11 +8,31 @@ namespace mtc::scenarios {
 namespace {
 
 constexpr std::array<EnvironmentInfo, 5> kEnvironments = {{
-    {"ring", true, "one-lane ring road, 21 HVs + 1 RV, stop-and-go waves"},
-    {"figure_eight", true, "two loops joined by a crossing, 13 HVs + 1 RV"},
-    {"intersection", true, "one-lane 4-way priority junction with inflows"},
-    {"merge", true, "highway with two on-ramps"},
-    {"bottleneck", true, "heterogeneous 4-2-1 lane bottleneck"},
+    {"ring",
+     true,
+     "one-lane ring road, 21 HVs + 1 RV, stop-and-go waves",
+     EnvId::kRing,
+     {.length = true}},
+    {"figure_eight",
+     true,
+     "two loops joined by a crossing, 13 HVs + 1 RV",
+     EnvId::kFigureEight,
+     {.radius = true}},
+    {"intersection",
+     true,
+     "one-lane 4-way priority junction with inflows",
+     EnvId::kIntersection,
+     {}},
+    {"merge",
+     true,
+     "highway with two on-ramps",
+     EnvId::kMerge,
+     {.inflow = true, .ramp_inflow = true}},
+    {"bottleneck",
+     true,
+     "heterogeneous 4-2-1 lane bottleneck",
+     EnvId::kBottleneck,
+     {.inflow = true}},
 }};
 
 // Levenshtein distance, for "did you mean" hints on typos.
@@ -34,6 +54,20 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::span<const EnvironmentInfo> environments() { return kEnvironments; }
+
+const EnvironmentInfo* find_environment(std::string_view name) {
+  for (const EnvironmentInfo& e : kEnvironments) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+const EnvironmentInfo& environment(EnvId id) {
+  for (const EnvironmentInfo& e : kEnvironments) {
+    if (e.id == id) return e;
+  }
+  throw std::invalid_argument("environment id out of range");
+}
 
 const EnvironmentInfo& require_environment(std::string_view name) {
   std::string known;
