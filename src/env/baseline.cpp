@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "env/env_spec.h"
 #include "sim/step.h"
 
 namespace mtc::env {
@@ -20,55 +21,51 @@ Moments moments(const std::vector<double>& v) {
   return m;
 }
 
+std::vector<BaselineSetting> grid_settings(const GridSpec& g) {
+  std::vector<BaselineSetting> out;
+  for (const auto& [v, m] : g.points) {
+    BaselineSetting s;
+    switch (g.axis) {
+      case GridAxis::kRingLength:  // x: the density of the ring's 22 vehicles (veh/km)
+        s = {fmt::format("L={:.0f}", v), 1000.0 * 22 / v, {}};
+        s.overrides.ring_length_m = v;
+        break;
+      case GridAxis::kRadius:
+        s = {fmt::format("r={:.0f}", v), v, {}};
+        s.overrides.radius_m = v;
+        break;
+      case GridAxis::kSingle:
+        s = {"paper", 0.0, {}};
+        break;
+      case GridAxis::kInflowPair:
+        s = {fmt::format("F={:.0f}/M={:.0f}", v, m), v, {}};
+        s.overrides.inflow_vph = v;
+        s.overrides.ramp_inflow_vph = m;
+        break;
+      case GridAxis::kInflow:
+        s = {fmt::format("F={:.0f}", v), v, {}};
+        s.overrides.inflow_vph = v;
+        break;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
     std::string_view env, const scenarios::Overrides& common) {
   std::vector<std::pair<std::string, std::vector<BaselineSetting>>> grids;
-  std::vector<BaselineSetting> eval;
-  auto with = [&](BaselineSetting s) {
-    s.overrides.hv_noise = common.hv_noise;
-    s.overrides.all_hv = true;
-    return s;
-  };
-  if (env == "ring") {
-    for (int l = 290; l >= 210; l -= 10) {  // densities 75.9 .. 104.8 veh/km
-      BaselineSetting s{fmt::format("L={}", l), 22000.0 / l, {}};
-      s.overrides.ring_length_m = l;
-      eval.push_back(with(s));
+  const EnvironmentSpec* spec = find_environment_spec(env);
+  if (!spec) return {{"eval", {}}};
+  for (const GridSpec& g : spec->grids) {
+    if (g.name == "sweep") continue;  // sweep_settings' own grid (eval/protocol.h)
+    std::vector<BaselineSetting> settings = grid_settings(g);
+    for (BaselineSetting& s : settings) {
+      s.overrides.hv_noise = common.hv_noise;
+      s.overrides.all_hv = true;
     }
-  } else if (env == "figure_eight") {
-    for (int r = 18; r <= 32; r += 2) {
-      BaselineSetting s{fmt::format("r={}", r), static_cast<double>(r), {}};
-      s.overrides.radius_m = r;
-      eval.push_back(with(s));
-    }
-  } else if (env == "intersection") {
-    eval.push_back(with({"paper", 0.0, {}}));
-  } else if (env == "merge") {
-    const std::pair<int, int> pairs[] = {
-        {1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
-    for (auto [f, m] : pairs) {
-      BaselineSetting s{fmt::format("F={}/M={}", f, m), static_cast<double>(f), {}};
-      s.overrides.inflow_vph = f;
-      s.overrides.ramp_inflow_vph = m;
-      eval.push_back(with(s));
-    }
-  } else if (env == "bottleneck") {
-    for (int f : {2300, 2500}) {
-      BaselineSetting s{fmt::format("F={}", f), static_cast<double>(f), {}};
-      s.overrides.inflow_vph = f;
-      eval.push_back(with(s));
-    }
-    std::vector<BaselineSetting> curve;
-    for (int f = 1000; f <= 3500; f += 250) {
-      BaselineSetting s{fmt::format("F={}", f), static_cast<double>(f), {}};
-      s.overrides.inflow_vph = f;
-      curve.push_back(with(s));
-    }
-    grids.emplace_back("eval", std::move(eval));
-    grids.emplace_back("inflow_curve", std::move(curve));
-    return grids;
+    grids.emplace_back(std::string(g.name), std::move(settings));
   }
-  grids.emplace_back("eval", std::move(eval));
   return grids;
 }
 

@@ -37,6 +37,11 @@ struct BaselineRow {
   double max_backlog = 0.0;
 };
 
+struct GridSpec;
+
+// The settings of one of a spec's grids (env/env_spec.h), without hv_noise or all_hv.
+std::vector<BaselineSetting> grid_settings(const GridSpec& g);
+
 // The grids of the paper for `env`: "eval" (ring L 210..290, figure eight r 18..32,
 // intersection, the five merge pairs, bottleneck F 2300/2500) and, for the bottleneck,
 // "inflow_curve" (F 1000..3500). hv_noise, when set, applies to every setting.

@@ -6,167 +6,190 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "env/env_spec.h"
 #include "scenarios/registry.h"
 
 namespace mtc::env {
 
 EnvConfig default_config(const std::string& env) {
-  scenarios::require_environment(env);
+  const ConfigDefaults& d = environment_spec(env).defaults;
   EnvConfig c;
   c.env = env;
-  if (env == "ring") {
-    c.dt_s = 0.1, c.warmup_steps = 3000, c.horizon_steps = 3000;
-    c.action_range[0] = -1.0, c.action_range[1] = 1.0, c.slots = 1;
-    c.camera_radius_m = 28.75;
-  } else if (env == "figure_eight") {
-    c.dt_s = 0.1, c.warmup_steps = 750, c.horizon_steps = 1500;
-    c.action_range[0] = -3.0, c.action_range[1] = 3.0, c.slots = 1;
-    c.camera_radius_m = 21.25;
-    c.desired_velocity_mps = 10.0;
-  } else if (env == "intersection") {
-    c.dt_s = 0.1, c.warmup_steps = 0, c.horizon_steps = 400;
-    c.action_range[0] = -7.0, c.action_range[1] = 7.0, c.slots = 5;
-    c.camera_radius_m = 25.0, c.camera_mask = false, c.camera_fixed = true;
-    c.randomize_network = false;
-  } else if (env == "merge") {
-    c.dt_s = 0.5, c.warmup_steps = 0, c.horizon_steps = 750;
-    c.action_range[0] = -1.5, c.action_range[1] = 1.5, c.slots = 5;
-    c.camera_radius_m = 41.25;
-    c.inflow_vph = 1500.0, c.ramp_inflow_vph = 200.0;
-    c.desired_velocity_mps = 20.0;
-    c.randomize_network = false;
-  } else if (env == "bottleneck") {
-    c.dt_s = 0.5, c.warmup_steps = 40, c.horizon_steps = 1000;
-    c.action_kind = "speed_cap";
-    c.action_range[0] = 0.01, c.action_range[1] = 23.0, c.slots = 15;
-    c.camera_radius_m = 25.0;
-    c.inflow_vph = 2500.0;
-    c.randomize_network = false;
-  }
+  c.dt_s = d.dt_s, c.warmup_steps = d.warmup_steps, c.horizon_steps = d.horizon_steps;
+  c.action_kind = d.action_kind;
+  c.action_range[0] = d.action_range[0], c.action_range[1] = d.action_range[1];
+  c.slots = d.slots;
+  c.camera_radius_m = d.camera_radius_m, c.camera_mask = d.camera_mask;
+  c.camera_fixed = d.camera_fixed;
+  c.randomize_network = d.randomize_network;
+  c.inflow_vph = d.inflow_vph, c.ramp_inflow_vph = d.ramp_inflow_vph;
+  c.desired_velocity_mps = d.desired_velocity_mps;
   return c;
 }
 
-std::vector<io::ConfigField> config_schema(EnvConfig& c) {
-  using T = io::ConfigField::Type;
-  std::vector<io::ConfigField> s;
-  auto add = [&](std::string key, T type, void* target, double lo, double hi, std::string help,
-                 std::vector<std::string> choices = {}) {
-    s.push_back({std::move(key), type, target, lo, hi, std::move(choices), std::move(help)});
-  };
-  const std::string& e = c.env;
-  add("env", T::kChoice, &c.env, 0, 0, "environment name",
-      {"ring", "figure_eight", "intersection", "merge", "bottleneck"});
-  if (e == "ring") {
-    add("network.length_m", T::kDouble, &c.ring_length_m, 120, 10000,
-        "circumference when not randomised");
-    add("network.length_range_m", T::kIntRange, c.ring_length_range_m, 120, 10000,
-        "L ~ U{low..high} per reset");
+namespace {
+
+using T = io::ConfigField::Type;
+
+// Collects a schema's fields in the order they are added (to_yaml writes them so).
+struct Schema {
+  std::vector<io::ConfigField> fields;
+  void add(std::string key, T type, void* target, double lo, double hi, std::string help,
+           std::vector<std::string> choices = {}) {
+    fields.push_back({std::move(key), type, target, lo, hi, std::move(choices), std::move(help)});
   }
-  if (e == "figure_eight") {
-    add("network.radius_m", T::kDouble, &c.radius_m, 8, 1000, "loop radius when not randomised");
-    add("network.radius_range_m", T::kDoubleRange, c.radius_range_m, 8, 1000,
-        "r ~ U on a 0.1 m grid per reset");
+};
+
+// network.*: the scenario parameters the environment has (scenarios/registry.h).
+void network_keys(Schema& s, EnvConfig& c, const scenarios::ScenarioParams& p) {
+  if (p.length) {
+    s.add("network.length_m", T::kDouble, &c.ring_length_m, 120, 10000,
+          "circumference when not randomised");
+    s.add("network.length_range_m", T::kIntRange, c.ring_length_range_m, 120, 10000,
+          "L ~ U{low..high} per reset");
   }
-  if (e == "ring" || e == "figure_eight") {
-    add("network.randomize", T::kBool, &c.randomize_network, 0, 0,
-        "draw the network size per reset");
+  if (p.radius) {
+    s.add("network.radius_m", T::kDouble, &c.radius_m, 8, 1000, "loop radius when not randomised");
+    s.add("network.radius_range_m", T::kDoubleRange, c.radius_range_m, 8, 1000,
+          "r ~ U on a 0.1 m grid per reset");
   }
-  if (e == "merge" || e == "bottleneck") {
-    add("network.inflow_vph", T::kDouble, &c.inflow_vph, 0, 20000, "main inflow F (veh/h)");
+  if (p.length || p.radius) {
+    s.add("network.randomize", T::kBool, &c.randomize_network, 0, 0,
+          "draw the network size per reset");
   }
-  if (e == "merge")
-    add("network.ramp_inflow_vph", T::kDouble, &c.ramp_inflow_vph, 0, 20000, "each ramp M (veh/h)");
-  add("network.all_hv", T::kBool, &c.all_hv, 0, 0, "replace RVs by HVs (baselines)");
-  add("sim.dt_s", T::kDouble, &c.dt_s, 1e-3, 10, "simulation step (s)");
-  add("sim.warmup_steps", T::kInt, &c.warmup_steps, 0, 1e7,
-      "steps with every vehicle an HV, never returned");
-  add("sim.horizon_steps", T::kInt, &c.horizon_steps, 1, 1e7, "RL steps per episode");
-  add("sim.hv_noise", T::kDouble, &c.hv_noise, 0, 10,
-      "std of the HV acceleration noise (0: reference)");
-  if (e == "ring") {
-    add("sim.rv_warmup", T::kChoice, &c.rv_warmup, 0, 0, "how the RV drives during warm-up",
-        {"paper", "reference"});
+  if (p.inflow) {
+    s.add("network.inflow_vph", T::kDouble, &c.inflow_vph, 0, 20000, "main inflow F (veh/h)");
   }
-  add("action.kind", T::kChoice, &c.action_kind, 0, 0, "accel (m/s^2) or speed_cap (m/s)",
-      {"accel", "speed_cap"});
-  add("action.range", T::kDoubleRange, c.action_range, -100, 100, "bounds of each slot's action");
-  add("action.slots", T::kInt, &c.slots, 1, 64, "controlled RVs (FIFO)");
-  add("action.repeat", T::kInt, &c.action_repeat, 1, 1000,
-      "simulation steps each action holds for; their rewards add up (1: the paper)");
-  add("observation.kind", T::kChoice, &c.observation, 0, 0, "image, precise or position",
-      e == "ring" ? std::vector<std::string>{"image", "precise", "position"}
-                  : std::vector<std::string>{"image", "precise"});
-  add("observation.camera.radius_m", T::kDouble, &c.camera_radius_m, 1, 1000,
-      "mask radius (m); fixed view: half side");
-  add("observation.camera.mask", T::kBool, &c.camera_mask, 0, 0, "zero pixels outside the circle");
-  add("observation.camera.fixed", T::kBool, &c.camera_fixed, 0, 0,
-      "fixed view at the junction centre");
-  add("observation.camera.anchor", T::kChoice, &c.camera_anchor, 0, 0,
-      "centre the view on the RV's centre or its front bumper (reference)", {"center", "front"});
-  add("observation.history_frames", T::kInt, &c.history_frames, 1, 16,
-      "each view as its last K frames, newest first (paper: 1)");
-  add("observation.history_stride_steps", T::kInt, &c.history_stride_steps, 1, 1000,
-      "steps between the frames of the history");
-  if (e == "figure_eight") {
-    add("observation.precise_layout", T::kChoice, &c.precise_layout, 0, 0,
-        "precise observation: paper (every vehicle's speed and lap position) or ego (the RV's "
-        "next crossing and the foes approaching it; a switch for learning's sake)",
-        {"paper", "ego"});
+  if (p.ramp_inflow) {
+    s.add("network.ramp_inflow_vph", T::kDouble, &c.ramp_inflow_vph, 0, 20000,
+          "each ramp M (veh/h)");
   }
-  if (e == "bottleneck") {
-    add("observation.precise_outflow_window_s", T::kDouble, &c.precise_outflow_window_s, 0.1, 10000,
-        "precise observation's outflow window: paper 20 s, reference 10 s");
+  s.add("network.all_hv", T::kBool, &c.all_hv, 0, 0, "replace RVs by HVs (baselines)");
+}
+
+void sim_and_action_keys(Schema& s, EnvConfig& c, const scenarios::ScenarioParams& p) {
+  s.add("sim.dt_s", T::kDouble, &c.dt_s, 1e-3, 10, "simulation step (s)");
+  s.add("sim.warmup_steps", T::kInt, &c.warmup_steps, 0, 1e7,
+        "steps with every vehicle an HV, never returned");
+  s.add("sim.horizon_steps", T::kInt, &c.horizon_steps, 1, 1e7, "RL steps per episode");
+  s.add("sim.hv_noise", T::kDouble, &c.hv_noise, 0, 10,
+        "std of the HV acceleration noise (0: reference)");
+  if (p.length) {  // the ring: its RV's warm-up driver goes with its length
+    s.add("sim.rv_warmup", T::kChoice, &c.rv_warmup, 0, 0, "how the RV drives during warm-up",
+          {"paper", "reference"});
   }
-  if (e == "ring") {
-    add("reward.speed_weight", T::kDouble, &c.reward_speed_weight, 0, 100,
-        "paper 1, reference 0.2");
-    add("reward.accel_penalty", T::kDouble, &c.reward_accel_penalty, 0, 100,
-        "weight of mean |a_RV|");
+  s.add("action.kind", T::kChoice, &c.action_kind, 0, 0, "accel (m/s^2) or speed_cap (m/s)",
+        {"accel", "speed_cap"});
+  s.add("action.range", T::kDoubleRange, c.action_range, -100, 100, "bounds of each slot's action");
+  s.add("action.slots", T::kInt, &c.slots, 1, 64, "controlled RVs (FIFO)");
+  s.add("action.repeat", T::kInt, &c.action_repeat, 1, 1000,
+        "simulation steps each action holds for; their rewards add up (1: the paper)");
+}
+
+void observation_keys(Schema& s, EnvConfig& c, const EnvironmentSpec& spec) {
+  s.add("observation.kind", T::kChoice, &c.observation, 0, 0, "image, precise or position",
+        spec.position_observation ? std::vector<std::string>{"image", "precise", "position"}
+                                  : std::vector<std::string>{"image", "precise"});
+  s.add("observation.camera.radius_m", T::kDouble, &c.camera_radius_m, 1, 1000,
+        "mask radius (m); fixed view: half side");
+  s.add("observation.camera.mask", T::kBool, &c.camera_mask, 0, 0,
+        "zero pixels outside the circle");
+  s.add("observation.camera.fixed", T::kBool, &c.camera_fixed, 0, 0,
+        "fixed view at the junction centre");
+  s.add("observation.camera.anchor", T::kChoice, &c.camera_anchor, 0, 0,
+        "centre the view on the RV's centre or its front bumper (reference)", {"center", "front"});
+  s.add("observation.history_frames", T::kInt, &c.history_frames, 1, 16,
+        "each view as its last K frames, newest first (paper: 1)");
+  s.add("observation.history_stride_steps", T::kInt, &c.history_stride_steps, 1, 1000,
+        "steps between the frames of the history");
+  if (spec.precise_layout_choice) {
+    s.add("observation.precise_layout", T::kChoice, &c.precise_layout, 0, 0,
+          "precise observation: paper (every vehicle's speed and lap position) or ego (the RV's "
+          "next crossing and the foes approaching it; a switch for learning's sake)",
+          {"paper", "ego"});
   }
-  if (e == "figure_eight" || e == "merge") {
-    add("reward.kind", T::kChoice, &c.reward_kind, 0, 0,
-        e == "merge" ? "desired_velocity (paper: with the headway term below) or mean_speed (the "
-                       "paper's metric / v_des; a switch for learning's sake)"
-                     : "desired_velocity (paper) or mean_speed (the paper's metric / v_des, "
-                       "FLOW's evaluate reward)",
-        {"desired_velocity", "mean_speed"});
+  if (spec.precise == PreciseKind::kLaneSegments) {  // the layout with an outflow entry
+    s.add("observation.precise_outflow_window_s", T::kDouble, &c.precise_outflow_window_s, 0.1,
+          10000, "precise observation's outflow window: paper 20 s, reference 10 s");
   }
-  if (e == "figure_eight" || e == "merge") {
-    add("reward.desired_velocity_mps", T::kDouble, &c.desired_velocity_mps, 0.1, 100,
-        "figure eight: paper 10, reference 20; merge 20");
+}
+
+// reward.*: the weights of the environment's reward kind.
+void reward_keys(Schema& s, EnvConfig& c, const EnvironmentSpec& spec) {
+  const RewardKind r = spec.reward;
+  if (r == RewardKind::kWave) {
+    s.add("reward.speed_weight", T::kDouble, &c.reward_speed_weight, 0, 100,
+          "paper 1, reference 0.2");
+    s.add("reward.accel_penalty", T::kDouble, &c.reward_accel_penalty, 0, 100,
+          "weight of mean |a_RV|");
   }
-  if (e == "merge") {
-    add("reward.headway_weight", T::kDouble, &c.headway_weight, 0, 100,
-        "alpha of the headway term");
-    add("reward.headway_max_s", T::kDouble, &c.headway_max_s, 0, 100, "h_max of the headway term");
-    add("reward.clip_at_zero", T::kBool, &c.reward_clip_at_zero, 0, 0,
-        "reward = max(r, 0) (reference)");
+  if (!spec.reward_kind_help.empty()) {
+    s.add("reward.kind", T::kChoice, &c.reward_kind, 0, 0, std::string(spec.reward_kind_help),
+          {"desired_velocity", "mean_speed"});
   }
-  if (e == "intersection") {
-    add("reward.stop_penalty", T::kDouble, &c.stop_penalty, 0, 100, "per vehicle at a standstill");
+  if (r == RewardKind::kDesiredVelocity || r == RewardKind::kMergeHeadway) {
+    s.add("reward.desired_velocity_mps", T::kDouble, &c.desired_velocity_mps, 0.1, 100,
+          "figure eight: paper 10, reference 20; merge 20");
   }
-  if (e == "bottleneck") {
-    add("reward.outflow_window_s", T::kDouble, &c.outflow_window_s, 0.1, 10000,
-        "paper 10 s, reference 5 s");
-    add("reward.outflow_scale_vph", T::kDouble, &c.outflow_scale_vph, 1, 1e6,
-        "reward = outflow / scale");
+  if (r == RewardKind::kMergeHeadway) {
+    s.add("reward.headway_weight", T::kDouble, &c.headway_weight, 0, 100,
+          "alpha of the headway term");
+    s.add("reward.headway_max_s", T::kDouble, &c.headway_max_s, 0, 100,
+          "h_max of the headway term");
+    s.add("reward.clip_at_zero", T::kBool, &c.reward_clip_at_zero, 0, 0,
+          "reward = max(r, 0) (reference)");
   }
+  if (r == RewardKind::kDelay) {
+    s.add("reward.stop_penalty", T::kDouble, &c.stop_penalty, 0, 100,
+          "per vehicle at a standstill");
+  }
+  if (r == RewardKind::kOutflow) {
+    s.add("reward.outflow_window_s", T::kDouble, &c.outflow_window_s, 0.1, 10000,
+          "paper 10 s, reference 5 s");
+    s.add("reward.outflow_scale_vph", T::kDouble, &c.outflow_scale_vph, 1, 1e6,
+          "reward = outflow / scale");
+  }
+}
+
+// An unknown name's schema: no environment's own keys (loading it fails on the name).
+const EnvironmentSpec& no_environment() {
+  static const EnvironmentSpec s = [] {
+    EnvironmentSpec e{};
+    e.reward = RewardKind::kMeanSpeed;  // no environment's own reward: no reward.* keys
+    return e;
+  }();
   return s;
 }
 
+}  // namespace
+
+std::vector<io::ConfigField> config_schema(EnvConfig& c) {
+  const EnvironmentSpec* found = find_environment_spec(c.env);
+  const EnvironmentSpec& spec = found ? *found : no_environment();
+  const scenarios::ScenarioParams p =
+      found ? scenarios::environment(spec.id).params : scenarios::ScenarioParams{};
+  Schema s;
+  std::vector<std::string> names;
+  for (const scenarios::EnvironmentInfo& e : scenarios::environments()) names.emplace_back(e.name);
+  s.add("env", T::kChoice, &c.env, 0, 0, "environment name", std::move(names));
+  network_keys(s, c, p);
+  sim_and_action_keys(s, c, p);
+  observation_keys(s, c, spec);
+  reward_keys(s, c, spec);
+  return std::move(s.fields);
+}
+
 void check(const EnvConfig& c) {
-  if (c.observation == "position" && c.env != "ring") {
+  const EnvironmentSpec* spec = find_environment_spec(c.env);
+  if (c.observation == "position" && !(spec && spec->position_observation)) {
     throw std::invalid_argument("observation 'position' exists only for the ring");
   }
-  if (c.env == "bottleneck" && c.action_kind != "speed_cap") {
-    throw std::invalid_argument("the bottleneck's action is a speed cap (action.kind: speed_cap)");
-  }
-  // The ring's reward penalises the commanded acceleration, so its action must be one. The
-  // other environments' rewards do not read the action: a speed cap there is a deviation
-  // for learning's sake (docs/paper-vs-reference.md), the driver model then drives the RV.
-  if (c.env == "ring" && c.action_kind != "accel") {
-    throw std::invalid_argument(
-        "the ring's action is an acceleration (its reward penalises it): action.kind accel");
+  // The ring's reward penalises the commanded acceleration, so its action must be one; the
+  // bottleneck's is a speed cap. The other environments' rewards do not read the action: a
+  // speed cap there is a deviation for learning's sake (docs/paper-vs-reference.md), the
+  // driver model then drives the RV.
+  if (spec && !spec->required_action.empty() && c.action_kind != spec->required_action) {
+    throw std::invalid_argument(std::string(spec->required_action_error));
   }
   if (c.action_kind == "speed_cap" && c.action_range[0] <= 0.0) {
     throw std::invalid_argument("a speed cap range must be positive");
@@ -226,14 +249,16 @@ scenarios::Overrides scenario_overrides(const EnvConfig& c, double ring_length_m
   scenarios::Overrides o;
   o.hv_noise = c.hv_noise;
   o.all_hv = c.all_hv;
-  if (c.env == "ring") {
+  const scenarios::EnvironmentInfo* e = scenarios::find_environment(c.env);
+  const scenarios::ScenarioParams p = e ? e->params : scenarios::ScenarioParams{};
+  if (p.length) {
     o.ring_length_m = ring_length_m;
     o.rv_warmup = c.rv_warmup == "reference" ? scenarios::RvWarmup::kReferenceSumoIdm
                                              : scenarios::RvWarmup::kHuman;
   }
-  if (c.env == "figure_eight") o.radius_m = radius_m;
-  if (c.env == "merge" || c.env == "bottleneck") o.inflow_vph = c.inflow_vph;
-  if (c.env == "merge") o.ramp_inflow_vph = c.ramp_inflow_vph;
+  if (p.radius) o.radius_m = radius_m;
+  if (p.inflow) o.inflow_vph = c.inflow_vph;
+  if (p.ramp_inflow) o.ramp_inflow_vph = c.ramp_inflow_vph;
   return o;
 }
 

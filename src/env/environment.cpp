@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "env/env_spec.h"
 #include "scenarios/build.h"
 #include "sim/rng.h"
 #include "sim/step.h"
@@ -69,7 +70,7 @@ void Env::start_episode(int64_t episode) {
   sc.params.dt_s = cfg_.dt_s;
   sc.warmup_steps = cfg_.warmup_steps;
   sc.horizon_steps = cfg_.horizon_steps;
-  if (cfg_.env != "ring" && cfg_.env != "bottleneck") {
+  if (environment_spec(cfg_.env).metric_windows_span_rl_period) {
     sc.speed_window_s = sc.outflow_window_s = cfg_.horizon_steps * cfg_.dt_s;
   }
   s_ = sc.initial;

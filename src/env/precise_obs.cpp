@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "env/env_spec.h"
+
 namespace mtc::env {
 namespace {
 
@@ -88,13 +90,13 @@ void crossing_ego(const sim::Network& net, const scenarios::Scenario& sc, const 
 }  // namespace
 
 PreciseKind precise_kind(const EnvConfig& c) {
-  if (c.env == "ring")
-    return c.observation == "position" ? PreciseKind::kRingPosition : PreciseKind::kRingHeadway;
-  if (c.env == "figure_eight")
-    return c.precise_layout == "ego" ? PreciseKind::kCrossingEgo : PreciseKind::kAllVehicles;
-  if (c.env == "intersection") return PreciseKind::kApproaches;
-  if (c.env == "merge") return PreciseKind::kSlotNeighbours;
-  return PreciseKind::kLaneSegments;
+  const EnvironmentSpec* spec = find_environment_spec(c.env);
+  if (!spec) return PreciseKind::kLaneSegments;
+  // The spec's switches to the layouts beside the paper's: the ring's position-only
+  // observation and the figure eight's ego view.
+  if (spec->position_observation && c.observation == "position") return PreciseKind::kRingPosition;
+  if (spec->precise_layout_choice && c.precise_layout == "ego") return PreciseKind::kCrossingEgo;
+  return spec->precise;
 }
 
 int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc) {

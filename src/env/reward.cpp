@@ -4,18 +4,18 @@
 #include <cmath>
 #include <limits>
 
+#include "env/env_spec.h"
+
 namespace mtc::env {
 
 RewardKind reward_kind(const EnvConfig& c) {
-  if (c.env == "ring") return RewardKind::kWave;
-  if (c.env == "figure_eight") {
-    return c.reward_kind == "mean_speed" ? RewardKind::kMeanSpeed : RewardKind::kDesiredVelocity;
+  const EnvironmentSpec* spec = find_environment_spec(c.env);
+  if (!spec) return RewardKind::kOutflow;
+  // reward.kind exists where the spec documents it: mean_speed replaces the paper's reward.
+  if (!spec->reward_kind_help.empty() && c.reward_kind == "mean_speed") {
+    return RewardKind::kMeanSpeed;
   }
-  if (c.env == "intersection") return RewardKind::kDelay;
-  if (c.env == "merge") {
-    return c.reward_kind == "mean_speed" ? RewardKind::kMeanSpeed : RewardKind::kMergeHeadway;
-  }
-  return RewardKind::kOutflow;
+  return spec->reward;
 }
 
 double desired_velocity(const sim::State& s, double v_des) {

@@ -1,0 +1,206 @@
+#include "env/env_spec.h"
+
+#include <array>
+#include <stdexcept>
+
+namespace mtc::env {
+namespace {
+
+using scenarios::EnvId;
+
+// Points lo, lo + step, ... up to hi (step may be negative), each with no second value.
+std::vector<std::pair<double, double>> points(int lo, int hi, int step) {
+  std::vector<std::pair<double, double>> p;
+  for (int v = lo; step > 0 ? v <= hi : v >= hi; v += step) p.emplace_back(v, 0.0);
+  return p;
+}
+
+EnvironmentSpec ring() {
+  EnvironmentSpec s{};
+  s.id = EnvId::kRing;
+  s.defaults = {.dt_s = 0.1, .warmup_steps = 3000, .horizon_steps = 3000};
+  s.required_action = "accel";
+  s.required_action_error =
+      "the ring's action is an acceleration (its reward penalises it): action.kind accel";
+  s.reward = RewardKind::kWave;
+  s.precise = PreciseKind::kRingHeadway;
+  s.position_observation = true;
+  s.metric = PaperMetric::kMeanSpeed;
+  s.density_of_nominal_length = true;
+  // eval: L 290 .. 210 (densities 75.9 .. 104.8 veh/km); sweep: the lengths of the paper's
+  // Fig. 3 densities (eval/protocol.h paper_ring_lengths_m).
+  s.grids = {{"eval", GridAxis::kRingLength, points(290, 210, -10)},
+             {"sweep",
+              GridAxis::kRingLength,
+              {{290, 0}, {275, 0}, {259, 0}, {244, 0}, {232, 0}, {220, 0}, {210, 0}}}};
+  s.paper_gap_note = "same level (figure only)";
+  s.goal_share_of_precise = 0.98;
+  s.quick_iterations = 25;
+  s.records_time_space = true;
+  s.figure = FigureLayout::kLinesOverDensity;
+  s.figure_title = "Ring: mean speed over the last 100 s vs density (Fig. 3 left)";
+  s.sumo = {.speed_mode = 25, .min_gap_by_type = {{"human", 0.0}}};
+  return s;
+}
+
+EnvironmentSpec figure_eight() {
+  EnvironmentSpec s{};
+  s.id = EnvId::kFigureEight;
+  s.defaults = {.dt_s = 0.1,
+                .warmup_steps = 750,
+                .horizon_steps = 1500,
+                .action_range = {-3.0, 3.0},
+                .camera_radius_m = 21.25,
+                .desired_velocity_mps = 10.0};
+  s.reward = RewardKind::kDesiredVelocity;
+  s.reward_kind_help =
+      "desired_velocity (paper) or mean_speed (the paper's metric / v_des, FLOW's evaluate "
+      "reward)";
+  s.precise = PreciseKind::kAllVehicles;
+  s.precise_layout_choice = true;
+  s.metric_windows_span_rl_period = true;
+  s.metric = PaperMetric::kMeanSpeed;
+  s.grids = {{"eval", GridAxis::kRadius, points(18, 32, 2)}};
+  s.paper_gap_note = "same level (figure only)";
+  s.goal_share_of_precise = 0.98;
+  s.quick_iterations = 40;
+  s.figure = FigureLayout::kLinesOverDensity;
+  s.figure_title = "Figure eight: mean speed over the RL period vs density (Fig. 4 left)";
+  s.sumo = {.speed_mode = 1};
+  return s;
+}
+
+EnvironmentSpec intersection() {
+  EnvironmentSpec s{};
+  s.id = EnvId::kIntersection;
+  s.defaults = {.dt_s = 0.1,
+                .warmup_steps = 0,
+                .horizon_steps = 400,
+                .action_range = {-7.0, 7.0},
+                .slots = 5,
+                .camera_radius_m = 25.0,
+                .camera_mask = false,
+                .camera_fixed = true,
+                .randomize_network = false};
+  s.reward = RewardKind::kDelay;
+  s.precise = PreciseKind::kApproaches;
+  s.metric_windows_span_rl_period = true;
+  s.metric = PaperMetric::kMeanSpeed;
+  s.grids = {{"eval", GridAxis::kSingle, {{0.0, 0.0}}}};
+  s.paper = {{"", {3.50, 0.00}, {4.75, 0.02}, {5.90, 0.23}}};  // "": at every setting
+  s.goal_share_of_precise = 1.0;
+  s.report_queues = true;
+  s.quick_iterations = 60;
+  s.records_final_frame = true;
+  s.figure = FigureLayout::kBarsPerSetting;
+  s.figure_title = "Intersection: mean speed over the episode";
+  s.sumo = {.speed_mode = 25, .validate_without_noise = true};
+  return s;
+}
+
+EnvironmentSpec merge() {
+  EnvironmentSpec s{};
+  s.id = EnvId::kMerge;
+  s.defaults = {.dt_s = 0.5,
+                .warmup_steps = 0,
+                .horizon_steps = 750,
+                .action_range = {-1.5, 1.5},
+                .slots = 5,
+                .camera_radius_m = 41.25,
+                .randomize_network = false,
+                .inflow_vph = 1500.0,
+                .ramp_inflow_vph = 200.0,
+                .desired_velocity_mps = 20.0};
+  s.reward = RewardKind::kMergeHeadway;
+  s.reward_kind_help =
+      "desired_velocity (paper: with the headway term below) or mean_speed (the paper's "
+      "metric / v_des; a switch for learning's sake)";
+  s.precise = PreciseKind::kSlotNeighbours;
+  s.metric_windows_span_rl_period = true;
+  s.metric = PaperMetric::kMeanSpeed;
+  s.grids = {{"eval",
+              GridAxis::kInflowPair,
+              {{1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}}}};
+  s.paper_gaps = {{"F=1100/M=200", "+7 %"},
+                  {"F=1300/M=100", "worse"},
+                  {"F=1300/M=200", "+8 % (+1.29 m/s)"},
+                  {"F=1500/M=200", "+3 %"},
+                  {"F=1500/M=300", "similar"}};
+  s.goal_share_of_precise = 1.0;
+  s.report_backlog = true;
+  // The image policy first holds the inflow out (in-network speed up, iterations 10-30)
+  // and lets it in again later (results/learning/README.md, "Merge: selection").
+  s.quick_iterations = 90;
+  s.figure = FigureLayout::kBarsPerSetting;
+  s.figure_title = "Merge: mean speed over the rollout per inflow pair (Fig. 4 right)";
+  s.sumo = {.speed_mode = 9, .validate_without_noise = true};
+  return s;
+}
+
+EnvironmentSpec bottleneck() {
+  EnvironmentSpec s{};
+  s.id = EnvId::kBottleneck;
+  s.defaults = {.dt_s = 0.5,
+                .warmup_steps = 40,
+                .horizon_steps = 1000,
+                .action_kind = "speed_cap",
+                .action_range = {0.01, 23.0},
+                .slots = 15,
+                .camera_radius_m = 25.0,
+                .randomize_network = false,
+                .inflow_vph = 2500.0};
+  s.required_action = "speed_cap";
+  s.required_action_error = "the bottleneck's action is a speed cap (action.kind: speed_cap)";
+  s.reward = RewardKind::kOutflow;
+  s.precise = PreciseKind::kLaneSegments;
+  s.metric = PaperMetric::kOutflow;
+  s.grids = {{"eval", GridAxis::kInflow, {{2300, 0}, {2500, 0}}},
+             {"inflow_curve", GridAxis::kInflow, points(1000, 3500, 250)}};
+  s.paper = {{"F=2300", {1448.64, 23.40}, {1497.60, 26.94}, {1528.56, 49.26}},
+             {"F=2500", {1447.20, 14.04}, {1506.96, 29.17}, {1513.44, 24.90}}};
+  s.goal_share_of_precise = 1.0;
+  s.quick_iterations = 20;
+  s.figure = FigureLayout::kBarsPerSetting;
+  // From 1000 veh/h, so that the differences between outflows of 1400-1700 show.
+  s.figure_title = "Bottleneck: outflow over the last 500 s";
+  s.figure_floor = 1000.0;
+  s.sumo = {
+      .speed_mode = 9, .lane_change_mode = 0, .no_warnings = true, .validate_without_noise = true};
+  return s;
+}
+
+// In the registry's order (scenarios::environments()).
+const std::array<EnvironmentSpec, 5>& specs() {
+  static const std::array<EnvironmentSpec, 5> s = {ring(), figure_eight(), intersection(), merge(),
+                                                   bottleneck()};
+  return s;
+}
+
+}  // namespace
+
+std::span<const EnvironmentSpec> environment_specs() { return specs(); }
+
+const EnvironmentSpec& environment_spec(scenarios::EnvId id) {
+  for (const EnvironmentSpec& s : specs()) {
+    if (s.id == id) return s;
+  }
+  throw std::invalid_argument("environment id without a spec");
+}
+
+const EnvironmentSpec& environment_spec(std::string_view env) {
+  return environment_spec(scenarios::require_environment(env).id);
+}
+
+const EnvironmentSpec* find_environment_spec(std::string_view env) {
+  const scenarios::EnvironmentInfo* e = scenarios::find_environment(env);
+  return e ? &environment_spec(e->id) : nullptr;
+}
+
+const GridSpec* find_grid(const EnvironmentSpec& s, std::string_view name) {
+  for (const GridSpec& g : s.grids) {
+    if (g.name == name) return &g;
+  }
+  return nullptr;
+}
+
+}  // namespace mtc::env
