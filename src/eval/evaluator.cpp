@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "env/env_spec.h"
 #include "env/vec_env.h"
 #include "eval/protocol.h"
 #include "rl/checkpoint.h"
@@ -131,7 +132,9 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
                                                        : sc.network.route_length_m(0);
       // The paper's ring density is 22 / L of the nominal length (the lap is 0.4 m longer:
       // four 0.1 m junction lanes); the figure eight's is 14 / lap.
-      const double lap = cfg.env == "ring" ? cfg.ring_length_m : sc.loop_length_m;
+      const double lap = env::environment_spec(cfg.env).density_of_nominal_length
+                             ? cfg.ring_length_m
+                             : sc.loop_length_m;
       r.density_veh_per_km = lap > 0 ? density_veh_per_km(r.vehicles, lap) : 0.0;
     }
     std::vector<uint8_t> done(n, 0);

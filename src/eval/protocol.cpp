@@ -1,8 +1,8 @@
 #include "eval/protocol.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
+
+#include "env/env_spec.h"
 
 namespace mtc::eval {
 
@@ -30,14 +30,10 @@ uint64_t rollout_seed(uint64_t eval_seed, int32_t k) {
 }
 
 std::vector<env::BaselineSetting> sweep_settings(std::string_view env) {
-  if (env == "ring") {
-    std::vector<env::BaselineSetting> out;
-    for (double l : paper_ring_lengths_m()) {
-      env::BaselineSetting s{fmt::format("L={:.0f}", l), density_veh_per_km(22, l), {}};
-      s.overrides.ring_length_m = l;
-      out.push_back(s);
-    }
-    return out;
+  // A spec's "sweep" grid (the ring's Fig. 3 densities) as it is; otherwise the "eval" grid.
+  const env::EnvironmentSpec* spec = env::find_environment_spec(env);
+  if (const env::GridSpec* g = spec ? env::find_grid(*spec, "sweep") : nullptr) {
+    return env::grid_settings(*g);
   }
   for (auto& [grid, settings] : env::paper_grids(env, {})) {
     if (grid == "eval") return settings;

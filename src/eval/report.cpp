@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "env/env_spec.h"
 #include "eval/protocol.h"
 #include "eval/reproduce.h"
 #include "eval/results.h"
@@ -18,12 +19,12 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::optional<PaperRow> paper_numbers(const std::string& env, const std::string& label) {
-  if (env == "intersection") return PaperRow{{3.50, 0.00}, {4.75, 0.02}, {5.90, 0.23}};
-  if (env == "bottleneck" && label == "F=2300") {
-    return PaperRow{{1448.64, 23.40}, {1497.60, 26.94}, {1528.56, 49.26}};
-  }
-  if (env == "bottleneck" && label == "F=2500") {
-    return PaperRow{{1447.20, 14.04}, {1506.96, 29.17}, {1513.44, 24.90}};
+  const env::EnvironmentSpec* spec = env::find_environment_spec(env);
+  if (!spec) return std::nullopt;
+  for (const env::PaperNumbers& p : spec->paper) {
+    if (p.label.empty() || p.label == label) {  // "": the same numbers at every setting
+      return PaperRow{{p.hv[0], p.hv[1]}, {p.image[0], p.image[1]}, {p.precise[0], p.precise[1]}};
+    }
   }
   return std::nullopt;
 }
@@ -46,13 +47,11 @@ bool goal_holds(const SeedStats& s, double target, bool strict, double hv) {
 
 namespace {
 
-// Merge: the paper's image-vs-precise comparison per inflow pair.
-std::string paper_merge_gap(const std::string& label) {
-  if (label == "F=1100/M=200") return "+7 %";
-  if (label == "F=1300/M=100") return "worse";
-  if (label == "F=1300/M=200") return "+8 % (+1.29 m/s)";
-  if (label == "F=1500/M=200") return "+3 %";
-  if (label == "F=1500/M=300") return "similar";
+// The paper's own image-vs-precise comparison at a setting (merge: per inflow pair).
+std::string paper_gap(const env::EnvironmentSpec& spec, const std::string& label) {
+  for (const env::PaperGap& g : spec.paper_gaps) {
+    if (g.label == label) return std::string(g.text);
+  }
   return "";
 }
 
@@ -80,6 +79,7 @@ std::string ci_only(const SeedStats& s, bool outflow) {
 // Every file reproduce wrote for one environment, per observation and training seed.
 struct EnvFiles {
   std::string env;
+  const env::EnvironmentSpec* spec = nullptr;
   bool outflow = false;
   std::vector<std::string> obs;
   std::map<std::string, std::vector<std::optional<json>>> sweep, eval, sumo, summary;
@@ -120,7 +120,8 @@ struct EnvFiles {
 EnvFiles read_env_files(const ReportInputs& in, const std::string& e) {
   EnvFiles f;
   f.env = e;
-  f.outflow = e == "bottleneck";
+  f.spec = &env::environment_spec(e);
+  f.outflow = f.spec->metric == env::PaperMetric::kOutflow;
   f.obs = observations_for(e);
   for (const std::string& o : f.obs) {
     for (int s = 0; s < in.seeds; ++s) {
@@ -165,11 +166,12 @@ std::string header_md(const ReportInputs& in) {
 }
 
 // The paper's columns of setting `label` (all-HV, image, precise, image vs precise).
-std::string paper_cells(const std::string& e, const std::string& label, bool outflow) {
-  const auto paper = paper_numbers(e, label);
-  std::string gap = e == "merge" ? paper_merge_gap(label) : "";
+std::string paper_cells(const EnvFiles& f, const std::string& label) {
+  const bool outflow = f.outflow;
+  const auto paper = paper_numbers(f.env, label);
+  std::string gap = paper_gap(*f.spec, label);
   if (paper) gap = pct_change(paper->image.mean, paper->precise.mean);
-  if (e == "ring" || e == "figure_eight") gap = "same level (figure only)";
+  if (!f.spec->paper_gap_note.empty()) gap = f.spec->paper_gap_note;
   return fmt::format("{} | {} | {} | {}", paper ? fmt_moments(paper->hv, outflow) : "—",
                      paper ? fmt_moments(paper->image, outflow) : "—",
                      paper ? fmt_moments(paper->precise, outflow) : "—", gap.empty() ? "—" : gap);
@@ -211,8 +213,7 @@ EnvRows beside_paper(const EnvFiles& f) {
   const json* rows = f.rows();
   if (!rows) return out;
   int img_hv = 0, pr_hv = 0, close = 0, n = 0;
-  const bool ring_like = f.env == "ring" || f.env == "figure_eight";
-  const double share = ring_like ? 0.98 : 1.0;
+  const double share = f.spec->goal_share_of_precise;
   for (size_t k = 0; k < rows->size(); ++k) {
     const json& row = (*rows)[k];
     const std::string label = row.at("setting");
@@ -224,15 +225,15 @@ EnvRows beside_paper(const EnvFiles& f) {
                           density > 0 ? fmt::format("{} ({:.1f} veh/km)", label, density) : label,
                           num(hv, f.outflow), mean_ci(im, f.outflow), mean_ci(pr, f.outflow),
                           mean_ci(po, f.outflow), pct_change(im.mean, pr.mean),
-                          pct_change(im.mean, hv), paper_cells(f.env, label, f.outflow));
-    if (f.env == "intersection") {
+                          pct_change(im.mean, hv), paper_cells(f, label));
+    if (f.spec->report_queues) {
       out.md += fmt::format(
           "| intersection | E/W vehicles stopped at the end | {} | {} | {} | — | — | — | 5 | 3 "
           "| 3 | — |\n",
           queue_cell(f, "image", k, "all_hv"), queue_cell(f, "image", k, "policy"),
           queue_cell(f, "precise", k, "policy"));
     }
-    if (f.env == "merge") {
+    if (f.spec->report_backlog) {
       for (const auto& [what, field, decimals] :
            {std::tuple{"vehicles waiting to enter at the end", "backlog_at_end", 1},
             std::tuple{"mean speed with the waiting vehicles at 0 (m/s)", "mean_speed_with_backlog",

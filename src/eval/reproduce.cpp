@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "env/config.h"
+#include "env/env_spec.h"
 #include "eval/figures.h"
 #include "eval/protocol.h"
 #include "eval/recipes.h"
@@ -54,19 +55,28 @@ bool up_to_date(const fs::path& product, const std::vector<fs::path>& inputs) {
   return true;
 }
 
+// The paper's all-HV, image and precise bars per category (NaN where it reports none).
+void add_paper_series(const std::string& env, const std::vector<std::string>& cats,
+                      std::vector<Series>& series) {
+  Series ph{"paper all-HV", {}, {}, style_for("paper all-HV", true)};
+  Series pi{"paper image", {}, {}, style_for("paper image", true)};
+  Series pp{"paper precise", {}, {}, style_for("paper precise", true)};
+  for (const std::string& l : cats) {
+    const auto p = paper_numbers(env, l);
+    ph.mean.push_back(p ? p->hv.mean : NAN), ph.std.push_back(p ? p->hv.std : NAN);
+    pi.mean.push_back(p ? p->image.mean : NAN), pi.std.push_back(p ? p->image.std : NAN);
+    pp.mean.push_back(p ? p->precise.mean : NAN), pp.std.push_back(p ? p->precise.std : NAN);
+  }
+  series.push_back(ph), series.push_back(pi), series.push_back(pp);
+}
+
 }  // namespace
 
 int quick_iterations(const std::string& env) {
   // Sized with the fast profile's measured iteration times on two cores (docs/evaluation.md)
-  // so the whole grid (11 trainings) finishes in a few hours.
-  if (env == "ring") return 25;
-  if (env == "figure_eight") return 40;
-  if (env == "intersection") return 60;
-  // merge: the image policy first holds the inflow out (in-network speed up, iterations
-  // 10-30) and lets it in again later (results/learning/README.md, "Merge: selection").
-  if (env == "merge") return 90;
-  if (env == "bottleneck") return 20;
-  return 20;
+  // so the whole grid (11 trainings) finishes in a few hours (env/env_spec.cpp).
+  const env::EnvironmentSpec* spec = env::find_environment_spec(env);
+  return spec ? spec->quick_iterations : 20;
 }
 
 int standard_iterations(const std::string& env) {
@@ -89,7 +99,8 @@ int budget_seeds(const std::string& budget) { return budget == "quick" ? 1 : 3; 
 bool budget_transfer(const std::string& budget) { return budget == "standard"; }
 
 std::vector<std::string> observations_for(const std::string& env) {
-  if (env == "ring") return {"image", "precise", "position"};
+  const env::EnvironmentSpec* spec = env::find_environment_spec(env);
+  if (spec && spec->position_observation) return {"image", "precise", "position"};
   return {"image", "precise"};
 }
 
@@ -132,55 +143,34 @@ std::string write_grid_figure(const std::string& dir, const std::string& stem,
                               const std::string& env, const std::vector<GridCurve>& curves,
                               std::string* warning) {
   if (curves.empty()) return "";
+  const env::EnvironmentSpec& spec = env::environment_spec(env);
+  const bool bars = spec.figure == env::FigureLayout::kBarsPerSetting;
   std::vector<Series> series;
   for (const GridCurve& c : curves) {
-    const bool bars = env != "ring" && env != "figure_eight";
     Series s{c.name, {}, {}, style_for(c.name, bars)};
     for (const env::Moments& m : c.values) s.mean.push_back(m.mean), s.std.push_back(m.std);
     series.push_back(std::move(s));
   }
-  if (env == "ring" || env == "figure_eight") {
-    const std::string title =
-        env == "ring" ? "Ring: mean speed over the last 100 s vs density (Fig. 3 left)"
-                      : "Figure eight: mean speed over the RL period vs density (Fig. 4 left)";
-    return write_line_figure(dir, stem, title, "density (veh/km)", "mean speed (m/s)", curves[0].x,
-                             series, warning);
+  if (!bars) {
+    return write_line_figure(dir, stem, std::string(spec.figure_title), "density (veh/km)",
+                             "mean speed (m/s)", curves[0].x, series, warning);
   }
   const std::vector<std::string>& cats = curves[0].labels;
-  if (env == "bottleneck" || env == "intersection") {
-    Series ph{"paper all-HV", {}, {}, style_for("paper all-HV", true)};
-    Series pi{"paper image", {}, {}, style_for("paper image", true)};
-    Series pp{"paper precise", {}, {}, style_for("paper precise", true)};
-    for (const std::string& l : cats) {
-      const auto p = paper_numbers(env, l);
-      ph.mean.push_back(p ? p->hv.mean : NAN), ph.std.push_back(p ? p->hv.std : NAN);
-      pi.mean.push_back(p ? p->image.mean : NAN), pi.std.push_back(p ? p->image.std : NAN);
-      pp.mean.push_back(p ? p->precise.mean : NAN), pp.std.push_back(p ? p->precise.std : NAN);
+  if (!spec.paper.empty()) add_paper_series(env, cats, series);
+  // From the spec's floor unless a bar (minus its error bar) would fall below it: then from
+  // 0, so that no bar is hidden.
+  double floor = spec.figure_floor;
+  for (const Series& s : series) {
+    for (size_t i = 0; i < s.mean.size(); ++i) {
+      const double low = s.mean[i] - (std::isnan(s.std[i]) ? 0.0 : s.std[i]);
+      if (!std::isnan(s.mean[i]) && low < floor) floor = 0.0;
     }
-    series.push_back(ph), series.push_back(pi), series.push_back(pp);
   }
-  if (env == "bottleneck") {
-    // From 1000 veh/h, so that the differences between outflows of 1400-1700 show, unless a
-    // bar (minus its error bar) would fall below it: then from 0, so that no bar is hidden.
-    double floor_vph = 1000.0;
-    for (const Series& s : series) {
-      for (size_t i = 0; i < s.mean.size(); ++i) {
-        const double low = s.mean[i] - (std::isnan(s.std[i]) ? 0.0 : s.std[i]);
-        if (!std::isnan(s.mean[i]) && low < floor_vph) floor_vph = 0.0;
-      }
-    }
-    const std::string title = floor_vph > 0.0
-                                  ? "Bottleneck: outflow over the last 500 s (y axis from 1000)"
-                                  : "Bottleneck: outflow over the last 500 s";
-    return write_bar_figure(dir, stem, title, "outflow (veh/h)", cats, series, warning, floor_vph);
-  }
-  if (env == "merge") {
-    return write_bar_figure(dir, stem,
-                            "Merge: mean speed over the rollout per inflow pair (Fig. 4 right)",
-                            "mean speed (m/s)", cats, series, warning);
-  }
-  return write_bar_figure(dir, stem, "Intersection: mean speed over the episode",
-                          "mean speed (m/s)", cats, series, warning);
+  std::string title(spec.figure_title);
+  if (floor > 0.0) title += fmt::format(" (y axis from {:.0f})", floor);
+  const bool outflow = spec.metric == env::PaperMetric::kOutflow;
+  return write_bar_figure(dir, stem, title, outflow ? "outflow (veh/h)" : "mean speed (m/s)", cats,
+                          series, warning, floor);
 }
 
 std::string write_grid_figure(
@@ -307,8 +297,9 @@ struct RunFigures {
 };
 RunFigures run_figures(const Pipeline& p, const std::string& e, const std::string& obs, int seed) {
   RunFigures f;
-  f.time_space = seed == 0 && e == "ring" && obs != "precise";
-  f.final_frame = seed == 0 && e == "intersection" && obs == "image";
+  const env::EnvironmentSpec& spec = env::environment_spec(e);
+  f.time_space = seed == 0 && spec.records_time_space && obs != "precise";
+  f.final_frame = seed == 0 && spec.records_final_frame && obs == "image";
   f.ts_png = p.figs / fmt::format("ring_time_space_{}.png", obs);
   f.frame_png = p.figs / "intersection_final_image.png";
   return f;
@@ -414,7 +405,8 @@ void transfer_run(Pipeline& p, const std::string& e, const std::string& obs, int
 // (the learning curve's line; ring and intersection: the all-HV figures too).
 void all_hv_at_setting(Pipeline& p, const std::string& e) {
   const fs::path file = p.figs / (e + "_eval_all_hv.json");
-  const bool ts = e == "ring", frame = e == "intersection";
+  const env::EnvironmentSpec& spec = env::environment_spec(e);
+  const bool ts = spec.records_time_space, frame = spec.records_final_frame;
   if (same_protocol(file, p.o) && (!ts || fs::exists(p.figs / "ring_time_space_all_hv.png")) &&
       (!frame || fs::exists(p.figs / "intersection_final_all_hv.png"))) {
     return;
