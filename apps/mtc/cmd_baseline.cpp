@@ -47,7 +47,7 @@ std::string fmt_moments(const env::Moments& m, int digits) {
 void write_curve(const std::string& dir, const std::vector<env::BaselineRow>& rows) {
   std::string csv = "inflow_vph,outflow_mean_vph,outflow_std_vph\n";
   for (const auto& r : rows) {
-    if (r.env == "bottleneck" && r.grid == "inflow_curve") {
+    if (r.grid == "inflow_curve") {  // the bottleneck's grid (env/env_spec.cpp)
       csv += fmt::format("{:.0f},{:.2f},{:.2f}\n", r.x, r.outflow.mean, r.outflow.std);
     }
   }

@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "engine_flag.h"
+#include "env/env_spec.h"
 #include "env/episode_metrics.h"
 #include "io/emission.h"
 #include "io/output_dir.h"
@@ -139,7 +140,7 @@ void run_simulate(const SimulateOptions& o) {
        {{"dir", out}, {"emission", emission ? emission_path : ""}, {"time_space_png", png}}},
   };
   for (const auto& [group, n] : m.stopped) j["stopped_" + group] = n;
-  if (sc.name == "ring") {
+  if (env::environment_spec(sc.name).density_of_nominal_length) {
     j["length_m"] = sc.network.total_length_m();
     j["density_veh_per_km"] = 1000.0 * s.num_active / sc.network.total_length_m();
   }

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "engine_flag.h"
 #include "env/baseline.h"
+#include "env/env_spec.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
 #include "scenarios/registry.h"
@@ -129,7 +130,7 @@ std::string markdown(const std::vector<Pair>& pairs, const ValidateOptions& o, d
     }
   }
   for (const Pair& p : pairs) {
-    if (p.env != "intersection") continue;
+    if (!env::environment_spec(p.env).report_queues) continue;
     md +=
         "\n## intersection: queues at the end (vehicles slower than 0.1 m/s)\n\n"
         "| approach | native | SUMO | native, noise 0.2 |\n|---|---|---|---|\n";
@@ -166,7 +167,7 @@ void run_validate(const ValidateOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
   std::vector<Pair> pairs;
   for (const std::string& e : envs) {
-    const bool noise0 = e != "ring" && e != "figure_eight";
+    const bool noise0 = env::environment_spec(e).sumo.validate_without_noise;
     scenarios::Overrides common;
     if (noise0) common.hv_noise = 0.0;
     const auto grids = env::paper_grids(e, common);

@@ -1,25 +1,19 @@
 #include "backends/sumo/reference_setup.h"
 
+#include "env/env_spec.h"
 #include "scenarios/common.h"
 
 namespace mtc::sumo {
 
 ReferenceSetup reference_setup(std::string_view env) {
   ReferenceSetup r;
-  if (env == "ring") {
-    r.speed_mode = 25;
-    r.min_gap_by_type = {{"human", 0.0}};
-  } else if (env == "figure_eight") {
-    r.speed_mode = 1;
-  } else if (env == "intersection") {
-    r.speed_mode = 25;
-  } else if (env == "merge") {
-    r.speed_mode = 9;
-  } else if (env == "bottleneck") {
-    r.speed_mode = 9;
-    r.lane_change_mode = 0;
-    r.no_warnings = true;
-  }
+  const env::EnvironmentSpec* spec = env::find_environment_spec(env);
+  if (!spec) return r;
+  const env::SumoSettings& s = spec->sumo;
+  r.speed_mode = s.speed_mode;
+  r.lane_change_mode = s.lane_change_mode;
+  for (const auto& [type, gap] : s.min_gap_by_type) r.min_gap_by_type.emplace_back(type, gap);
+  r.no_warnings = s.no_warnings;
   return r;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // How the reference code (FLOW) configured SUMO per environment: the parts of its setup
 // that are SUMO options rather than scenario data (reference notes 1.3-1.5, 3.2, 4.2, 5.2,
-// 6.2, 7.2). Kept in one table so the exporter and engine stay free of environment names.
+// 6.2, 7.2). The values are each environment's spec (env/env_spec.h SumoSettings), so the
+// exporter and engine stay free of environment names.
 #include <string>
 #include <string_view>
 #include <utility>
