@@ -42,6 +42,8 @@ target_link_libraries(mtc_rl_tests PRIVATE mtc_rl GTest::gtest GTest::gtest_main
 target_precompile_headers(mtc_rl_tests PRIVATE <torch/torch.h>)
 gtest_discover_tests(mtc_rl_tests DISCOVERY_TIMEOUT 60)
 
+# No code outside the registry compares an environment's name (issue 16 goal 2).
+add_test(NAME env_name_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/env_name_lint.sh ${PROJECT_SOURCE_DIR})
 # The command line as a user meets it: error lines, exit codes, files written.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mtc>)
 # Run folders under kills at every rename and write, a second writer, refused resumes,
