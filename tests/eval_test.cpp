@@ -189,7 +189,9 @@ TEST(EvalResults, JsonRoundTripIsExact) {
     EXPECT_EQ(eval::to_json(back).dump(), j.dump()) << env;
     EXPECT_EQ(back.rollouts.size(), 2u) << env;
     EXPECT_EQ(back.stopped.size(), r.stopped.size()) << env;
-    if (env == "ring") EXPECT_TRUE(std::isnan(back.rollouts[1].episode_return));
+    if (env == "ring") {
+      EXPECT_TRUE(std::isnan(back.rollouts[1].episode_return));
+    }
   }
   {
     bool present = false;

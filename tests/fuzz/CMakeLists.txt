@@ -26,6 +26,7 @@ set(MTC_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omi
 add_library(mtc_parsers STATIC
   ${MTC_ROOT}/src/io/config.cpp
   ${MTC_ROOT}/src/env/config.cpp
+  ${MTC_ROOT}/src/env/env_spec.cpp
   ${MTC_ROOT}/src/scenarios/registry.cpp
   ${MTC_ROOT}/src/rl/train_config.cpp
   ${MTC_ROOT}/src/rl/run_flags.cpp
