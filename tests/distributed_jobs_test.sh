@@ -77,14 +77,14 @@ fi
 
 # A job started by another launcher (RANK / WORLD_SIZE and a FileStore, no mtc launcher to
 # watch it): rank 1 dies in its first training; rank 0 names it once its heartbeat has been
-# still for --dist-timeout.
+# still for --dist-timeout (10 s: the rendezvous waits as long for a rank slow to start).
 store="$TMP/store"
 start=$(date +%s)
-RANK=0 WORLD_SIZE=2 MTC_STORE_FILE="$store" "$MTC" "${R[@]}" --out "$TMP/ext" --dist-timeout 4 \
+RANK=0 WORLD_SIZE=2 MTC_STORE_FILE="$store" "$MTC" "${R[@]}" --out "$TMP/ext" --dist-timeout 10 \
   >/dev/null 2>"$TMP/ext0.log" &
 p0=$!
 MTC_TEST_RANK=1 MTC_TEST_KILL_AT_ITERATION=1 RANK=1 WORLD_SIZE=2 MTC_STORE_FILE="$store" \
-  "$MTC" "${R[@]}" --out "$TMP/ext" --dist-timeout 4 >/dev/null 2>&1 &
+  "$MTC" "${R[@]}" --out "$TMP/ext" --dist-timeout 10 >/dev/null 2>&1 &
 p1=$!
 wait $p1
 wait $p0; rc=$?

@@ -43,8 +43,13 @@ std::string WorkQueue::key(const std::string& what, int64_t i) const {
 }
 
 int64_t WorkQueue::claim(int64_t n) {
-  // store_add returns the counter after the add: the first claim gets 0.
-  const int64_t k = group_ ? group_->store_add(key("next", 0), 1) - 1 : next_++;
+  int64_t k = next_++;
+  if (group_) {
+    // Each rank's first job is its own rank's (every rank gets one when there are enough),
+    // the rest first come, first served: store_add returns the counter after the add, so
+    // the first shared claim gets job `world`.
+    k = k == 0 ? group_->rank() : group_->world() - 1 + group_->store_add(key("next", 0), 1);
+  }
   return k < n ? k : -1;
 }
 

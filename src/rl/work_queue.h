@@ -32,7 +32,8 @@ class WorkQueue {
   int world() const { return group_ ? group_->world() : 1; }
   bool lead() const { return rank() == 0; }
 
-  // The next job index below n that this rank runs, or -1 when all are claimed.
+  // The next job index below n that this rank runs, or -1 when all are claimed. Rank r's
+  // first is job r; later ones come from the shared counter.
   int64_t claim(int64_t n);
   // Leaves job k's result for rank 0 (finish returns it there).
   void put(int64_t k, const std::string& result);
@@ -47,7 +48,7 @@ class WorkQueue {
 
   ProcessGroup* group_;
   std::string name_;
-  int64_t next_ = 0;  // one process
+  int64_t next_ = 0;  // claims so far (one process: the next job)
   std::vector<std::string> local_;
   std::atomic<bool> stop_{false};
   std::thread heartbeat_;
