@@ -67,6 +67,75 @@ int32_t count_stalled(const std::vector<RolloutResult>& rollouts) {
   return n;
 }
 
+namespace {
+
+// What the rollouts' first env says about the setting: the metric, the vehicles, the
+// network length and the density.
+void describe_setting(env::VecEnv& vec, const env::EnvConfig& cfg, EvalResult& r) {
+  const scenarios::Scenario& sc = vec.env(0).scenario();
+  r.paper_metric = sc.paper_metric;
+  r.vehicles = vec.env(0).state().num_active;
+  r.network_length_m = sc.loop_length_m > 0        ? sc.loop_length_m
+                       : sc.network.routes.empty() ? 0.0
+                                                   : sc.network.route_length_m(0);
+  // The paper's ring density is 22 / L of the nominal length (the lap is 0.4 m longer:
+  // four 0.1 m junction lanes); the figure eight's is 14 / lap.
+  const double lap = env::environment_spec(cfg.env).density_of_nominal_length ? cfg.ring_length_m
+                                                                              : sc.loop_length_m;
+  r.density_veh_per_km = lap > 0 ? density_veh_per_km(r.vehicles, lap) : 0.0;
+}
+
+// A finished episode's numbers into its rollout (and the windows into the result).
+void record_rollout(const env::FinishedEpisode& f, uint64_t seed, RolloutResult& rr,
+                    EvalResult& r) {
+  rr.seed = seed;
+  rr.metric = f.metrics.paper_value(r.paper_metric);
+  rr.mean_speed_mps = f.metrics.mean_speed_mps;
+  rr.outflow_vph = f.metrics.outflow_vph;
+  rr.episode_return = f.episode_return;
+  rr.length = f.length;
+  rr.terminated = f.terminated;
+  rr.collisions = f.metrics.collisions;
+  rr.inserted = f.metrics.inserted;
+  rr.backlog = f.metrics.backlog;
+  rr.mean_speed_with_backlog_mps = f.metrics.mean_speed_with_backlog_mps;
+  rr.stopped = f.metrics.stopped;
+  r.speed_window_s = f.metrics.speed_window_s;
+  r.outflow_window_s = f.metrics.outflow_window_s;
+}
+
+// The moments across the rollouts, the counts summed.
+void summarize_rollouts(EvalResult& r) {
+  std::vector<double> metric, speed, outflow, ret, backlog, speed_backlog;
+  std::vector<std::vector<double>> stopped;
+  for (const RolloutResult& rr : r.rollouts) {
+    metric.push_back(rr.metric);
+    speed.push_back(rr.mean_speed_mps);
+    outflow.push_back(rr.outflow_vph);
+    ret.push_back(rr.episode_return);
+    backlog.push_back(static_cast<double>(rr.backlog));
+    speed_backlog.push_back(rr.mean_speed_with_backlog_mps);
+    r.terminated += rr.terminated;
+    r.collisions += rr.collisions;
+    stopped.resize(rr.stopped.size());
+    for (size_t k = 0; k < rr.stopped.size(); ++k) stopped[k].push_back(rr.stopped[k].second);
+  }
+  r.stalled = count_stalled(r.rollouts);
+  r.metric = across_rollouts(metric);
+  r.mean_speed = across_rollouts(speed);
+  r.outflow = across_rollouts(outflow);
+  r.episode_return = across_rollouts(ret);
+  r.backlog = across_rollouts(backlog);
+  r.mean_speed_with_backlog = across_rollouts(speed_backlog);
+  if (!r.rollouts.empty()) {
+    for (size_t k = 0; k < r.rollouts[0].stopped.size(); ++k) {
+      r.stopped.emplace_back(r.rollouts[0].stopped[k].first, across_rollouts(stopped[k]));
+    }
+  }
+}
+
+}  // namespace
+
 EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const Policy* policy,
                     const EvalOptions& o) {
   if (o.rollouts < 1) throw std::invalid_argument("evaluation needs at least one rollout");
@@ -123,20 +192,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
     }
     const env::Batch& batch = ro ? ro->batch() : own;
     vec.reset(batch);
-    if (g0 == 0) {
-      const scenarios::Scenario& sc = vec.env(0).scenario();
-      r.paper_metric = sc.paper_metric;
-      r.vehicles = vec.env(0).state().num_active;
-      r.network_length_m = sc.loop_length_m > 0        ? sc.loop_length_m
-                           : sc.network.routes.empty() ? 0.0
-                                                       : sc.network.route_length_m(0);
-      // The paper's ring density is 22 / L of the nominal length (the lap is 0.4 m longer:
-      // four 0.1 m junction lanes); the figure eight's is 14 / lap.
-      const double lap = env::environment_spec(cfg.env).density_of_nominal_length
-                             ? cfg.ring_length_m
-                             : sc.loop_length_m;
-      r.density_veh_per_km = lap > 0 ? density_veh_per_km(r.vehicles, lap) : 0.0;
-    }
+    if (g0 == 0) describe_setting(vec, cfg, r);
     std::vector<uint8_t> done(n, 0);
     int32_t remaining = n;
     for (uint64_t t = 0; remaining > 0; ++t) {
@@ -146,21 +202,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
         if (done[f.env]) continue;  // a later episode of an env that already finished
         done[f.env] = 1;
         --remaining;
-        RolloutResult& rr = r.rollouts[static_cast<size_t>(g0 + f.env)];
-        rr.seed = seeds[f.env];
-        rr.metric = f.metrics.paper_value(r.paper_metric);
-        rr.mean_speed_mps = f.metrics.mean_speed_mps;
-        rr.outflow_vph = f.metrics.outflow_vph;
-        rr.episode_return = f.episode_return;
-        rr.length = f.length;
-        rr.terminated = f.terminated;
-        rr.collisions = f.metrics.collisions;
-        rr.inserted = f.metrics.inserted;
-        rr.backlog = f.metrics.backlog;
-        rr.mean_speed_with_backlog_mps = f.metrics.mean_speed_with_backlog_mps;
-        rr.stopped = f.metrics.stopped;
-        r.speed_window_s = f.metrics.speed_window_s;
-        r.outflow_window_s = f.metrics.outflow_window_s;
+        record_rollout(f, seeds[f.env], r.rollouts[static_cast<size_t>(g0 + f.env)], r);
       }
     }
     if (rec) {
@@ -169,32 +211,7 @@ EvalResult evaluate(const rl::RunConfig& /*run*/, const env::EnvConfig& c, const
       r.final_frame = std::move(rec->final_frame);
     }
   }
-  std::vector<double> metric, speed, outflow, ret, backlog, speed_backlog;
-  std::vector<std::vector<double>> stopped;
-  for (const RolloutResult& rr : r.rollouts) {
-    metric.push_back(rr.metric);
-    speed.push_back(rr.mean_speed_mps);
-    outflow.push_back(rr.outflow_vph);
-    ret.push_back(rr.episode_return);
-    backlog.push_back(static_cast<double>(rr.backlog));
-    speed_backlog.push_back(rr.mean_speed_with_backlog_mps);
-    r.terminated += rr.terminated;
-    r.collisions += rr.collisions;
-    stopped.resize(rr.stopped.size());
-    for (size_t k = 0; k < rr.stopped.size(); ++k) stopped[k].push_back(rr.stopped[k].second);
-  }
-  r.stalled = count_stalled(r.rollouts);
-  r.metric = across_rollouts(metric);
-  r.mean_speed = across_rollouts(speed);
-  r.outflow = across_rollouts(outflow);
-  r.episode_return = across_rollouts(ret);
-  r.backlog = across_rollouts(backlog);
-  r.mean_speed_with_backlog = across_rollouts(speed_backlog);
-  if (!r.rollouts.empty()) {
-    for (size_t k = 0; k < r.rollouts[0].stopped.size(); ++k) {
-      r.stopped.emplace_back(r.rollouts[0].stopped[k].first, across_rollouts(stopped[k]));
-    }
-  }
+  summarize_rollouts(r);
   return r;
 }
 
