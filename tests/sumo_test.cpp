@@ -59,8 +59,10 @@ TEST(SumoExport, NodesEdgesAndConnectionsCoverTheNetwork) {
 // why in its commit).
 TEST(SumoExport, ExportedXmlIsPinned) {
   const std::vector<std::pair<std::string, std::string>> golden = {
-      {"ring", "dc71fd5c853f037b"},         {"figure_eight", "168a55e4ae9a858a"},
-      {"intersection", "ff6a478ec410e836"}, {"merge", "b7a4fcae6474c640"},
+      {"ring", "dc71fd5c853f037b"},
+      {"figure_eight", "168a55e4ae9a858a"},
+      {"intersection", "ff6a478ec410e836"},
+      {"merge", "b7a4fcae6474c640"},
       {"bottleneck", "909317de0598ed95"}};
   for (const auto& [env, digest] : golden) {
     const sumo::NetworkExport x =

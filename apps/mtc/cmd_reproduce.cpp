@@ -10,8 +10,8 @@
 #include "commands.h"
 #include "dist_flags.h"
 #include "engine_flag.h"
-#include "test_hooks.h"
 #include "eval/reproduce.h"
+#include "test_hooks.h"
 
 namespace mtc::app {
 namespace {

@@ -83,7 +83,6 @@ void run_sweep_cmd(const SweepFlags& f) {
   run_as_rank(group.get(), [&] { sweep_ranks_share(f, group.get()); });
 }
 
-
 }  // namespace
 
 void add_sweep_command(CLI::App& app) {
@@ -101,8 +100,7 @@ void add_sweep_command(CLI::App& app) {
                   "checkpoint.pt (the last iteration) or best.pt (best deterministic evaluation "
                   "during training)")
       ->check(CLI::IsMember({"checkpoint.pt", "best.pt"}));
-  add_dist_flags(cmd, f->dist,
-                 "the settings spread over them; the same files as one process");
+  add_dist_flags(cmd, f->dist, "the settings spread over them; the same files as one process");
   cmd->callback([f] { run_sweep_cmd(*f); });
 }
 

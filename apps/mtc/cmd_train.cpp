@@ -13,12 +13,12 @@
 #include "commands.h"
 #include "dist_flags.h"
 #include "engine_flag.h"
-#include "test_hooks.h"
 #include "rl/process_group.h"
 #include "rl/run_flags.h"
 #include "rl/train_config.h"
 #include "rl/trainer.h"
 #include "scenarios/registry.h"
+#include "test_hooks.h"
 
 namespace mtc::app {
 namespace {

@@ -37,8 +37,7 @@ struct EpisodeMetrics {
   }
   // paper_value, or the backlog-inclusive mean speed for "mean_speed_with_backlog".
   double value(const std::string& metric) const {
-    return metric == "mean_speed_with_backlog" ? mean_speed_with_backlog_mps
-                                               : paper_value(metric);
+    return metric == "mean_speed_with_backlog" ? mean_speed_with_backlog_mps : paper_value(metric);
   }
 };
 

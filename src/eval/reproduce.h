@@ -12,10 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "rl/process_group.h"
-
 #include "env/engine.h"
 #include "eval/results.h"
+#include "rl/process_group.h"
 #include "rl/train_config.h"
 
 namespace mtc::eval {

@@ -108,7 +108,8 @@ EvalResult eval_result_from_json(const nlohmann::json& j) {
   r.terminated = j.at("terminated").get<int32_t>();
   r.stalled = j.at("stalled").get<int32_t>();
   r.collisions = j.at("collisions").get<int64_t>();
-  for (const auto& [g, m] : j.at("stopped_at_end").items()) r.stopped.emplace_back(g, moments_from(m));
+  for (const auto& [g, m] : j.at("stopped_at_end").items())
+    r.stopped.emplace_back(g, moments_from(m));
   for (const auto& jr : j.at("rollouts")) {
     RolloutResult rr;
     rr.seed = jr.at("seed").get<uint64_t>();
@@ -124,7 +125,8 @@ EvalResult eval_result_from_json(const nlohmann::json& j) {
     rr.mean_speed_with_backlog_mps = number(jr.at("mean_speed_with_backlog_mps"));
     const std::string prefix = "stopped_";
     for (const auto& [k, v] : jr.items()) {
-      if (k.rfind(prefix, 0) == 0) rr.stopped.emplace_back(k.substr(prefix.size()), v.get<int32_t>());
+      if (k.rfind(prefix, 0) == 0)
+        rr.stopped.emplace_back(k.substr(prefix.size()), v.get<int32_t>());
     }
     r.rollouts.push_back(std::move(rr));
   }
@@ -152,15 +154,15 @@ std::string summary_line(const EvalResult& r) {
 
 std::vector<SweepRow> run_sweep(
     const rl::RunConfig& run, const Policy& policy, const EvalOptions& o,
-    const std::function<void(size_t, size_t, const std::string&)>& progress,
-    rl::WorkQueue* queue) {
+    const std::function<void(size_t, size_t, const std::string&)>& progress, rl::WorkQueue* queue) {
   const std::vector<env::BaselineSetting> settings = sweep_settings(run.env.env);
   EvalOptions plain = o;
   plain.record_time_space = plain.record_final_frame = false;
   auto evaluate_setting = [&](size_t k) {
     if (progress) progress(k, settings.size(), settings[k].label);
     const env::EnvConfig c = at_setting(run.env, settings[k]);
-    return SweepRow{settings[k], evaluate(run, c, &policy, plain), evaluate(run, c, nullptr, plain)};
+    return SweepRow{settings[k], evaluate(run, c, &policy, plain),
+                    evaluate(run, c, nullptr, plain)};
   };
   std::vector<SweepRow> rows;
   if (!queue) {
@@ -170,7 +172,8 @@ std::vector<SweepRow> run_sweep(
   const auto n = static_cast<int64_t>(settings.size());
   for (int64_t k; (k = queue->claim(n)) >= 0;) {
     const SweepRow row = evaluate_setting(static_cast<size_t>(k));
-    queue->put(k, nlohmann::json{{"policy", to_json(row.policy)}, {"all_hv", to_json(row.hv)}}.dump());
+    queue->put(k,
+               nlohmann::json{{"policy", to_json(row.policy)}, {"all_hv", to_json(row.hv)}}.dump());
   }
   const std::vector<std::string> results = queue->finish(n);
   if (!queue->lead()) return rows;

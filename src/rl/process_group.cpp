@@ -244,11 +244,11 @@ std::string ProcessGroup::broadcast(const std::string& mine, const char* what) {
 }
 
 void ProcessGroup::store_failed(const std::exception& e) {
-  throw std::runtime_error(fmt::format(
-      "rank {} of {}: {} ({})", spec_.rank, spec_.world,
-      spec_.master_addr.empty() ? "the FileStore is unreachable"
-                                : "rank 0 (it serves the TCPStore) is gone",
-      first_line(e.what())));
+  throw std::runtime_error(fmt::format("rank {} of {}: {} ({})", spec_.rank, spec_.world,
+                                       spec_.master_addr.empty()
+                                           ? "the FileStore is unreachable"
+                                           : "rank 0 (it serves the TCPStore) is gone",
+                                       first_line(e.what())));
 }
 
 int64_t ProcessGroup::store_add(const std::string& key, int64_t delta) {
