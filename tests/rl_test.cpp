@@ -13,6 +13,7 @@
 #include "rl/ppo.h"
 #include "rl/rollout.h"
 #include "rl/shard_adam.h"
+#include "rl/work_queue.h"
 #include "sim/rng.h"
 
 namespace mtc::rl {
@@ -554,4 +555,19 @@ TEST(Ppo, RewardScaleScalesValueTargetsNotTheBatch) {
 }
 
 }  // namespace
+// Without a job the queue hands out every job once, in order, and returns what was put in
+// job order (the distributed path is tests/distributed_jobs_test.sh).
+TEST(WorkQueue, OneProcessClaimsEveryJobInOrderAndKeepsResults) {
+  rl::WorkQueue q(nullptr, "test");
+  EXPECT_TRUE(q.lead());
+  std::vector<int64_t> claimed;
+  for (int64_t k; (k = q.claim(3)) >= 0;) {
+    claimed.push_back(k);
+    if (k != 1) q.put(k, "r" + std::to_string(k));
+  }
+  EXPECT_EQ(claimed, (std::vector<int64_t>{0, 1, 2}));
+  EXPECT_EQ(q.claim(3), -1);
+  EXPECT_EQ(q.finish(3), (std::vector<std::string>{"r0", "", "r2"}));
+}
+
 }  // namespace mtc::rl
