@@ -349,12 +349,13 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(c.env.history_frames, obs == "image" ? 2 : 1) << obs;
     EXPECT_EQ(c.train.episodes_per_batch, obs == "image" ? 10 : 30) << obs;
   }
-  // The other environments train as the paper (no recipe file: no deviation).
-  for (const std::string env : {"bottleneck"}) {
-    for (const std::string obs : {"image", "precise"}) {
-      rl::RunConfig c = fast_config(env, obs);
-      EXPECT_TRUE(eval::apply_recipe(c, eval::recipe_path(env, obs, recipes_in_tree())).empty());
-    }
+  // Bottleneck, both observations: only the reward scale.
+  for (const std::string obs : {"image", "precise"}) {
+    rl::RunConfig c = fast_config("bottleneck", obs);
+    const std::vector<std::string> keys =
+        eval::apply_recipe(c, eval::recipe_path("bottleneck", obs, recipes_in_tree()));
+    EXPECT_EQ(keys, (std::vector<std::string>{"env", "train.reward_scale"})) << obs;
+    EXPECT_DOUBLE_EQ(c.train.reward_scale, 0.01) << obs;
   }
 }
 
@@ -387,10 +388,15 @@ TEST(EvalReproduce, RunConfigOrderProfileRecipeSet) {
   EXPECT_DOUBLE_EQ(c.train.lr, 2e-4);  // the fast profile
   EXPECT_EQ(c.env.history_frames, 2);  // the recipe
   EXPECT_EQ(c.train.seed, 2);
-  EXPECT_EQ(c.train.iterations, eval::quick_iterations("ring"));
+  EXPECT_EQ(c.train.iterations, eval::quick_iterations("ring", "image"));
+  // The ring/image recipe's measured length, shorter than the other ring observations'.
+  EXPECT_EQ(eval::quick_iterations("ring", "image"), 12);
+  EXPECT_EQ(eval::reproduce_run_config(o, "ring", "precise", 2).train.iterations,
+            eval::quick_iterations("ring"));
+  EXPECT_GT(eval::quick_iterations("ring"), 12);
   o.budget = "standard";
   EXPECT_EQ(eval::reproduce_run_config(o, "ring", "image", 0).train.iterations,
-            2 * eval::quick_iterations("ring"));
+            2 * eval::quick_iterations("ring", "image"));
   o.budget = "paper";
   c = eval::reproduce_run_config(o, "merge", "image", 0);
   EXPECT_EQ(c.train.profile, "paper");

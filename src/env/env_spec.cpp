@@ -36,6 +36,9 @@ EnvironmentSpec ring() {
   s.paper_gap_note = "same level (figure only)";
   s.goal_share_of_precise = 0.98;
   s.quick_iterations = 25;
+  // The ring/image recipe's 12 (results/learning/README.md, round 5: best.pt at iterations
+  // 2 / 4 / 2, in-training evaluations declining after 4-8).
+  s.quick_iterations_image = 12;
   s.records_time_space = true;
   s.figure = FigureLayout::kLinesOverDensity;
   s.figure_title = "Ring: mean speed over the last 100 s vs density (Fig. 3 left)";

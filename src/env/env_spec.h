@@ -110,6 +110,8 @@ struct EnvironmentSpec {
 
   // --- reproduce: budget and figures ---
   int quick_iterations;
+  // The image policy's, where its recipe was measured at another length (0: quick_iterations).
+  int quick_iterations_image = 0;
   bool records_time_space;   // ring time-space figures
   bool records_final_frame;  // intersection final frame figures
   FigureLayout figure;

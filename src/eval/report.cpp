@@ -146,7 +146,10 @@ std::string header_md(const ReportInputs& in) {
   if (o.iterations <= 0) {
     iters = "iterations";
     for (const std::string& e : in.envs) {
-      iters += fmt::format(" {} {}{}", e, budget_iterations(o.budget, e),
+      const int image = budget_iterations(o.budget, e, "image");
+      const int other = budget_iterations(o.budget, e);
+      iters += fmt::format(" {} {}{}{}", e, other,
+                           image == other ? "" : fmt::format(" (image {})", image),
                            e == in.envs.back() ? "" : ",");
     }
   }

@@ -72,22 +72,24 @@ void add_paper_series(const std::string& env, const std::vector<std::string>& ca
 
 }  // namespace
 
-int quick_iterations(const std::string& env) {
+int quick_iterations(const std::string& env, const std::string& obs) {
   // Sized with the fast profile's measured iteration times on two cores (docs/evaluation.md)
   // so the whole grid (11 trainings) finishes in a few hours (env/env_spec.cpp).
   const env::EnvironmentSpec* spec = env::find_environment_spec(env);
-  return spec ? spec->quick_iterations : 20;
+  if (!spec) return 20;
+  if (obs == "image" && spec->quick_iterations_image > 0) return spec->quick_iterations_image;
+  return spec->quick_iterations;
 }
 
-int standard_iterations(const std::string& env) {
+int standard_iterations(const std::string& env, const std::string& obs) {
   // Twice quick's for now; the training experiments of issue 13 tune them.
-  return 2 * quick_iterations(env);
+  return 2 * quick_iterations(env, obs);
 }
 
-int budget_iterations(const std::string& budget, const std::string& env) {
+int budget_iterations(const std::string& budget, const std::string& env, const std::string& obs) {
   if (budget == "paper") return 200;
-  if (budget == "standard") return standard_iterations(env);
-  return quick_iterations(env);
+  if (budget == "standard") return standard_iterations(env, obs);
+  return quick_iterations(env, obs);
 }
 
 std::string budget_profile(const std::string& budget) {
@@ -110,7 +112,8 @@ rl::RunConfig reproduce_run_config(const ReproduceOptions& o, const std::string&
   rl::apply_profile(cfg.train, budget_profile(o.budget));
   cfg.env.observation = obs;
   apply_recipe(cfg, recipe_path(env, obs, o.recipes));
-  cfg.train.iterations = o.iterations > 0 ? o.iterations : budget_iterations(o.budget, env);
+  cfg.train.iterations =
+      o.iterations > 0 ? o.iterations : budget_iterations(o.budget, env, obs);
   cfg.train.seed = seed;
   rl::apply_run_overrides(cfg, o.set);
   return cfg;

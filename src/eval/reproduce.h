@@ -74,9 +74,10 @@ struct ReproduceOptions {
 
 // Training iterations per environment: quick (sized for two cores with the fast profile),
 // standard (the fast profile, longer; tuned by the training experiments), paper (200).
-int quick_iterations(const std::string& env);
-int standard_iterations(const std::string& env);
-int budget_iterations(const std::string& budget, const std::string& env);
+int quick_iterations(const std::string& env, const std::string& obs = "");
+int standard_iterations(const std::string& env, const std::string& obs = "");
+int budget_iterations(const std::string& budget, const std::string& env,
+                      const std::string& obs = "");
 // The budget's training profile (paper: paper; quick, standard: fast), default seed count
 // (quick 1, standard 3, paper 3) and whether it evaluates on SUMO too (standard).
 std::string budget_profile(const std::string& budget);

@@ -1,0 +1,10 @@
+# configs/recipes/bottleneck-image.yaml: where `mtc reproduce` trains bottleneck/image differently
+# from the paper (applied after the budget's training profile, before --set; docs/evaluation.md).
+# Every key says why it deviates. Measured in results/learning/README.md ("Bottleneck").
+env: bottleneck
+train:
+  # The outflow reward (about 0.8 per step) sums to returns in the hundreds at gamma 0.999,
+  # more than the value network fits in a quick budget; the early policy's random low caps
+  # block the zippers and it is slow to stop drawing them. Precise, seed 0, 40 iterations:
+  # -1.8 / -1.4 % vs all-HV at 2300 / 2500 veh/h without this, +0.4 / -0.6 % with it.
+  reward_scale: 0.01
