@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <thread>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "scenarios/ring.h"
+#include "sim/state_fields.h"
 #include "sim/step.h"
 
 namespace mtc {
@@ -53,6 +56,50 @@ TEST(Determinism, SnapshotCopyResumesIdentically) {
   EXPECT_EQ(sim::hash(snapshot), sim::hash(s));
   sim::step(sc.network, sc.params, s);
   EXPECT_NE(sim::hash(snapshot), sim::hash(s));  // the hash sees one step of difference
+}
+
+// State's fields are listed once: the per-vehicle arrays in sim/state_fields.h, the rest in
+// hash(). Every listed array is hashed and moves with permute_vehicles, and a field added to State
+// changes its size, so this test fails until the new field is listed (and the size below updated).
+TEST(StateLayout, EveryPerVehicleFieldIsHashedAndPermuted) {
+  EXPECT_EQ(sizeof(sim::State), 872u)
+      << "State changed: list a per-vehicle array in sim/state_fields.h, any other value field "
+         "in sim::hash(), then update this size";
+  const scenarios::Scenario sc = scenarios::build_ring({}, 1);
+  const sim::State base = sc.initial;
+  const std::vector<int32_t> swap01 = [&] {
+    std::vector<int32_t> p(base.capacity());
+    for (int32_t i = 0; i < base.capacity(); ++i) p[i] = i;
+    std::swap(p[0], p[1]);
+    return p;
+  }();
+  int fields = 0;
+  for (int k = 0;; ++k) {
+    sim::State s = base;
+    int visited = 0;
+    bool changed = false;
+    double value = 0.0;
+    sim::for_each_vehicle_field(s, [&](auto& field, auto) {
+      using T = typename std::decay_t<decltype(field)>::value_type;
+      if (visited++ != k) return;
+      field[0] = field[0] == T{1} ? T{2} : T{1};
+      value = static_cast<double>(field[0]);
+      changed = true;
+    });
+    if (!changed) break;
+    ++fields;
+    EXPECT_NE(sim::hash(s), sim::hash(base)) << "field " << k << " is not hashed";
+    const sim::State p = sim::permute_vehicles(s, swap01);
+    int seen = 0;
+    sim::for_each_vehicle_field(p, [&](const auto& field, auto) {
+      if (seen++ != k) return;
+      // Leader ids are vehicle ids: they are renamed with the vehicles.
+      const bool ids = static_cast<const void*>(&field) == static_cast<const void*>(&p.leader);
+      const double expected = ids ? swap01[static_cast<size_t>(value)] : value;
+      EXPECT_EQ(static_cast<double>(field[1]), expected) << "field " << k;
+    });
+  }
+  EXPECT_EQ(fields, 21);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "sim/fnv.h"
+#include "sim/state_fields.h"
 
 namespace mtc::sim {
 
@@ -10,27 +11,7 @@ State make_state(const Network& net, int32_t num_types, int32_t capacity, uint64
                  int32_t num_flows) {
   State s;
   const auto n = static_cast<size_t>(capacity);
-  s.active.assign(n, 0);
-  s.type.assign(n, 0);
-  s.is_rv.assign(n, 0);
-  s.serial.assign(n, 0);
-  s.ordinal.assign(n, 0);
-  s.route.assign(n, -1);
-  s.route_pos.assign(n, 0);
-  s.lane.assign(n, -1);
-  s.pos_m.assign(n, 0.0);
-  s.speed_mps.assign(n, 0.0);
-  s.accel_mps2.assign(n, 0.0);
-  s.odometer_m.assign(n, 0.0);
-  s.waiting_s.assign(n, 0.0);
-  s.lane_since.assign(n, 0);
-  s.speed_factor.assign(n, 1.0);
-  s.control.assign(n, static_cast<uint8_t>(Control::kDriver));
-  s.command.assign(n, 0.0);
-  s.leader.assign(n, -1);
-  s.gap_m.assign(n, kNoGap);
-  s.stop_dist_m.assign(n, kNoGap);
-  s.speed_cap_mps.assign(n, kNoGap);
+  for_each_vehicle_field(s, [n](auto& field, auto empty) { field.assign(n, empty); });
   s.flow_inserted.assign(static_cast<size_t>(num_flows), 0);
   s.lane_insert_step.assign(static_cast<size_t>(net.num_lanes()), -1);
   s.lane_order.assign(n, 0);
@@ -55,6 +36,7 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
     }
   }
   if (id < 0) return -1;
+  for_each_vehicle_field(s, [id](auto& field, auto empty) { field[id] = empty; });
   s.active[id] = 1;
   s.type[id] = spec.type;
   s.is_rv[id] = spec.is_rv ? 1 : 0;
@@ -63,17 +45,8 @@ int32_t add_vehicle(const Network& net, State& s, const VehicleSpec& spec) {
   s.lane[id] = net.route_lane(spec.route, spec.route_pos);
   s.pos_m[id] = spec.pos_m;
   s.speed_mps[id] = spec.speed_mps;
-  s.accel_mps2[id] = 0.0;
-  s.odometer_m[id] = 0.0;
-  s.waiting_s[id] = 0.0;
   s.lane_since[id] = s.step;
   s.speed_factor[id] = spec.speed_factor;
-  s.control[id] = static_cast<uint8_t>(Control::kDriver);
-  s.command[id] = 0.0;
-  s.leader[id] = -1;
-  s.gap_m[id] = kNoGap;
-  s.stop_dist_m[id] = kNoGap;
-  s.speed_cap_mps[id] = kNoGap;
   // Serial numbers count vehicles of the same type ever added, for stable names.
   s.serial[id] = s.next_serial[spec.type]++;
   s.ordinal[id] = s.next_ordinal++;
@@ -94,27 +67,7 @@ void permute(std::vector<T>& v, const std::vector<int32_t>& new_id) {
 
 State permute_vehicles(const State& s, const std::vector<int32_t>& new_id) {
   State p = s;
-  permute(p.active, new_id);
-  permute(p.type, new_id);
-  permute(p.is_rv, new_id);
-  permute(p.serial, new_id);
-  permute(p.ordinal, new_id);
-  permute(p.route, new_id);
-  permute(p.route_pos, new_id);
-  permute(p.lane, new_id);
-  permute(p.pos_m, new_id);
-  permute(p.speed_mps, new_id);
-  permute(p.accel_mps2, new_id);
-  permute(p.odometer_m, new_id);
-  permute(p.waiting_s, new_id);
-  permute(p.lane_since, new_id);
-  permute(p.speed_factor, new_id);
-  permute(p.control, new_id);
-  permute(p.command, new_id);
-  permute(p.leader, new_id);
-  permute(p.gap_m, new_id);
-  permute(p.stop_dist_m, new_id);
-  permute(p.speed_cap_mps, new_id);
+  for_each_vehicle_field(p, [&new_id](auto& field, auto) { permute(field, new_id); });
   for (int32_t& l : p.leader) {
     if (l >= 0) l = new_id[l];
   }
@@ -143,27 +96,7 @@ struct Fnv {
 
 uint64_t hash(const State& s) {
   Fnv f;
-  f.vec(s.active);
-  f.vec(s.type);
-  f.vec(s.is_rv);
-  f.vec(s.serial);
-  f.vec(s.ordinal);
-  f.vec(s.route);
-  f.vec(s.route_pos);
-  f.vec(s.lane);
-  f.vec(s.pos_m);
-  f.vec(s.speed_mps);
-  f.vec(s.accel_mps2);
-  f.vec(s.odometer_m);
-  f.vec(s.waiting_s);
-  f.vec(s.lane_since);
-  f.vec(s.speed_factor);
-  f.vec(s.control);
-  f.vec(s.command);
-  f.vec(s.leader);
-  f.vec(s.gap_m);
-  f.vec(s.stop_dist_m);
-  f.vec(s.speed_cap_mps);
+  for_each_vehicle_field(s, [&f](const auto& field, auto) { f.vec(field); });
   f.vec(s.flow_inserted);
   f.scalar(s.seed);
   f.scalar(s.step);
