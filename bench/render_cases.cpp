@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "env/config.h"
+#include "env/episode_scenario.h"
 #include "render/bev.h"
 #include "scenarios/build.h"
 #include "sim/step.h"
@@ -26,7 +28,7 @@ struct View {
 // steps, so inflow networks are populated), centred on the first RV, drawn as the RV.
 // `with_center` also times vehicle_center, which the environment calls per RV per frame.
 void render_frame(benchmark::State& bs, View v, bool with_center) {
-  const scenarios::Scenario sc = scenarios::build_scenario(v.env, {}, 1);
+  const scenarios::Scenario sc = env::episode_scenario(env::resolve_config(v.env, "", {}), 1);
   sim::State s = sc.initial;
   for (int k = 0; k < std::max(sc.warmup_steps, 200); ++k) sim::step(sc.network, sc.params, s);
   int32_t rv = -1;

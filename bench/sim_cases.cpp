@@ -2,6 +2,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "env/config.h"
+#include "env/episode_scenario.h"
 #include "scenarios/build.h"
 #include "scenarios/ring.h"
 #include "sim/driver.h"
@@ -44,10 +46,10 @@ void idm_and_safe_speed(benchmark::State& bs) {
 // Whole all-HV episodes (warm-up + horizon) of each environment: the unit SUMO is timed
 // in too (tools/sumo_reference/time_bottleneck.sh), so the ratio compares like with like.
 void episode(benchmark::State& bs, const char* env, double inflow) {
-  scenarios::Overrides o;
-  o.all_hv = true;
-  if (inflow > 0) o.inflow_vph = inflow;
-  const scenarios::Scenario sc = scenarios::build_scenario(env, o, 1);
+  env::EnvConfig c = env::resolve_config(env, "", {});  // configs/<env>.yaml
+  c.all_hv = true;
+  if (inflow > 0) c.inflow_vph = inflow;
+  const scenarios::Scenario sc = env::episode_scenario(c, 1);
   const int64_t steps = sc.warmup_steps + sc.horizon_steps;
   int64_t vehicle_steps = 0;
   for (auto _ : bs) {

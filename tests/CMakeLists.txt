@@ -17,8 +17,10 @@ add_executable(mtc_tests
   env_test.cpp
   tfrecord_test.cpp
   advantage_test.cpp
-  reliability_test.cpp)
-target_link_libraries(mtc_tests PRIVATE mtc_env mtc_io mtc_render mtc_rl_core GTest::gtest GTest::gtest_main)
+  reliability_test.cpp
+  tables_test.cpp)
+target_link_libraries(mtc_tests PRIVATE mtc_env mtc_io mtc_render mtc_rl_core mtc_eval_core GTest::gtest
+                                        GTest::gtest_main)
 # The renderer's golden images (tests/data/<env>.pgm; MTC_UPDATE_GOLDEN=1 rewrites them).
 target_compile_definitions(mtc_tests PRIVATE MTC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                            MTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

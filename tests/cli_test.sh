@@ -3,6 +3,7 @@
 # input, and the promised files and JSON keys for a real run.
 set -uo pipefail
 MTC="$1"
+ROOT="$(cd "$(dirname "$0")/.." && pwd)"  # the source tree (configs/)
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 fails=0
@@ -128,7 +129,10 @@ cmp -s "$TMP/rf0/overview.png" "$TMP/rf1/overview.png" && { echo "FAIL: render -
 cmp -s "$TMP/rf0/obs_00000.png" "$TMP/rf2/obs_00000.png" && { echo "FAIL: render --frames ignored --steps"; fails=$((fails+1)); }
 cmp -s "$TMP/rf2/overview.png" "$TMP/rf3/overview.png" && { echo "FAIL: render --frames ignored --hv-noise"; fails=$((fails+1)); }
 expect_error "--length does not apply to merge" render merge --frames 1 --length 230 --out "$TMP/rf4"
-expect_error "not --config or --set" render ring --network --set sim.dt_s=0.1 --out "$TMP/net.png"
+# render --network reads the config too (one config path for every command).
+"$MTC" render ring --network --out "$TMP/net0.png" >/dev/null
+"$MTC" render ring --network --set network.length_m=230 --out "$TMP/net1.png" >/dev/null
+cmp -s "$TMP/net0.png" "$TMP/net1.png" && { echo "FAIL: render --network ignored --set network.length_m"; fails=$((fails+1)); }
 expect_error "not both" render ring --network --frames 2 --out "$TMP/rf5"
 # bench: a --filter typo writes nothing; a filtered run keeps the rows it did not measure.
 "$MTC" bench --filter '^ring_step$' --min-time 0.01 --repetitions 1 --results-dir "$TMP/bench" >/dev/null 2>&1
@@ -202,6 +206,20 @@ else
 fi
 
 # Same seed, same result; another seed, another result.
+# simulate, baseline and bench read configs/<env>.yaml (or --config) and --set like train and eval:
+# the config's horizon and noise reach them, and the default config gives the defaults' run.
+sed 's/^  horizon_steps: 3000/  horizon_steps: 1000/' "$ROOT/configs/ring.yaml" >"$TMP/ring-h1000.yaml"
+grep -q '"steps": 4000' <("$MTC" simulate ring --config "$TMP/ring-h1000.yaml" --no-emission --out "$TMP/ch" --json) \
+  || { echo "FAIL: simulate --config ignored the config's horizon"; fails=$((fails+1)); }
+grep -q '"steps": 6000' <("$MTC" simulate ring --no-emission --out "$TMP/cd" --json) \
+  || { echo "FAIL: simulate's default is not configs/ring.yaml's warm-up + horizon"; fails=$((fails+1)); }
+hs0=$("$MTC" simulate ring --steps 400 --no-emission --out "$TMP/cs0" --json | grep state_hash)
+hs1=$("$MTC" simulate ring --steps 400 --set sim.hv_noise=0 --no-emission --out "$TMP/cs1" --json | grep state_hash)
+[[ "$hs0" != "$hs1" ]] || { echo "FAIL: simulate ignored --set sim.hv_noise"; fails=$((fails+1)); }
+"$MTC" baseline figure_eight --seeds 1 --out "$TMP/bl0" >/dev/null 2>&1
+"$MTC" baseline figure_eight --seeds 1 --set sim.hv_noise=0 --out "$TMP/bl1" >/dev/null 2>&1
+cmp -s "$TMP/bl0/baseline.csv" "$TMP/bl1/baseline.csv" && { echo "FAIL: baseline ignored --set sim.hv_noise"; fails=$((fails+1)); }
+expect_error "--config is for one environment" baseline all --config "$ROOT/configs/ring.yaml" --out "$TMP/bl2"
 h1=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/a" --json | grep state_hash)
 h2=$("$MTC" simulate ring --steps 800 --seed 5 --no-emission --out "$TMP/b" --json | grep state_hash)
 h3=$("$MTC" simulate ring --steps 800 --seed 6 --no-emission --out "$TMP/c" --json | grep state_hash)

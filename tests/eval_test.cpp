@@ -576,7 +576,7 @@ TEST(EvalMetrics, AllHvRingMatchesTheBaseline) {
   env::BaselineSetting s{"L=260", 0, {}};
   s.overrides.ring_length_m = 260;
   s.overrides.all_hv = true;
-  const env::BaselineRow b = env::run_baseline("ring", "eval", s, 3, 0);
+  const env::BaselineRow b = env::run_baseline(env::default_config("ring"), "eval", s, 3, 0);
   EXPECT_NEAR(r.metric.mean, b.metric.mean, 0.2);
   for (const auto& rr : r.rollouts) EXPECT_GT(rr.metric, 2.5);
 }

@@ -25,7 +25,7 @@ env::BaselineRow run(const std::string& env, double f, double m) {
   s.overrides.hv_noise = 0.0;
   if (f > 0.0) s.overrides.inflow_vph = f;
   if (m > 0.0) s.overrides.ramp_inflow_vph = m;
-  return env::run_baseline(env, "eval", s, 10, 0);
+  return env::run_baseline(env::default_config(env), "eval", s, 10, 0);
 }
 
 double rel(double a, double b) { return std::abs(a - b) / b; }

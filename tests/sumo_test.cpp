@@ -164,8 +164,10 @@ void expect_grid_agrees(const std::string& name, const scenarios::Overrides& com
   const auto grids = env::paper_grids(name, common);  // (kept alive for the loop)
   ASSERT_FALSE(grids.empty() || grids[0].second.empty()) << name << ": no paper grid";
   for (const env::BaselineSetting& s : grids[0].second) {
-    const env::BaselineRow native = env::run_baseline(name, "eval", s, seeds, 0);
-    const env::BaselineRow ref = env::run_baseline(name, "eval", s, seeds, 0, &engine);
+    const env::BaselineRow native =
+        env::run_baseline(env::default_config(name), "eval", s, seeds, 0);
+    const env::BaselineRow ref =
+        env::run_baseline(env::default_config(name), "eval", s, seeds, 0, &engine);
     EXPECT_LT(rel(native.metric.mean, ref.metric.mean), tol)
         << name << " " << s.label << ": native " << native.metric.mean << " vs SUMO "
         << ref.metric.mean;
@@ -183,8 +185,9 @@ TEST(SumoAgreement, RingMeanSpeedWithinFivePercent) {
   sumo::SumoEngine engine;
   env::BaselineSetting s{"L=260", 0, all_hv()};
   s.overrides.ring_length_m = 260;
-  const env::BaselineRow native = env::run_baseline("ring", "eval", s, 2, 0);
-  const env::BaselineRow ref = env::run_baseline("ring", "eval", s, 2, 0, &engine);
+  const env::BaselineRow native = env::run_baseline(env::default_config("ring"), "eval", s, 2, 0);
+  const env::BaselineRow ref =
+      env::run_baseline(env::default_config("ring"), "eval", s, 2, 0, &engine);
   EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
       << native.metric.mean << " vs SUMO " << ref.metric.mean;
   EXPECT_EQ(ref.min_speed_mps.mean, 0.0);  // stop-and-go waves in SUMO too
@@ -195,8 +198,10 @@ TEST(SumoAgreement, FigureEightMeanSpeedWithinFivePercentAtTheDefaultRadius) {
   sumo::SumoEngine engine;
   env::BaselineSetting s{"r=25", 0, all_hv()};
   s.overrides.radius_m = 25;
-  const env::BaselineRow native = env::run_baseline("figure_eight", "eval", s, 2, 0);
-  const env::BaselineRow ref = env::run_baseline("figure_eight", "eval", s, 2, 0, &engine);
+  const env::BaselineRow native =
+      env::run_baseline(env::default_config("figure_eight"), "eval", s, 2, 0);
+  const env::BaselineRow ref =
+      env::run_baseline(env::default_config("figure_eight"), "eval", s, 2, 0, &engine);
   EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.05)
       << native.metric.mean << " vs SUMO " << ref.metric.mean;
 }
@@ -210,8 +215,10 @@ TEST(SumoAgreement, FigureEightMeanSpeedWithinFivePercentOverTheSweep) {
 TEST(SumoAgreement, IntersectionSpeedWithinTenPercentAndQueuesWithinOneVehicle) {
   sumo::SumoEngine engine;
   const env::BaselineSetting s{"paper", 0, all_hv(0.0)};
-  const env::BaselineRow native = env::run_baseline("intersection", "eval", s, 1, 0);
-  const env::BaselineRow ref = env::run_baseline("intersection", "eval", s, 1, 0, &engine);
+  const env::BaselineRow native =
+      env::run_baseline(env::default_config("intersection"), "eval", s, 1, 0);
+  const env::BaselineRow ref =
+      env::run_baseline(env::default_config("intersection"), "eval", s, 1, 0, &engine);
   EXPECT_LT(rel(native.metric.mean, ref.metric.mean), 0.10)
       << native.metric.mean << " vs SUMO " << ref.metric.mean;
   int checked = 0;

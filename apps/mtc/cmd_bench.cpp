@@ -14,6 +14,8 @@
 
 #include "commands.h"
 #include "engine_flag.h"
+#include "env/config.h"
+#include "env/episode_scenario.h"
 #include "env_cases.h"
 #include "io/csv_merge.h"
 #include "io/machine.h"
@@ -76,9 +78,9 @@ void run_engine_bench(const BenchOptions& o) {
   nlohmann::json j = {{"machine", machine}, {"git_rev", rev}, {"date", when}, {"envs", {}}};
   for (const auto& e : scenarios::environments()) {
     if (!e.implemented) continue;
-    scenarios::Overrides ov;
-    ov.all_hv = true;
-    const scenarios::Scenario sc = scenarios::build_scenario(e.name, ov, 1);
+    env::EnvConfig c = env::resolve_config(std::string(e.name), "", {});  // configs/<env>.yaml
+    c.all_hv = true;
+    const scenarios::Scenario sc = env::episode_scenario(c, 1);
     const double n = engine_steps_per_s(*native, sc, o.min_time_s, o.repetitions);
     const double s = engine_steps_per_s(*sumo, sc, o.min_time_s, o.repetitions);
     const int64_t steps = sc.warmup_steps + sc.horizon_steps;

@@ -16,6 +16,7 @@
 #include "env/config.h"
 #include "env/engine.h"
 #include "env/environment.h"
+#include "env/episode_scenario.h"
 #include "env/episode_view.h"
 #include "io/gif.h"
 #include "io/image.h"
@@ -41,28 +42,12 @@ struct RenderOptions {
   std::string engine = "native";
 };
 
-// --length, --radius, --inflow, --ramp-inflow, --hv-noise and --rv-warmup on the RL
-// environment's config: a fixed network of that size (no randomisation), that demand.
-void apply_scenario_flags(const RenderOptions& o, env::EnvConfig& c) {
-  scenarios::build_scenario(o.env, o.flags.overrides(), o.seed);  // "--length does not apply"
-  const ScenarioFlags& f = o.flags;
-  if (f.length->count()) c.ring_length_m = f.length_m, c.randomize_network = false;
-  if (f.radius->count()) c.radius_m = f.radius_m, c.randomize_network = false;
-  if (f.inflow->count()) c.inflow_vph = f.inflow_vph;
-  if (f.ramp->count()) c.ramp_inflow_vph = f.ramp_inflow_vph;
-  if (f.noise->count()) c.hv_noise = f.hv_noise;
-  if (f.warmup->count()) c.rv_warmup = f.rv_warmup;
-  env::check(c);
-}
-
 // The RL environment's observations, step by step, with RVs holding their speed.
 void render_frames(const RenderOptions& o) {
   namespace fs = std::filesystem;
   scenarios::require_environment(o.env);
-  env::EnvConfig c =
-      env::load_config(o.config.empty() ? env::default_config_path(o.env) : o.config, o.env);
-  env::apply_overrides(c, o.set);
-  apply_scenario_flags(o, c);
+  env::EnvConfig c = env::resolve_config(o.env, o.config, o.set);
+  o.flags.apply_to(c);
   c.observation = "image";
   const std::string dir = o.out.empty() ? "out/render-" + o.env : o.out;
   io::ensure_writable_dir(dir);
@@ -111,18 +96,15 @@ void render_frames(const RenderOptions& o) {
 void run_render(const RenderOptions& o) {
   if (o.frames > 0 && o.network)
     throw std::invalid_argument("render: give --network or --frames, not both");
-  if (o.network && (!o.config.empty() || !o.set.empty())) {
-    // The picture is built from the scenario flags; a config key would be silently unused.
-    throw std::invalid_argument(
-        "render --network takes the scenario flags (--length, --inflow, ...), not --config or "
-        "--set (those configure --frames)");
-  }
   if (o.frames > 0) {
     render_frames(o);
     return;
   }
   if (!o.network) throw std::invalid_argument("render: give --network or --frames N");
-  const scenarios::Scenario sc = scenarios::build_scenario(o.env, o.flags.overrides(), o.seed);
+  scenarios::require_environment(o.env);
+  env::EnvConfig c = env::resolve_config(o.env, o.config, o.set);
+  o.flags.apply_to(c);
+  const scenarios::Scenario sc = env::episode_scenario(c, o.seed);
   namespace fs = std::filesystem;
   fs::path out = o.out.empty() ? fs::path("out") / ("network-" + o.env + ".png") : fs::path(o.out);
   if (out.extension() != ".png") throw std::invalid_argument("render: --out must name a .png file");

@@ -13,13 +13,16 @@
 
 #include "commands.h"
 #include "engine_flag.h"
+#include "env/config.h"
 #include "env/env_spec.h"
 #include "env/episode_metrics.h"
+#include "env/episode_scenario.h"
 #include "io/emission.h"
 #include "io/output_dir.h"
 #include "io/time_space.h"
 #include "io/time_space_buffer.h"
 #include "scenario_flags.h"
+#include "scenarios/registry.h"
 #include "seed_flag.h"
 #include "sim/step.h"
 
@@ -29,6 +32,8 @@ namespace {
 struct SimulateOptions {
   std::string env;
   ScenarioFlags flags;
+  std::string config;
+  std::vector<std::string> set;
   int64_t steps = -1;  // -1: warm-up + horizon
   uint64_t seed = 0;
   std::string out;
@@ -46,45 +51,45 @@ std::vector<double> route0_offsets(const sim::Network& net) {
   return off;
 }
 
-void run_simulate(const SimulateOptions& o) {
-  const scenarios::Scenario sc = scenarios::build_scenario(o.env, o.flags.overrides(), o.seed);
-  const int64_t steps = o.steps > 0 ? o.steps : sc.warmup_steps + sc.horizon_steps;
-  const std::string out = o.out.empty() ? "out/simulate-" + o.env : o.out;
-  io::ensure_writable_dir(out);
+// One episode's end state, metrics, timing and time-space samples.
+struct Episode {
+  sim::State s;
+  env::EpisodeMetrics metrics;
+  double sim_seconds = 0.0;  // inside engine->step only
+  int64_t vehicle_steps = 0;
+  io::TimeSpaceBuffer ts;  // bounded: --steps 1e9 must not grow until bad_alloc
+};
 
-  std::unique_ptr<io::EmissionWriter> emission;
-  const std::string emission_path = (std::filesystem::path(out) / "emission.csv").string();
-  if (!o.no_emission) emission = std::make_unique<io::EmissionWriter>(emission_path);
-
+// Steps the scenario, writing the emission CSV when one is given and sampling the time-space
+// diagram along route 0 every 0.2 s.
+Episode run_episode(const SimulateOptions& o, const scenarios::Scenario& sc, int64_t steps,
+                    io::EmissionWriter* emission) {
   const double dt = sc.params.dt_s;
   const int64_t sample_every = std::max<int64_t>(1, std::llround(0.2 / dt));
-  sim::State s = sc.initial;
+  Episode ep;
+  sim::State& s = ep.s;
+  s = sc.initial;
   const std::unique_ptr<env::Engine> engine = make_engine(o.engine, o.sumo_dir);
   engine->reset(sc, s);
   env::EpisodeRecorder recorder(sc, steps);
   const std::vector<double> offsets = route0_offsets(sc.network);
-  const double road_length = sc.loop_length_m > 0 ? sc.loop_length_m : sc.network.route_length_m(0);
-  io::TimeSpaceBuffer ts;  // bounded: --steps 1e9 must not grow until bad_alloc
   const bool is_tty = isatty(fileno(stderr));
-
-  double sim_seconds = 0.0;
-  int64_t vehicle_steps = 0;
   if (emission) emission->write(sc.network, sc.params, s, 0.0);
   for (int64_t k = 1; k <= steps; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     engine->step(sc, s);
-    sim_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    vehicle_steps += s.num_active;
+    ep.sim_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ep.vehicle_steps += s.num_active;
     const double t = static_cast<double>(k) * dt;
     if (emission) emission->write(sc.network, sc.params, s, t);
     recorder.add(s, k);
-    if (k % sample_every == 0 && ts.wants(k / sample_every)) {
+    if (k % sample_every == 0 && ep.ts.wants(k / sample_every)) {
       for (int32_t id = 0; id < s.capacity(); ++id) {
         if (!s.active[id] || offsets[s.lane[id]] < 0) continue;
         double x = offsets[s.lane[id]] + s.pos_m[id];
         if (sc.loop_length_m > 0) x = std::fmod(x, sc.loop_length_m);
-        ts.add(k / sample_every, {static_cast<float>(t), static_cast<float>(x),
-                                  static_cast<float>(s.speed_mps[id]), id, s.is_rv[id] != 0});
+        ep.ts.add(k / sample_every, {static_cast<float>(t), static_cast<float>(x),
+                                     static_cast<float>(s.speed_mps[id]), id, s.is_rv[id] != 0});
       }
     }
     if (is_tty && !o.json && k % 500 == 0) {
@@ -92,7 +97,13 @@ void run_simulate(const SimulateOptions& o) {
     }
   }
   if (is_tty && !o.json) fmt::print(stderr, "\r\033[K");
+  ep.metrics = recorder.result(s);
+  return ep;
+}
 
+// time_space.png (or its CSV + gnuplot script); returns the PNG's path ("" if not drawn).
+std::string write_time_space(const SimulateOptions& o, const scenarios::Scenario& sc, int64_t steps,
+                             const Episode& ep, const std::string& out) {
   io::TimeSpaceSpec spec;
   const double noise = sc.params.types.empty() ? 0.0 : sc.params.types[0].noise_sigma;
   spec.title = sc.loop_length_m > 0
@@ -100,21 +111,26 @@ void run_simulate(const SimulateOptions& o) {
                                  sc.loop_length_m, sc.initial.num_active, noise, o.seed)
                    : fmt::format("{} (route '{}'), HV noise {:.2f}, seed {}", o.env,
                                  sc.network.routes[0].name, noise, o.seed);
-  spec.road_length_m = road_length;
+  spec.road_length_m = sc.loop_length_m > 0 ? sc.loop_length_m : sc.network.route_length_m(0);
+  const double dt = sc.params.dt_s;
   spec.warmup_end_s = sc.warmup_steps > 0 && steps > sc.warmup_steps ? sc.warmup_steps * dt : -1.0;
   std::string warning;
-  const std::string png = io::write_time_space(out, "time_space", ts.samples(), spec, &warning);
+  const std::string png = io::write_time_space(out, "time_space", ep.ts.samples(), spec, &warning);
   if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
+  return png;
+}
 
-  const env::EpisodeMetrics m = recorder.result(s);
+nlohmann::json summary_json(const SimulateOptions& o, const scenarios::Scenario& sc, int64_t steps,
+                            const Episode& ep) {
+  const env::EpisodeMetrics& m = ep.metrics;
   const double steps_per_second =
-      sim_seconds > 0.0 ? static_cast<double>(steps) / sim_seconds : 0.0;
+      ep.sim_seconds > 0.0 ? static_cast<double>(steps) / ep.sim_seconds : 0.0;
   const auto w = static_cast<int>(std::lround(m.speed_window_s));
   nlohmann::json j = {
       {"env", o.env},
       {"engine", o.engine},
       {"steps", steps},
-      {"dt_s", dt},
+      {"dt_s", sc.params.dt_s},
       {"seed", o.seed},
       {"paper_metric", sc.paper_metric},
       {"paper_metric_value", m.paper_value(sc.paper_metric)},
@@ -134,25 +150,45 @@ void run_simulate(const SimulateOptions& o) {
       {"vehicles_in_network", m.in_network},
       {"steps_per_second", steps_per_second},
       {"vehicle_steps_per_second",
-       sim_seconds > 0.0 ? static_cast<double>(vehicle_steps) / sim_seconds : 0.0},
-      {"state_hash", fmt::format("{:016x}", sim::hash(s))},
-      {"outputs",
-       {{"dir", out}, {"emission", emission ? emission_path : ""}, {"time_space_png", png}}},
+       ep.sim_seconds > 0.0 ? static_cast<double>(ep.vehicle_steps) / ep.sim_seconds : 0.0},
+      {"state_hash", fmt::format("{:016x}", sim::hash(ep.s))},
   };
   for (const auto& [group, n] : m.stopped) j["stopped_" + group] = n;
   if (env::environment_spec(sc.name).density_of_nominal_length) {
     j["length_m"] = sc.network.total_length_m();
-    j["density_veh_per_km"] = 1000.0 * s.num_active / sc.network.total_length_m();
+    j["density_veh_per_km"] = 1000.0 * ep.s.num_active / sc.network.total_length_m();
   }
+  return j;
+}
+
+void run_simulate(const SimulateOptions& o) {
+  scenarios::require_environment(o.env);
+  env::EnvConfig c = env::resolve_config(o.env, o.config, o.set);
+  o.flags.apply_to(c);
+  const scenarios::Scenario sc = env::episode_scenario(c, o.seed);
+  const int64_t steps = o.steps > 0 ? o.steps : sc.warmup_steps + sc.horizon_steps;
+  const std::string out = o.out.empty() ? "out/simulate-" + o.env : o.out;
+  io::ensure_writable_dir(out);
+
+  std::unique_ptr<io::EmissionWriter> emission;
+  const std::string emission_path = (std::filesystem::path(out) / "emission.csv").string();
+  if (!o.no_emission) emission = std::make_unique<io::EmissionWriter>(emission_path);
+  const Episode ep = run_episode(o, sc, steps, emission.get());
+  const std::string png = write_time_space(o, sc, steps, ep, out);
+
+  nlohmann::json j = summary_json(o, sc, steps, ep);
+  j["outputs"] = {
+      {"dir", out}, {"emission", emission ? emission_path : ""}, {"time_space_png", png}};
   io::write_file_atomic((std::filesystem::path(out) / "summary.json").string(), j.dump(2) + "\n");
   if (o.json) {
     fmt::print("{}\n", j.dump(2));
   } else {
+    const env::EpisodeMetrics& m = ep.metrics;
     fmt::print(
         "{}{} {} steps: mean speed {:.3f} m/s over the last {:.0f} s, outflow {:.0f} veh/h; "
         "collisions {}; {:.0f} steps/s\n",
         o.env, o.engine == "native" ? "" : " (" + o.engine + ")", steps, m.mean_speed_mps,
-        m.speed_window_s, m.outflow_vph, m.collisions, steps_per_second);
+        m.speed_window_s, m.outflow_vph, m.collisions, j["steps_per_second"].get<double>());
     fmt::print("wrote {}/ (summary.json{}{})\n", out, emission ? ", emission.csv" : "",
                png.empty() ? ", time_space.csv/.gp" : ", time_space.png");
   }
@@ -165,6 +201,11 @@ void add_simulate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("simulate", "Simulate an environment with human drivers only");
   cmd->add_option("env", o->env, "Environment name (see 'mtc envs')")->required();
   o->flags.add_to(cmd);
+  cmd->add_option("--config", o->config,
+                  "Environment config (default configs/<env>.yaml): its network at the evaluation "
+                  "size, demand, noise and timing")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--set", o->set, "Config overrides key=value (repeatable)");
   cmd->add_option("--steps", o->steps, "Steps to simulate (default: warm-up + horizon)")
       ->check(CLI::Range(int64_t{1}, int64_t{1} << 40));
   cmd->add_option("--seed", o->seed, "Seed of every random stream")->check(seed_range());

@@ -34,4 +34,15 @@ scenarios::Overrides ScenarioFlags::overrides() const {
   return o;
 }
 
+void ScenarioFlags::apply_to(env::EnvConfig& c) const {
+  scenarios::check_overrides(c.env, overrides());
+  if (length->count()) c.ring_length_m = length_m, c.randomize_network = false;
+  if (radius->count()) c.radius_m = radius_m, c.randomize_network = false;
+  if (inflow->count()) c.inflow_vph = inflow_vph;
+  if (ramp->count()) c.ramp_inflow_vph = ramp_inflow_vph;
+  if (noise->count()) c.hv_noise = hv_noise;
+  if (warmup->count()) c.rv_warmup = rv_warmup;
+  env::check(c);
+}
+
 }  // namespace mtc::app

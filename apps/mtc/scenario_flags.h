@@ -1,9 +1,11 @@
 #pragma once
-// The scenario flags shared by simulate, baseline and render.
+// The scenario flags shared by simulate, render and bench: the network size, demand, noise
+// and ring warm-up of one episode, written into the command's environment config.
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 
+#include "env/config.h"
 #include "scenarios/build.h"
 
 namespace mtc::app {
@@ -17,6 +19,9 @@ struct ScenarioFlags {
   void add_to(CLI::App* cmd);
   // Only the flags the user gave become overrides.
   scenarios::Overrides overrides() const;
+  // The given flags onto c (a fixed network of that size, no randomisation); a flag the
+  // environment does not have throws naming it ("--length does not apply to merge").
+  void apply_to(env::EnvConfig& c) const;
 };
 
 }  // namespace mtc::app

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "env/env_spec.h"
+#include "env/episode_scenario.h"
 #include "sim/step.h"
 
 namespace mtc::env {
@@ -69,13 +70,26 @@ std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
   return grids;
 }
 
-BaselineRow run_baseline(std::string_view env, const std::string& grid,
+EnvConfig at_setting(EnvConfig c, const BaselineSetting& s) {
+  c.randomize_network = false;
+  const scenarios::Overrides& o = s.overrides;
+  if (o.ring_length_m) c.ring_length_m = *o.ring_length_m;
+  if (o.radius_m) c.radius_m = *o.radius_m;
+  if (o.inflow_vph) c.inflow_vph = *o.inflow_vph;
+  if (o.ramp_inflow_vph) c.ramp_inflow_vph = *o.ramp_inflow_vph;
+  return c;
+}
+
+BaselineRow run_baseline(const EnvConfig& base, const std::string& grid,
                          const BaselineSetting& setting, int32_t seeds, uint64_t base_seed,
                          Engine* engine) {
   NativeEngine native;
   Engine& eng = engine ? *engine : native;
+  EnvConfig c = at_setting(base, setting);
+  if (setting.overrides.hv_noise) c.hv_noise = *setting.overrides.hv_noise;
+  c.all_hv = c.all_hv || setting.overrides.all_hv;
   BaselineRow row;
-  row.env = std::string(env);
+  row.env = c.env;
   row.grid = grid;
   row.label = setting.label;
   row.x = setting.x;
@@ -83,8 +97,7 @@ BaselineRow run_baseline(std::string_view env, const std::string& grid,
   std::vector<double> metric, speed, outflow, onset, spread, min_speed;
   std::vector<std::vector<double>> stopped;
   for (int32_t k = 0; k < seeds; ++k) {
-    const scenarios::Scenario sc =
-        scenarios::build_scenario(env, setting.overrides, base_seed + static_cast<uint64_t>(k));
+    const scenarios::Scenario sc = episode_scenario(c, base_seed + static_cast<uint64_t>(k));
     row.paper_metric = sc.paper_metric;
     sim::State s = sc.initial;
     eng.reset(sc, s);

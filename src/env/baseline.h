@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "env/config.h"
 #include "env/engine.h"
 #include "env/episode_metrics.h"
 #include "scenarios/build.h"
@@ -48,9 +49,15 @@ std::vector<BaselineSetting> grid_settings(const GridSpec& g);
 std::vector<std::pair<std::string, std::vector<BaselineSetting>>> paper_grids(
     std::string_view env, const scenarios::Overrides& common);
 
-// Runs seeds base_seed .. base_seed + seeds - 1 of one setting (pure: any thread may call)
-// on `engine` (null: the native engine; a SUMO engine is one per process, one thread).
-BaselineRow run_baseline(std::string_view env, const std::string& grid,
+// A config at one setting: network randomisation off, the setting's network size / inflows
+// written into the config's evaluation fields (its hv_noise and all_hv are not: a policy's
+// evaluation at a baseline's setting keeps its RVs).
+EnvConfig at_setting(EnvConfig c, const BaselineSetting& s);
+
+// Runs seeds base_seed .. base_seed + seeds - 1 of one setting of `base` (its env's config,
+// e.g. configs/<env>.yaml; the setting's hv_noise and all_hv apply too) on `engine` (null: the
+// native engine; a SUMO engine is one per process, one thread). Pure: any thread may call.
+BaselineRow run_baseline(const EnvConfig& base, const std::string& grid,
                          const BaselineSetting& setting, int32_t seeds, uint64_t base_seed,
                          Engine* engine = nullptr);
 

@@ -262,6 +262,13 @@ scenarios::Overrides scenario_overrides(const EnvConfig& c, double ring_length_m
   return o;
 }
 
+EnvConfig resolve_config(const std::string& env, const std::string& path,
+                         const std::vector<std::string>& key_values) {
+  EnvConfig c = load_config(path.empty() ? default_config_path(env) : path, env);
+  apply_overrides(c, key_values);
+  return c;
+}
+
 std::string default_config_path(const std::string& env) {
   namespace fs = std::filesystem;
   const fs::path local = fs::path("configs") / (env + ".yaml");

@@ -100,6 +100,11 @@ std::string to_yaml(EnvConfig c);
 // drawn by the environment, then passed in here).
 scenarios::Overrides scenario_overrides(const EnvConfig& c, double ring_length_m, double radius_m);
 
+// A command's config: `path` (default configs/<env>.yaml) over the environment's defaults,
+// then the "key=value" overrides of --set.
+EnvConfig resolve_config(const std::string& env, const std::string& path,
+                         const std::vector<std::string>& key_values);
+
 // configs/<env>.yaml relative to the source tree (MTC_CONFIG_DIR) or the working directory.
 std::string default_config_path(const std::string& env);
 

@@ -3,10 +3,22 @@
 #include <array>
 #include <stdexcept>
 
+#include "scenarios/bottleneck.h"
+#include "scenarios/figure_eight.h"
+#include "scenarios/intersection.h"
+#include "scenarios/merge.h"
+#include "scenarios/ring.h"
+
 namespace mtc::env {
 namespace {
 
 using scenarios::EnvId;
+
+// The episode timing, written once: in the scenario definition (scenarios/<env>.h).
+template <class Def>
+void timing_of(ConfigDefaults& c, const Def& d) {
+  c.dt_s = d.dt_s, c.warmup_steps = d.warmup_steps, c.horizon_steps = d.horizon_steps;
+}
 
 // Points lo, lo + step, ... up to hi (step may be negative), each with no second value.
 std::vector<std::pair<double, double>> points(int lo, int hi, int step) {
@@ -18,7 +30,7 @@ std::vector<std::pair<double, double>> points(int lo, int hi, int step) {
 EnvironmentSpec ring() {
   EnvironmentSpec s{};
   s.id = EnvId::kRing;
-  s.defaults = {.dt_s = 0.1, .warmup_steps = 3000, .horizon_steps = 3000};
+  timing_of(s.defaults, scenarios::RingDef{});
   s.required_action = "accel";
   s.required_action_error =
       "the ring's action is an acceleration (its reward penalises it): action.kind accel";
@@ -28,7 +40,7 @@ EnvironmentSpec ring() {
   s.metric = PaperMetric::kMeanSpeed;
   s.density_of_nominal_length = true;
   // eval: L 290 .. 210 (densities 75.9 .. 104.8 veh/km); sweep: the lengths of the paper's
-  // Fig. 3 densities (eval/protocol.h paper_ring_lengths_m).
+  // Fig. 3 densities (the authors' notebook; eval/protocol.h paper_ring_lengths_m reads them).
   s.grids = {{"eval", GridAxis::kRingLength, points(290, 210, -10)},
              {"sweep",
               GridAxis::kRingLength,
@@ -40,6 +52,7 @@ EnvironmentSpec ring() {
   // 2 / 4 / 2, in-training evaluations declining after 4-8).
   s.quick_iterations_image = 12;
   s.records_time_space = true;
+  s.report_waves = true;
   s.figure = FigureLayout::kLinesOverDensity;
   s.figure_title = "Ring: mean speed over the last 100 s vs density (Fig. 3 left)";
   s.sumo = {.speed_mode = 25, .min_gap_by_type = {{"human", 0.0}}};
@@ -49,12 +62,10 @@ EnvironmentSpec ring() {
 EnvironmentSpec figure_eight() {
   EnvironmentSpec s{};
   s.id = EnvId::kFigureEight;
-  s.defaults = {.dt_s = 0.1,
-                .warmup_steps = 750,
-                .horizon_steps = 1500,
-                .action_range = {-3.0, 3.0},
-                .camera_radius_m = 21.25,
-                .desired_velocity_mps = 10.0};
+  s.defaults = {
+      .action_range = {-3.0, 3.0}, .camera_radius_m = 21.25, .desired_velocity_mps = 10.0};
+  timing_of(s.defaults, scenarios::FigureEightDef{});
+  s.report_waves = true;
   s.reward = RewardKind::kDesiredVelocity;
   s.reward_kind_help =
       "desired_velocity (paper) or mean_speed (the paper's metric / v_des, FLOW's evaluate "
@@ -76,15 +87,13 @@ EnvironmentSpec figure_eight() {
 EnvironmentSpec intersection() {
   EnvironmentSpec s{};
   s.id = EnvId::kIntersection;
-  s.defaults = {.dt_s = 0.1,
-                .warmup_steps = 0,
-                .horizon_steps = 400,
-                .action_range = {-7.0, 7.0},
+  s.defaults = {.action_range = {-7.0, 7.0},
                 .slots = 5,
                 .camera_radius_m = 25.0,
                 .camera_mask = false,
                 .camera_fixed = true,
                 .randomize_network = false};
+  timing_of(s.defaults, scenarios::IntersectionDef{});
   s.reward = RewardKind::kDelay;
   s.precise = PreciseKind::kApproaches;
   s.metric_windows_span_rl_period = true;
@@ -104,16 +113,14 @@ EnvironmentSpec intersection() {
 EnvironmentSpec merge() {
   EnvironmentSpec s{};
   s.id = EnvId::kMerge;
-  s.defaults = {.dt_s = 0.5,
-                .warmup_steps = 0,
-                .horizon_steps = 750,
-                .action_range = {-1.5, 1.5},
+  s.defaults = {.action_range = {-1.5, 1.5},
                 .slots = 5,
                 .camera_radius_m = 41.25,
                 .randomize_network = false,
-                .inflow_vph = 1500.0,
-                .ramp_inflow_vph = 200.0,
+                .inflow_vph = scenarios::MergeDef{}.highway_inflow_vph,
+                .ramp_inflow_vph = scenarios::MergeDef{}.ramp_inflow_vph,
                 .desired_velocity_mps = 20.0};
+  timing_of(s.defaults, scenarios::MergeDef{});
   s.reward = RewardKind::kMergeHeadway;
   s.reward_kind_help =
       "desired_velocity (paper: with the headway term below) or mean_speed (the paper's "
@@ -143,15 +150,13 @@ EnvironmentSpec merge() {
 EnvironmentSpec bottleneck() {
   EnvironmentSpec s{};
   s.id = EnvId::kBottleneck;
-  s.defaults = {.dt_s = 0.5,
-                .warmup_steps = 40,
-                .horizon_steps = 1000,
-                .action_kind = "speed_cap",
+  s.defaults = {.action_kind = "speed_cap",
                 .action_range = {0.01, 23.0},
                 .slots = 15,
                 .camera_radius_m = 25.0,
                 .randomize_network = false,
-                .inflow_vph = 2500.0};
+                .inflow_vph = scenarios::BottleneckDef{}.inflow_vph};
+  timing_of(s.defaults, scenarios::BottleneckDef{});
   s.required_action = "speed_cap";
   s.required_action_error = "the bottleneck's action is a speed cap (action.kind: speed_cap)";
   s.reward = RewardKind::kOutflow;

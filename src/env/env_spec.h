@@ -106,6 +106,7 @@ struct EnvironmentSpec {
   std::string_view paper_gap_note;  // replaces the gap column ("": none)
   double goal_share_of_precise;     // image's target as a share of precise
   bool report_queues;               // E/W queue rows (REPORT.md, validate)
+  bool report_waves;                // a closed loop's wave statistics (validate)
   bool report_backlog;              // vehicles waiting to enter (REPORT.md)
 
   // --- reproduce: budget and figures ---

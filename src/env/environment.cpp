@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "env/env_spec.h"
+#include "env/episode_scenario.h"
 #include "scenarios/build.h"
 #include "sim/rng.h"
 #include "sim/splitmix.h"
@@ -59,16 +60,8 @@ void Env::start_episode(int64_t episode) {
     const int rhi = static_cast<int>(std::lround(cfg_.radius_range_m[1] * 10));
     radius = (rlo + std::min(rhi - rlo, static_cast<int>(u * (rhi - rlo + 1)))) / 10.0;
   }
-  sc_ = std::make_unique<scenarios::Scenario>(
-      scenarios::build_scenario(cfg_.env, scenario_overrides(cfg_, length, radius), episode_seed));
+  sc_ = std::make_unique<scenarios::Scenario>(episode_scenario(cfg_, length, radius, episode_seed));
   scenarios::Scenario& sc = *sc_;
-  // The config's timing wins over the builder's; windows that span the RL period follow it.
-  sc.params.dt_s = cfg_.dt_s;
-  sc.warmup_steps = cfg_.warmup_steps;
-  sc.horizon_steps = cfg_.horizon_steps;
-  if (environment_spec(cfg_.env).metric_windows_span_rl_period) {
-    sc.speed_window_s = sc.outflow_window_s = cfg_.horizon_steps * cfg_.dt_s;
-  }
   s_ = sc.initial;
   slots_ = std::make_unique<RvSlots>(cfg_.slots, s_.capacity());
   vector_dim_ = precise_dim(precise_kind_, cfg_, sc);

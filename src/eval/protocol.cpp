@@ -17,8 +17,14 @@ const std::vector<double>& paper_ring_densities() {
 }
 
 std::vector<double> paper_ring_lengths_m() {
-  // The notebook's lengths for those densities (22 / L gives 75.9 ... 104.8 veh/km).
-  return {290, 275, 259, 244, 232, 220, 210};
+  // The notebook's lengths for those densities (22 / L gives 75.9 ... 104.8 veh/km): the
+  // ring spec's "sweep" grid (env/env_spec.cpp), the one place they are written.
+  std::vector<double> lengths;
+  const env::GridSpec* g = env::find_grid(env::environment_spec(scenarios::EnvId::kRing), "sweep");
+  if (g) {
+    for (const auto& [length, unused] : g->points) lengths.push_back(length);
+  }
+  return lengths;
 }
 
 uint64_t rollout_seed(uint64_t eval_seed, int32_t k) {
@@ -37,16 +43,6 @@ std::vector<env::BaselineSetting> sweep_settings(std::string_view env) {
     if (grid == "eval") return settings;
   }
   return {};
-}
-
-env::EnvConfig at_setting(env::EnvConfig c, const env::BaselineSetting& s) {
-  c.randomize_network = false;
-  const scenarios::Overrides& o = s.overrides;
-  if (o.ring_length_m) c.ring_length_m = *o.ring_length_m;
-  if (o.radius_m) c.radius_m = *o.radius_m;
-  if (o.inflow_vph) c.inflow_vph = *o.inflow_vph;
-  if (o.ramp_inflow_vph) c.ramp_inflow_vph = *o.ramp_inflow_vph;
-  return c;
 }
 
 env::Moments across_rollouts(const std::vector<double>& values) { return env::moments(values); }

@@ -37,9 +37,8 @@ inline constexpr uint64_t kTrainEvalSeedOffset = 1'000'003;
 // intersection's single setting, the five merge pairs, bottleneck F 2300 / 2500).
 std::vector<env::BaselineSetting> sweep_settings(std::string_view env);
 
-// A run's env config at one setting: network randomisation off, the setting's network size
-// / inflows written into the config's evaluation fields.
-env::EnvConfig at_setting(env::EnvConfig c, const env::BaselineSetting& s);
+// A run's env config at one setting (env/baseline.h).
+using env::at_setting;
 
 // Mean and population std (numpy's default, ddof 0) across rollouts.
 env::Moments across_rollouts(const std::vector<double>& values);

@@ -81,6 +81,10 @@ Scenario bottleneck_with(const Overrides& o, uint64_t seed) {
 
 }  // namespace
 
+void check_overrides(std::string_view env, const Overrides& o) {
+  reject_foreign_overrides(require_environment(env), o);
+}
+
 Scenario build_scenario(std::string_view env, const Overrides& o, uint64_t seed) {
   const EnvironmentInfo& info = require_environment(env);
   reject_foreign_overrides(info, o);

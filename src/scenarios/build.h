@@ -23,4 +23,7 @@ struct Overrides {
 // not have (e.g. --radius on the ring), naming the flag.
 Scenario build_scenario(std::string_view env, const Overrides& o, uint64_t seed);
 
+// The same checks without building: unknown names and foreign overrides throw.
+void check_overrides(std::string_view env, const Overrides& o);
+
 }  // namespace mtc::scenarios
