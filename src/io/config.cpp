@@ -314,32 +314,61 @@ std::string first_duplicate_yaml_key(const std::string& text) {
   return "";
 }
 
+namespace {
+
+std::vector<std::string> key_parts(const std::string& key) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  for (;;) {
+    const auto dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+// A field's value: a scalar, or a range as a flow sequence [low, high]; numbers as fmt's
+// shortest round-trip text.
+void emit_value(YAML::Emitter& out, const ConfigField& f) {
+  using T = ConfigField::Type;
+  if (f.type == T::kDoubleRange || f.type == T::kIntRange) {
+    const bool d = f.type == T::kDoubleRange;
+    const auto* pd = static_cast<const double*>(f.target);
+    const auto* pi = static_cast<const int*>(f.target);
+    out << YAML::Flow << YAML::BeginSeq;
+    for (int k = 0; k < 2; ++k) out << (d ? fmt::format("{}", pd[k]) : fmt::format("{}", pi[k]));
+    out << YAML::EndSeq;
+    return;
+  }
+  out << format_value(f);
+}
+
+}  // namespace
+
 std::string dump_yaml(const std::vector<ConfigField>& schema, const std::string& header) {
-  // Nested mappings from the dotted keys; fields sharing a prefix must be contiguous.
-  std::string out = header;
+  // yaml-cpp's emitter: nested mappings from the dotted keys (fields sharing a prefix must be
+  // contiguous), each key's help as its comment.
+  YAML::Emitter out;
+  out << YAML::BeginMap;
   std::vector<std::string> open;  // the sections currently open
   for (const ConfigField& f : schema) {
-    std::vector<std::string> parts;
-    size_t start = 0;
-    for (;;) {
-      const auto dot = f.key.find('.', start);
-      parts.push_back(
-          f.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-      if (dot == std::string::npos) break;
-      start = dot + 1;
-    }
+    const std::vector<std::string> parts = key_parts(f.key);
     size_t common = 0;
     while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common])
       ++common;
-    open.resize(common);
+    for (; open.size() > common; open.pop_back()) out << YAML::EndMap;
     for (size_t d = common; d + 1 < parts.size(); ++d) {
-      out += std::string(2 * d, ' ') + parts[d] + ":\n";
+      out << YAML::Key << parts[d] << YAML::Value << YAML::BeginMap;
       open.push_back(parts[d]);
     }
-    out += fmt::format("{}{}: {}{}\n", std::string(2 * (parts.size() - 1), ' '), parts.back(),
-                       format_value(f), f.help.empty() ? "" : "  # " + f.help);
+    out << YAML::Key << parts.back() << YAML::Value;
+    emit_value(out, f);
+    if (!f.help.empty()) out << YAML::Comment(f.help);
   }
-  return out;
+  for (; !open.empty(); open.pop_back()) out << YAML::EndMap;
+  out << YAML::EndMap;
+  if (!out.good()) throw ConfigError("cannot write the config as YAML: " + out.GetLastError());
+  return header + out.c_str() + "\n";
 }
 
 void check_key_value(const std::string& kv, const std::string& source) {
