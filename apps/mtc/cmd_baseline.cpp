@@ -9,7 +9,6 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -20,6 +19,7 @@
 #include "io/output_dir.h"
 #include "scenarios/registry.h"
 #include "seed_flag.h"
+#include "sim/fan_out.h"
 
 namespace mtc::app {
 namespace {
@@ -85,9 +85,7 @@ std::vector<env::BaselineRow> run_jobs(const std::vector<Job>& jobs, const Basel
                  jobs[k].base->env, jobs[k].grid, jobs[k].setting.label, tty ? "" : "\n");
     }
   };
-  std::vector<std::thread> pool;
-  for (int32_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  sim::fan_out(threads, [&worker](int) { worker(); });
   if (tty) fmt::print(stderr, "\r\033[K");
   return rows;
 }

@@ -125,9 +125,72 @@ int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
   return 0;
 }
 
+namespace {
+
+// Speeds over 30 m/s, distances over the lap, the foe count over the fleet size.
+void crossing_ego_bounds(const scenarios::Scenario& sc, int32_t dim, double vmax, float* lo,
+                         float* hi) {
+  for (int32_t k = 0; k < dim; k += kCrossingEgoDim) {
+    const float b[kCrossingEgoDim][2] = {
+        {0.0f, static_cast<float>(vmax / 30.0)},
+        {0.0f, 1.0f},
+        {0.0f, 1.0f},
+        {0.0f, static_cast<float>(vmax / 30.0)},
+        {0.0f, 1.0f},
+        {0.0f, 1.0f},
+        {-1.0f, 1.0f},
+        {0.0f, static_cast<float>(vmax / 30.0)},
+        {0.0f, static_cast<float>(std::max(1.0, 2.0 * sc.loop_length_m / 500.0))}};
+    for (int32_t j = 0; j < kCrossingEgoDim; ++j) lo[k + j] = b[j][0], hi[k + j] = b[j][1];
+  }
+}
+
+void approaches_bounds(const scenarios::Scenario& sc, int32_t dim, double vmax, float* lo,
+                       float* hi) {
+  auto set = [&](int32_t from, int32_t to, double a, double b) {
+    for (int32_t k = from; k < to; ++k)
+      lo[k] = static_cast<float>(a), hi[k] = static_cast<float>(b);
+  };
+  const double capacity = sc.initial.capacity();
+  const auto& in = group(sc, "obs_incoming");
+  double longest = 0.0, shortest = 1e300;
+  for (const sim::Lane& l : sc.network.lanes) {
+    longest = std::max(longest, l.length_m), shortest = std::min(shortest, l.length_m);
+  }
+  int32_t k = 0;
+  for (size_t lane = 0; lane < in.lanes.size(); ++lane) {
+    for (int32_t j = 0; j < 2; ++j, k += 3) {
+      set(k, k + 1, 0.0, vmax / 25.0);
+      set(k + 1, k + 2, 0.0, longest / 100.0);
+      set(k + 2, k + 3, 0.0, 1.0);
+    }
+  }
+  for (; k < dim; k += 2) {
+    set(k, k + 1, 0.0, 5.0 * capacity / shortest);
+    set(k + 1, k + 2, 0.0, vmax / 25.0);
+  }
+}
+
+// Speeds over 30 m/s; a missing leader reads as one at 30 m/s; gaps over the total lane
+// length, which no gap along a route exceeds.
+void slot_neighbours_bounds(const EnvConfig& c, double vmax, float* lo, float* hi) {
+  const double v = vmax / 30.0;
+  for (int32_t k = 0; k < c.slots; ++k) {
+    float* l = lo + 5 * k;
+    float* h = hi + 5 * k;
+    const float b[5][2] = {{0.0f, static_cast<float>(v)},
+                           {static_cast<float>(-v), static_cast<float>(std::max(v, 1.0))},
+                           {-1.0f, 1.0f},
+                           {static_cast<float>(-v), static_cast<float>(v)},
+                           {-1.0f, 1.0f}};
+    for (int32_t j = 0; j < 5; ++j) l[j] = b[j][0], h[j] = b[j][1];
+  }
+}
+
+}  // namespace
+
 void precise_bounds(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc, float* lo,
                     float* hi) {
-  const sim::Network& net = sc.network;
   const int32_t dim = precise_dim(kind, c, sc);
   double vmax = 0.0;
   for (const sim::VehicleType& t : sc.params.types) vmax = std::max(vmax, t.max_speed_mps);
@@ -158,59 +221,15 @@ void precise_bounds(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
       set(n, 2 * n, 0.0, 1.0);  // position along the lap / lap length
       return;
     }
-    case PreciseKind::kCrossingEgo: {
-      // Speeds over 30 m/s, distances over the lap, the foe count over the fleet size.
-      for (int32_t k = 0; k < dim; k += kCrossingEgoDim) {
-        const float b[kCrossingEgoDim][2] = {
-            {0.0f, static_cast<float>(vmax / 30.0)},
-            {0.0f, 1.0f},
-            {0.0f, 1.0f},
-            {0.0f, static_cast<float>(vmax / 30.0)},
-            {0.0f, 1.0f},
-            {0.0f, 1.0f},
-            {-1.0f, 1.0f},
-            {0.0f, static_cast<float>(vmax / 30.0)},
-            {0.0f, static_cast<float>(std::max(1.0, 2.0 * sc.loop_length_m / 500.0))}};
-        for (int32_t j = 0; j < kCrossingEgoDim; ++j) lo[k + j] = b[j][0], hi[k + j] = b[j][1];
-      }
+    case PreciseKind::kCrossingEgo:
+      crossing_ego_bounds(sc, dim, vmax, lo, hi);
       return;
-    }
-    case PreciseKind::kApproaches: {
-      const auto& in = group(sc, "obs_incoming");
-      double longest = 0.0, shortest = 1e300;
-      for (const sim::Lane& l : net.lanes) {
-        longest = std::max(longest, l.length_m), shortest = std::min(shortest, l.length_m);
-      }
-      int32_t k = 0;
-      for (size_t lane = 0; lane < in.lanes.size(); ++lane) {
-        for (int32_t j = 0; j < 2; ++j, k += 3) {
-          set(k, k + 1, 0.0, vmax / 25.0);
-          set(k + 1, k + 2, 0.0, longest / 100.0);
-          set(k + 2, k + 3, 0.0, 1.0);
-        }
-      }
-      for (; k < dim; k += 2) {
-        set(k, k + 1, 0.0, 5.0 * capacity / shortest);
-        set(k + 1, k + 2, 0.0, vmax / 25.0);
-      }
+    case PreciseKind::kApproaches:
+      approaches_bounds(sc, dim, vmax, lo, hi);
       return;
-    }
-    case PreciseKind::kSlotNeighbours: {
-      // Speeds over 30 m/s; a missing leader reads as one at 30 m/s; gaps over the total
-      // lane length, which no gap along a route exceeds.
-      const double v = vmax / 30.0;
-      for (int32_t k = 0; k < c.slots; ++k) {
-        float* l = lo + 5 * k;
-        float* h = hi + 5 * k;
-        const float b[5][2] = {{0.0f, static_cast<float>(v)},
-                               {static_cast<float>(-v), static_cast<float>(std::max(v, 1.0))},
-                               {-1.0f, 1.0f},
-                               {static_cast<float>(-v), static_cast<float>(v)},
-                               {-1.0f, 1.0f}};
-        for (int32_t j = 0; j < 5; ++j) l[j] = b[j][0], h[j] = b[j][1];
-      }
+    case PreciseKind::kSlotNeighbours:
+      slot_neighbours_bounds(c, vmax, lo, hi);
       return;
-    }
     case PreciseKind::kLaneSegments: {
       const int32_t nseg = (dim - 1) / 4;
       set(0, 2 * nseg, 0.0, capacity / 20.0);
@@ -222,132 +241,156 @@ void precise_bounds(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
   }
 }
 
+namespace {
+
+// Reference: [v/15, (v_lead - v)/15, headway/270], headway = front-to-front distance normalised
+// by the largest training length; the position observation is the headway alone.
+void ring_observation(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc,
+                      const sim::State& s, const RvSlots& slots, float* out) {
+  const int32_t rv = slots.vehicle(0);
+  if (rv < 0) return;
+  const int32_t lead = s.leader[rv];
+  const double headway = lead >= 0 ? s.gap_m[rv] + sc.params.types[s.type[lead]].length_m : 0.0;
+  const double norm = c.ring_length_range_m[1];
+  if (kind == PreciseKind::kRingPosition) {
+    out[0] = static_cast<float>(headway / norm);
+    return;
+  }
+  const double v = s.speed_mps[rv];
+  out[0] = static_cast<float>(v / 15.0);
+  out[1] = static_cast<float>(((lead >= 0 ? s.speed_mps[lead] : v) - v) / 15.0);
+  out[2] = static_cast<float>(headway / norm);
+}
+
+// [v_i / 30 for every vehicle] + [x_i / L for every vehicle], vehicle id order.
+void all_vehicles_observation(const scenarios::Scenario& sc, const sim::State& s, float* out) {
+  const int32_t n = s.capacity();
+  const double lap = sc.loop_length_m;
+  for (int32_t id = 0; id < n; ++id) {
+    if (!s.active[id]) continue;
+    out[id] = static_cast<float>(s.speed_mps[id] / 30.0);
+    out[n + id] = static_cast<float>(route_position(sc.network, s, id, lap) / lap);
+  }
+}
+
+// The two vehicles closest to the junction on each incoming lane (speed, distance, edge), then
+// every observed lane's density and mean speed.
+void approaches_observation(const scenarios::Scenario& sc, const sim::State& s, float* out) {
+  const sim::Network& net = sc.network;
+  const auto& in = group(sc, "obs_incoming");
+  const auto& all = group(sc, "obs_edges");
+  const double vnorm = 25.0, dnorm = 100.0;
+  const double edge_norm = std::max<double>(1, all.lanes.size() - 1);
+  int32_t k = 0;
+  for (int32_t lane : in.lanes) {
+    // The two vehicles closest to the junction: the front of the lane's ascending order.
+    const int32_t b = s.lane_start[lane], e = s.lane_start[lane + 1];
+    const auto edge_index = std::find(all.lanes.begin(), all.lanes.end(), lane) - all.lanes.begin();
+    for (int32_t j = 0; j < 2; ++j, k += 3) {
+      if (e - 1 - j < b) continue;
+      const int32_t id = s.lane_order[e - 1 - j];
+      out[k] = static_cast<float>(s.speed_mps[id] / vnorm);
+      out[k + 1] = static_cast<float>((net.lanes[lane].length_m - s.pos_m[id]) / dnorm);
+      out[k + 2] = static_cast<float>(edge_index / edge_norm);
+    }
+  }
+  for (int32_t lane : all.lanes) {
+    const int32_t b = s.lane_start[lane], e = s.lane_start[lane + 1];
+    double speed = 0.0;
+    for (int32_t j = b; j < e; ++j) speed += s.speed_mps[s.lane_order[j]];
+    out[k++] = static_cast<float>(5.0 * (e - b) / net.lanes[lane].length_m);
+    out[k++] = static_cast<float>(e > b ? speed / (e - b) / vnorm : 0.0);
+  }
+}
+
+// Per slot: [v, v_lead - v, lead gap, v - v_follow, follow gap] / (30, 30, L, 30, L).
+void slot_neighbours_observation(const EnvConfig& c, const scenarios::Scenario& sc,
+                                 const sim::State& s, const RvSlots& slots, PreciseScratch& scratch,
+                                 float* out) {
+  scratch.follower.assign(s.capacity(), -1);
+  scratch.follower_gap.assign(s.capacity(), 0.0);
+  for (int32_t id = 0; id < s.capacity(); ++id) {
+    const int32_t l = s.active[id] ? s.leader[id] : -1;
+    if (l < 0) continue;
+    if (scratch.follower[l] < 0 || s.gap_m[id] < scratch.follower_gap[l]) {
+      scratch.follower[l] = id;
+      scratch.follower_gap[l] = s.gap_m[id];
+    }
+  }
+  const double vmax = 30.0, lnet = total_lane_length(sc.network);
+  for (int32_t k = 0; k < c.slots; ++k) {
+    const int32_t id = slots.vehicle(k);
+    if (id < 0) continue;
+    const double v = s.speed_mps[id];
+    const int32_t lead = s.leader[id], fol = scratch.follower[id];
+    float* o = out + 5 * k;
+    o[0] = static_cast<float>(v / vmax);
+    o[1] = static_cast<float>(((lead >= 0 ? s.speed_mps[lead] : vmax) - v) / vmax);
+    o[2] = static_cast<float>((lead >= 0 ? s.gap_m[id] : lnet) / lnet);
+    o[3] = static_cast<float>((v - (fol >= 0 ? s.speed_mps[fol] : 0.0)) / vmax);
+    o[4] = static_cast<float>((fol >= 0 ? scratch.follower_gap[id] : lnet) / lnet);
+  }
+}
+
+// 4 blocks over the lane segments: #HV/20, #RV/20, mean HV speed/50, mean RV speed/50; then
+// the outflow / 2000.
+void lane_segments_observation(const EnvConfig& c, const scenarios::Scenario& sc,
+                               const sim::State& s, double outflow_vph, float* out) {
+  const auto& g = group(sc, "obs_segments");
+  int32_t nseg = 0;
+  for (int32_t k : g.segments) nseg += k;
+  int32_t base = 0;
+  for (size_t li = 0; li < g.lanes.size(); ++li) {
+    const int32_t lane = g.lanes[li], segs = g.segments[li];
+    const double len = sc.network.lanes[lane].length_m;
+    for (int32_t j = s.lane_start[lane]; j < s.lane_start[lane + 1]; ++j) {
+      const int32_t id = s.lane_order[j];
+      const int32_t seg = std::min(segs - 1, static_cast<int32_t>(s.pos_m[id] / len * segs));
+      const int32_t cell = base + seg;
+      const int32_t block = s.is_rv[id] ? 1 : 0;
+      out[block * nseg + cell] += 1.0f;
+      out[(2 + block) * nseg + cell] += static_cast<float>(s.speed_mps[id]);
+    }
+    base += segs;
+  }
+  for (int32_t cell = 0; cell < nseg; ++cell) {
+    for (int32_t block = 0; block < 2; ++block) {
+      const float n = out[block * nseg + cell];
+      float& speed = out[(2 + block) * nseg + cell];
+      speed = n > 0 ? speed / n / 50.0f : 0.0f;
+      out[block * nseg + cell] = n / 20.0f;
+    }
+  }
+  out[4 * nseg] = static_cast<float>(outflow_vph / c.outflow_scale_vph);
+}
+
+}  // namespace
+
 void precise_observation(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc,
                          const sim::State& s, const RvSlots& slots, double outflow_vph,
                          PreciseScratch& scratch, float* out) {
-  const sim::Network& net = sc.network;
   const int32_t dim = precise_dim(kind, c, sc);
   std::fill(out, out + dim, 0.0f);
   switch (kind) {
     case PreciseKind::kRingHeadway:
-    case PreciseKind::kRingPosition: {
-      // Reference: [v/15, (v_lead - v)/15, headway/270], headway = front-to-front distance
-      // normalised by the largest training length.
-      const int32_t rv = slots.vehicle(0);
-      if (rv < 0) return;
-      const int32_t lead = s.leader[rv];
-      const double headway = lead >= 0 ? s.gap_m[rv] + sc.params.types[s.type[lead]].length_m : 0.0;
-      const double norm = c.ring_length_range_m[1];
-      if (kind == PreciseKind::kRingPosition) {
-        out[0] = static_cast<float>(headway / norm);
-        return;
-      }
-      const double v = s.speed_mps[rv];
-      out[0] = static_cast<float>(v / 15.0);
-      out[1] = static_cast<float>(((lead >= 0 ? s.speed_mps[lead] : v) - v) / 15.0);
-      out[2] = static_cast<float>(headway / norm);
+    case PreciseKind::kRingPosition:
+      ring_observation(kind, c, sc, s, slots, out);
       return;
-    }
-    case PreciseKind::kAllVehicles: {
-      // [v_i / 30 for every vehicle] + [x_i / L for every vehicle], vehicle id order.
-      const int32_t n = s.capacity();
-      const double lap = sc.loop_length_m;
-      for (int32_t id = 0; id < n; ++id) {
-        if (!s.active[id]) continue;
-        out[id] = static_cast<float>(s.speed_mps[id] / 30.0);
-        out[n + id] = static_cast<float>(route_position(net, s, id, lap) / lap);
-      }
+    case PreciseKind::kAllVehicles:
+      all_vehicles_observation(sc, s, out);
       return;
-    }
     case PreciseKind::kCrossingEgo:
-      crossing_ego(net, sc, s, slots, c.slots, out);
+      crossing_ego(sc.network, sc, s, slots, c.slots, out);
       return;
-    case PreciseKind::kApproaches: {
-      const auto& in = group(sc, "obs_incoming");
-      const auto& all = group(sc, "obs_edges");
-      const double vnorm = 25.0, dnorm = 100.0;
-      const double edge_norm = std::max<double>(1, all.lanes.size() - 1);
-      int32_t k = 0;
-      for (int32_t lane : in.lanes) {
-        // The two vehicles closest to the junction: the front of the lane's ascending order.
-        const int32_t b = s.lane_start[lane], e = s.lane_start[lane + 1];
-        const auto edge_index =
-            std::find(all.lanes.begin(), all.lanes.end(), lane) - all.lanes.begin();
-        for (int32_t j = 0; j < 2; ++j, k += 3) {
-          if (e - 1 - j < b) continue;
-          const int32_t id = s.lane_order[e - 1 - j];
-          out[k] = static_cast<float>(s.speed_mps[id] / vnorm);
-          out[k + 1] = static_cast<float>((net.lanes[lane].length_m - s.pos_m[id]) / dnorm);
-          out[k + 2] = static_cast<float>(edge_index / edge_norm);
-        }
-      }
-      for (int32_t lane : all.lanes) {
-        const int32_t b = s.lane_start[lane], e = s.lane_start[lane + 1];
-        double speed = 0.0;
-        for (int32_t j = b; j < e; ++j) speed += s.speed_mps[s.lane_order[j]];
-        out[k++] = static_cast<float>(5.0 * (e - b) / net.lanes[lane].length_m);
-        out[k++] = static_cast<float>(e > b ? speed / (e - b) / vnorm : 0.0);
-      }
+    case PreciseKind::kApproaches:
+      approaches_observation(sc, s, out);
       return;
-    }
-    case PreciseKind::kSlotNeighbours: {
-      // Per slot: [v, v_lead - v, lead gap, v - v_follow, follow gap] / (30, 30, L, 30, L).
-      scratch.follower.assign(s.capacity(), -1);
-      scratch.follower_gap.assign(s.capacity(), 0.0);
-      for (int32_t id = 0; id < s.capacity(); ++id) {
-        const int32_t l = s.active[id] ? s.leader[id] : -1;
-        if (l < 0) continue;
-        if (scratch.follower[l] < 0 || s.gap_m[id] < scratch.follower_gap[l]) {
-          scratch.follower[l] = id;
-          scratch.follower_gap[l] = s.gap_m[id];
-        }
-      }
-      const double vmax = 30.0, lnet = total_lane_length(net);
-      for (int32_t k = 0; k < c.slots; ++k) {
-        const int32_t id = slots.vehicle(k);
-        if (id < 0) continue;
-        const double v = s.speed_mps[id];
-        const int32_t lead = s.leader[id], fol = scratch.follower[id];
-        float* o = out + 5 * k;
-        o[0] = static_cast<float>(v / vmax);
-        o[1] = static_cast<float>(((lead >= 0 ? s.speed_mps[lead] : vmax) - v) / vmax);
-        o[2] = static_cast<float>((lead >= 0 ? s.gap_m[id] : lnet) / lnet);
-        o[3] = static_cast<float>((v - (fol >= 0 ? s.speed_mps[fol] : 0.0)) / vmax);
-        o[4] = static_cast<float>((fol >= 0 ? scratch.follower_gap[id] : lnet) / lnet);
-      }
+    case PreciseKind::kSlotNeighbours:
+      slot_neighbours_observation(c, sc, s, slots, scratch, out);
       return;
-    }
-    case PreciseKind::kLaneSegments: {
-      // 4 blocks over the lane segments: #HV/20, #RV/20, mean HV speed/50, mean RV speed/50;
-      // then the outflow / 2000.
-      const auto& g = group(sc, "obs_segments");
-      int32_t nseg = 0;
-      for (int32_t k : g.segments) nseg += k;
-      int32_t base = 0;
-      for (size_t li = 0; li < g.lanes.size(); ++li) {
-        const int32_t lane = g.lanes[li], segs = g.segments[li];
-        const double len = net.lanes[lane].length_m;
-        for (int32_t j = s.lane_start[lane]; j < s.lane_start[lane + 1]; ++j) {
-          const int32_t id = s.lane_order[j];
-          const int32_t seg = std::min(segs - 1, static_cast<int32_t>(s.pos_m[id] / len * segs));
-          const int32_t cell = base + seg;
-          const int32_t block = s.is_rv[id] ? 1 : 0;
-          out[block * nseg + cell] += 1.0f;
-          out[(2 + block) * nseg + cell] += static_cast<float>(s.speed_mps[id]);
-        }
-        base += segs;
-      }
-      for (int32_t cell = 0; cell < nseg; ++cell) {
-        for (int32_t block = 0; block < 2; ++block) {
-          const float n = out[block * nseg + cell];
-          float& speed = out[(2 + block) * nseg + cell];
-          speed = n > 0 ? speed / n / 50.0f : 0.0f;
-          out[block * nseg + cell] = n / 20.0f;
-        }
-      }
-      out[4 * nseg] = static_cast<float>(outflow_vph / c.outflow_scale_vph);
+    case PreciseKind::kLaneSegments:
+      lane_segments_observation(c, sc, s, outflow_vph, out);
       return;
-    }
   }
 }
 

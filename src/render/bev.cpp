@@ -55,6 +55,55 @@ BevRenderer::BevRenderer(const sim::Network& net, const Camera& cam)
   for (size_t k = 0; k < mask_.size(); ++k) blank_[k] = kBackground & mask_[k];
 }
 
+namespace {
+
+// Image pixels of the view: x_px = (x - ox) * inv, y_px = (oy - y) * inv, n x n.
+struct ViewFrame {
+  double ox, oy, inv;
+  int n;
+};
+
+// One vehicle, its front bumper at pose ps, as a filled polygon (a box, or a box with a nose
+// for vehicles long enough to show one), then re-masked where it touched (mask: null for no
+// circle mask; the crop masked everything else already).
+void draw_vehicle(const sim::VehicleType& t, const Pose& ps, const ViewFrame& v, bool rv,
+                  const uint8_t* mask, float* scratch, uint8_t* out) {
+  const int n = v.n;
+  const double fx = (ps.p.x - v.ox) * v.inv, fy = (v.oy - ps.p.y) * v.inv;
+  // Backwards along the vehicle and to its left, in image pixels (the y axis flips).
+  const double bx = -ps.ux, by = ps.uy, lx = -ps.uy, ly = -ps.ux;
+  const double len = t.length_m * v.inv, hw = 0.5 * t.width_m * v.inv;
+  // The whole shape lies within len + hw of its front bumper: skip it when that disc
+  // misses the view (most vehicles of a lane that reaches into the view).
+  const double reach_px = len + hw + 1.0;
+  if (fx < -reach_px || fy < -reach_px || fx > n + reach_px || fy > n + reach_px) return;
+  auto at = [&](double back, double left) {
+    return PixelPoint{static_cast<float>(fx + bx * back + lx * left),
+                      static_cast<float>(fy + by * back + ly * left)};
+  };
+  PixelPoint pts[5];
+  int np = 0;
+  pts[np++] = at(0.0, 0.0);
+  if (t.length_m < kBoxMinLengthM) {
+    pts[np++] = at(len, hw);
+    pts[np++] = at(len, -hw);
+  } else {
+    pts[np++] = at(kNoseFraction * len, hw);
+    pts[np++] = at(len, hw);
+    pts[np++] = at(len, -hw);
+    pts[np++] = at(kNoseFraction * len, -hw);
+  }
+  const PixelBox box = fill_polygon(pts, np, rv ? kRv : kHv, out, n, n, scratch);
+  if (mask == nullptr) return;
+  for (int r = box.y0; r < box.y1; ++r) {
+    uint8_t* __restrict row = out + static_cast<std::ptrdiff_t>(r) * n;
+    const uint8_t* __restrict m = mask + static_cast<std::ptrdiff_t>(r) * n;
+    for (int c = box.x0; c < box.x1; ++c) row[c] &= m[c];
+  }
+}
+
+}  // namespace
+
 void BevRenderer::render(const sim::Params& params, const sim::State& s, const uint8_t* draw_as_rv,
                          sim::Vec2 center, uint8_t* out) {
   const int n = cam_.size;
@@ -120,41 +169,9 @@ void BevRenderer::render(const sim::Params& params, const sim::State& s, const u
     }
     const int32_t lane = s.lane[id];
     if (!s.active[id] || lane < 0 || !lane_visible_[lane]) continue;
-    const sim::VehicleType& t = params.types[s.type[id]];
-    const Pose ps = lanes_.pose(lane, s.pos_m[id]);
-    const double fx = (ps.p.x - ox) * inv, fy = (oy - ps.p.y) * inv;
-    // Backwards along the vehicle and to its left, in image pixels (the y axis flips).
-    const double bx = -ps.ux, by = ps.uy, lx = -ps.uy, ly = -ps.ux;
-    const double len = t.length_m * inv, hw = 0.5 * t.width_m * inv;
-    // The whole shape lies within len + hw of its front bumper: skip it when that disc
-    // misses the view (most vehicles of a lane that reaches into the view).
-    const double reach_px = len + hw + 1.0;
-    if (fx < -reach_px || fy < -reach_px || fx > n + reach_px || fy > n + reach_px) continue;
-    auto at = [&](double back, double left) {
-      return PixelPoint{static_cast<float>(fx + bx * back + lx * left),
-                        static_cast<float>(fy + by * back + ly * left)};
-    };
-    PixelPoint pts[5];
-    int np = 0;
-    pts[np++] = at(0.0, 0.0);
-    if (t.length_m < kBoxMinLengthM) {
-      pts[np++] = at(len, hw);
-      pts[np++] = at(len, -hw);
-    } else {
-      pts[np++] = at(kNoseFraction * len, hw);
-      pts[np++] = at(len, hw);
-      pts[np++] = at(len, -hw);
-      pts[np++] = at(kNoseFraction * len, -hw);
-    }
     const bool rv = draw_as_rv != nullptr && draw_as_rv[id] != 0;
-    const PixelBox box = fill_polygon(pts, np, rv ? kRv : kHv, out, n, n, scratch_.data());
-    // Re-mask only what the vehicle touched (the crop masked everything else already).
-    if (!cam_.circle_mask) continue;
-    for (int r = box.y0; r < box.y1; ++r) {
-      uint8_t* __restrict row = out + static_cast<std::ptrdiff_t>(r) * n;
-      const uint8_t* __restrict m = mask + static_cast<std::ptrdiff_t>(r) * n;
-      for (int c = box.x0; c < box.x1; ++c) row[c] &= m[c];
-    }
+    draw_vehicle(params.types[s.type[id]], lanes_.pose(lane, s.pos_m[id]), {ox, oy, inv, n}, rv,
+                 cam_.circle_mask ? mask : nullptr, scratch_.data(), out);
   }
 }
 

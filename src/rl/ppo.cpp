@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cstring>
 #include <numeric>
-#include <thread>
 
 #include "rl/advantage.h"
 #include "rl/allocator.h"
 #include "rl/gaussian.h"
 #include "rl/shard_adam.h"
+#include "sim/fan_out.h"
 #include "sim/rng.h"
 
 namespace mtc::rl {
@@ -265,6 +265,36 @@ void Ppo::set_lr(double lr) {
   for (auto& g : opt_->param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
 }
 
+namespace {
+
+// Runs shards first..last-1, `threads` at a time (the calling thread takes the first of each
+// group).
+template <class Run>
+void run_shards(int64_t first, int64_t last, int threads, const Run& run) {
+  const int64_t width = std::min<int64_t>(threads, last - first);
+  for (int64_t s0 = first; s0 < last; s0 += width) {
+    sim::fan_out(static_cast<int>(std::min(last - s0, width)), [&run, s0](int t) {
+      // OpenMP settings are per thread: libtorch, oneDNN and OpenBLAS run single-threaded
+      // on the started threads, as on the calling thread (the trainer pins it), so a
+      // shard's arithmetic never depends on the thread count.
+      if (t > 0) at::set_num_threads(1);
+      run(s0 + t);
+    });
+  }
+}
+
+// Multiplies every replica's gradients by scale (gradient-norm clipping on libtorch's Adam).
+void scale_grads(std::vector<std::vector<torch::Tensor>>& replica_params, float scale) {
+  torch::NoGradGuard no_grad;
+  for (auto& r : replica_params) {
+    for (auto& p : r) {
+      if (p.grad().defined()) p.mutable_grad().mul_(scale);
+    }
+  }
+}
+
+}  // namespace
+
 PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
   const int64_t n = b.size(), mb = cfg_.minibatch;
   const int64_t per_pass = n / mb;
@@ -296,21 +326,7 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
       const int me = group_ ? group_->rank() : 0;
       const int64_t first = reducer_ ? reducer_->first(me) : 0;
       const int64_t last = reducer_ ? reducer_->first(me + 1) : shards;
-      const int64_t width = std::min<int64_t>(threads_, last - first);
-      for (int64_t s0 = first; s0 < last; s0 += width) {
-        std::vector<std::thread> pool;
-        for (int64_t s = s0 + 1; s < std::min(last, s0 + width); ++s) {
-          pool.emplace_back([&run, s] {
-            // OpenMP settings are per thread: libtorch, oneDNN and OpenBLAS run
-            // single-threaded here, as on the calling thread (the trainer pins it), so a
-            // shard's arithmetic never depends on the thread count.
-            at::set_num_threads(1);
-            run(s);
-          });
-        }
-        run(s0);
-        for (auto& t : pool) t.join();
-      }
+      run_shards(first, last, threads_, run);
       if (reducer_) reduce_shards(sums, replica_params);
       double mb_kl = 0.0;
       for (const auto& x : sums) {
@@ -337,14 +353,7 @@ PpoStats Ppo::update(const SampleBatch& b, uint64_t shuffle_key) {
       } else if (reducer_) {
         summed_torch_adam_step(params, replica_params);
       } else {
-        if (scale != 1.0f) {
-          torch::NoGradGuard no_grad;
-          for (auto& r : replica_params) {
-            for (auto& p : r) {
-              if (p.grad().defined()) p.mutable_grad().mul_(scale);
-            }
-          }
-        }
+        if (scale != 1.0f) scale_grads(replica_params, scale);
         torch_adam_step(params, replica_params);
       }
       ++steps;

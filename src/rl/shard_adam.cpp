@@ -4,7 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <thread>
+
+#include "sim/fan_out.h"
 
 namespace mtc::rl {
 namespace {
@@ -125,6 +126,26 @@ torch::optim::AdamParamState& adam_state(torch::optim::Adam& opt, const torch::T
 
 }  // namespace
 
+namespace {
+
+// Splits every span into `threads` equal stretches; stretch t of each runs on thread t (the
+// arithmetic of an element does not depend on which thread updates it).
+void run_spans(const std::vector<Span>& spans, int threads) {
+  const int width = std::max(1, threads);
+  auto work = [&](int t) {
+    for (const Span& s : spans) {
+      Span part = s;
+      const int64_t n = s.end - s.begin;
+      part.begin = s.begin + n * t / width;
+      part.end = s.begin + n * (t + 1) / width;
+      run_span(part);
+    }
+  };
+  sim::fan_out(width, work);
+}
+
+}  // namespace
+
 void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& master,
                      const std::vector<std::vector<torch::Tensor>>& replicas, int threads,
                      float grad_scale, const float* summed) {
@@ -191,21 +212,7 @@ void shard_adam_step(torch::optim::Adam& opt, const std::vector<torch::Tensor>& 
     spans.push_back(s);
   }
 
-  // Split every span into `threads` equal stretches; stretch t of each runs on thread t.
-  const int width = std::max(1, threads);
-  auto work = [&](int t) {
-    for (const Span& s : spans) {
-      Span part = s;
-      const int64_t n = s.end - s.begin;
-      part.begin = s.begin + n * t / width;
-      part.end = s.begin + n * (t + 1) / width;
-      run_span(part);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < width; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& t : pool) t.join();
+  run_spans(spans, threads);
   for (const auto& [k, i] : copy_after) replicas[k][i].copy_(master[i]);
 }
 
