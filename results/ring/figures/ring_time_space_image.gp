@@ -1,0 +1,16 @@
+# Time-space diagram written by mtc; re-render with: gnuplot ring_time_space_image.gp
+set terminal pngcairo size 1000,500 font 'Sans,11'
+set output 'ring_time_space_image.png'
+set datafile separator ','
+set title 'Ring, image policy (rollout 0, 260 m)' noenhanced
+set xlabel 'time (s)'
+set ylabel 'position (m)'
+set cblabel 'speed (m/s)'
+set yrange [0:260.4]
+set cbrange [0:8.0]
+set palette defined (0 '#b2182b', 0.35 '#ef8a62', 0.6 '#fddb6d', 1 '#1a9850')
+set key off
+set arrow from 300.0, graph 0 to 300.0, graph 1 nohead dt 2 lw 2 lc rgb 'black'
+set label 'end of warm-up' at 300.0, graph 0.96 left offset 0.5,0 front tc rgb 'black' boxed
+set style textbox opaque noborder
+plot 'ring_time_space_image.csv' every ::1 using 1:2:3 with points pt 7 ps 0.35 lc palette
