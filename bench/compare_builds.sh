@@ -9,13 +9,13 @@
 set -euo pipefail
 name=$1 before=$2 after=$3 rounds=${4:-3}
 sim_filter='^(render/.*|env_step/.*/precise)$'
-train_filter='^ppo_update/(libtorch_fp32|sharded_fp32)/c(1|5)$'
+train_filter='^ppo_update/(libtorch_fp32|sharded_fp32)/c(1|5)/'
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for r in $(seq "$rounds"); do
   for side in before after; do
     dir=$before; [[ $side == after ]] && dir=$after
-    "$dir/mtc" bench --filter "$sim_filter" --min-time 0.5 --repetitions 1 --results-dir "$tmp/$side-$r" >/dev/null
+    "$dir/mtc" bench --filter "$sim_filter" --min-time 1 --repetitions 1 --results-dir "$tmp/$side-$r" >/dev/null
     "$dir/mtc" bench --train --filter "$train_filter" --repetitions 1 --results-dir "$tmp/$side-$r" >/dev/null
   done
 done
@@ -39,6 +39,7 @@ for side in ("before", "after"):
                 best[k] = min(best.get(k, float("inf")), ms)
 cases = sorted({c for (_, c) in best})
 out = os.path.join("bench/results", machine, f"{name}.csv")
+os.makedirs(os.path.dirname(out), exist_ok=True)
 with open(out, "w") as f:
     f.write("case,before_ms_per_iteration,after_ms_per_iteration,after_over_before,rounds_best_of\n")
     for c in cases:
