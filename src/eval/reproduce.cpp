@@ -112,8 +112,7 @@ rl::RunConfig reproduce_run_config(const ReproduceOptions& o, const std::string&
   rl::apply_profile(cfg.train, budget_profile(o.budget));
   cfg.env.observation = obs;
   apply_recipe(cfg, recipe_path(env, obs, o.recipes));
-  cfg.train.iterations =
-      o.iterations > 0 ? o.iterations : budget_iterations(o.budget, env, obs);
+  cfg.train.iterations = o.iterations > 0 ? o.iterations : budget_iterations(o.budget, env, obs);
   cfg.train.seed = seed;
   rl::apply_run_overrides(cfg, o.set);
   return cfg;
