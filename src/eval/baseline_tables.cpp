@@ -7,27 +7,11 @@ namespace {
 
 constexpr const char* kInflowCurveGrid = "inflow_curve";  // the bottleneck's (env/env_spec.cpp)
 
-std::string fmt_moments(const env::Moments& m, int digits) {
-  return fmt::format("{:.{}f} ± {:.{}f}", m.mean, digits, m.std, digits);
-}
-
 nlohmann::json row_json(const env::BaselineRow& r) {
-  nlohmann::json jr = {{"env", r.env},
-                       {"grid", r.grid},
-                       {"setting", r.label},
-                       {"x", r.x},
-                       {"seeds", r.seeds},
-                       {"paper_metric", r.paper_metric},
-                       {"metric_mean", r.metric.mean},
-                       {"metric_std", r.metric.std},
-                       {"mean_speed_mean", r.mean_speed.mean},
-                       {"mean_speed_std", r.mean_speed.std},
-                       {"outflow_mean", r.outflow.mean},
-                       {"outflow_std", r.outflow.std},
-                       {"wave_onset_s_mean", r.wave_onset_s.mean},
-                       {"wave_onset_s_std", r.wave_onset_s.std},
-                       {"collisions", r.collisions},
-                       {"max_backlog", r.max_backlog}};
+  nlohmann::json jr = row_moments_json(r);
+  jr["env"] = r.env, jr["grid"] = r.grid, jr["setting"] = r.label, jr["x"] = r.x;
+  jr["seeds"] = r.seeds, jr["paper_metric"] = r.paper_metric;
+  jr["collisions"] = r.collisions, jr["max_backlog"] = r.max_backlog;
   for (const auto& [g, m] : r.stopped) {
     jr["stopped_" + g + "_mean"] = m.mean;
     jr["stopped_" + g + "_std"] = m.std;
@@ -36,6 +20,23 @@ nlohmann::json row_json(const env::BaselineRow& r) {
 }
 
 }  // namespace
+
+std::string moments_text(const env::Moments& m, int digits) {
+  return fmt::format("{:.{}f} ± {:.{}f}", m.mean, digits, m.std, digits);
+}
+
+nlohmann::json row_moments_json(const env::BaselineRow& r) {
+  nlohmann::json j = nlohmann::json::object();
+  const std::pair<const char*, const env::Moments*> moments[] = {{"metric", &r.metric},
+                                                                 {"mean_speed", &r.mean_speed},
+                                                                 {"outflow", &r.outflow},
+                                                                 {"wave_onset_s", &r.wave_onset_s}};
+  for (const auto& [name, m] : moments) {
+    j[std::string(name) + "_mean"] = m->mean;
+    j[std::string(name) + "_std"] = m->std;
+  }
+  return j;
+}
 
 nlohmann::json baseline_json(const std::vector<env::BaselineRow>& rows,
                              const BaselineRunInfo& run) {
@@ -68,11 +69,11 @@ std::string baseline_md(const std::vector<env::BaselineRow>& rows) {
   for (const auto& r : rows) {
     std::string stopped;
     for (const auto& [g, m] : r.stopped) {
-      stopped += fmt::format("{}{} {}", stopped.empty() ? "" : "; ", g, fmt_moments(m, 1));
+      stopped += fmt::format("{}{} {}", stopped.empty() ? "" : "; ", g, moments_text(m, 1));
     }
     md += fmt::format("| {} | {} | {} | {} {} | {} | {} | {} |\n", r.env, r.grid, r.label,
-                      r.paper_metric, fmt_moments(r.metric, r.paper_metric == "outflow" ? 1 : 3),
-                      fmt_moments(r.mean_speed, 3), fmt_moments(r.outflow, 1),
+                      r.paper_metric, moments_text(r.metric, r.paper_metric == "outflow" ? 1 : 3),
+                      moments_text(r.mean_speed, 3), moments_text(r.outflow, 1),
                       stopped.empty() ? "-" : stopped);
   }
   return md;

@@ -19,6 +19,12 @@ struct BaselineRunInfo {
   std::string git_rev;
 };
 
+// "3.310 ± 0.012": a mean and its std with `digits` decimals (both tables' cells).
+std::string moments_text(const env::Moments& m, int digits);
+// The moments every row of the baseline's and validate's JSON carries: metric, mean speed,
+// outflow and wave onset as <name>_mean / <name>_std.
+nlohmann::json row_moments_json(const env::BaselineRow& r);
+
 // {seeds, seed_base, engine, hv_noise, git_rev, rows: [...]}, each row with its moments,
 // collisions, max_backlog and stopped_<group>_mean / _std per lane group.
 nlohmann::json baseline_json(const std::vector<env::BaselineRow>& rows, const BaselineRunInfo& run);

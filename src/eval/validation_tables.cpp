@@ -6,13 +6,10 @@
 #include <cmath>
 
 #include "env/env_spec.h"
+#include "eval/baseline_tables.h"
 
 namespace mtc::eval {
 namespace {
-
-std::string pm(const env::Moments& m, int d) {
-  return fmt::format("{:.{}f} ± {:.{}f}", m.mean, d, m.std, d);
-}
 
 const env::Moments* stopped(const env::BaselineRow& r, const std::string& group) {
   for (const auto& [g, m] : r.stopped) {
@@ -22,17 +19,10 @@ const env::Moments* stopped(const env::BaselineRow& r, const std::string& group)
 }
 
 nlohmann::json row_json(const env::BaselineRow& r) {
-  nlohmann::json j = {{"metric_mean", r.metric.mean},
-                      {"metric_std", r.metric.std},
-                      {"mean_speed_mean", r.mean_speed.mean},
-                      {"mean_speed_std", r.mean_speed.std},
-                      {"outflow_mean", r.outflow.mean},
-                      {"outflow_std", r.outflow.std},
-                      {"speed_spread_mean", r.speed_spread_mps.mean},
-                      {"min_speed_mean", r.min_speed_mps.mean},
-                      {"wave_onset_s_mean", r.wave_onset_s.mean},
-                      {"wave_onset_s_std", r.wave_onset_s.std},
-                      {"collisions", r.collisions}};
+  nlohmann::json j = row_moments_json(r);
+  j["speed_spread_mean"] = r.speed_spread_mps.mean;
+  j["min_speed_mean"] = r.min_speed_mps.mean;
+  j["collisions"] = r.collisions;
   for (const auto& [g, m] : r.stopped) j["stopped_" + g + "_mean"] = m.mean;
   return j;
 }
@@ -73,14 +63,14 @@ std::string metric_tables(const std::vector<EnginePair>& pairs) {
     }
     const int d = outflow ? 1 : 3;
     md += fmt::format("| {} | {} | {} | {} | {:+.1f} % |", p.native.label, p.native.paper_metric,
-                      pm(p.native.metric, d), pm(p.sumo.metric, d),
+                      moments_text(p.native.metric, d), moments_text(p.sumo.metric, d),
                       100.0 * rel_diff(p.native.metric.mean, p.sumo.metric.mean));
     if (outflow) {
-      md += fmt::format(" {} | {} | {:+.1f} % |", pm(p.native.mean_speed, 3),
-                        pm(p.sumo.mean_speed, 3),
+      md += fmt::format(" {} | {} | {:+.1f} % |", moments_text(p.native.mean_speed, 3),
+                        moments_text(p.sumo.mean_speed, 3),
                         100.0 * rel_diff(p.native.mean_speed.mean, p.sumo.mean_speed.mean));
     }
-    if (p.noise0) md += fmt::format(" {} |", pm(p.native_default.metric, d));
+    if (p.noise0) md += fmt::format(" {} |", moments_text(p.native_default.metric, d));
     md += fmt::format(" {} / {} |\n", p.native.collisions, p.sumo.collisions);
   }
   return md;
@@ -101,10 +91,11 @@ std::string wave_tables(const std::vector<EnginePair>& pairs) {
         first.env);
     for (const EnginePair& p : pairs) {
       if (p.env != first.env) continue;
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.native.label,
-                        pm(p.native.speed_spread_mps, 2), pm(p.sumo.speed_spread_mps, 2),
-                        pm(p.native.min_speed_mps, 2), pm(p.sumo.min_speed_mps, 2),
-                        pm(p.native.wave_onset_s, 0), pm(p.sumo.wave_onset_s, 0));
+      md += fmt::format(
+          "| {} | {} | {} | {} | {} | {} | {} |\n", p.native.label,
+          moments_text(p.native.speed_spread_mps, 2), moments_text(p.sumo.speed_spread_mps, 2),
+          moments_text(p.native.min_speed_mps, 2), moments_text(p.sumo.min_speed_mps, 2),
+          moments_text(p.native.wave_onset_s, 0), moments_text(p.sumo.wave_onset_s, 0));
     }
   }
   return md;
@@ -121,8 +112,8 @@ std::string queue_tables(const std::vector<EnginePair>& pairs) {
     for (const auto& [g, m] : p.native.stopped) {
       const env::Moments* s = stopped(p.sumo, g);
       const env::Moments* n = stopped(p.native_default, g);
-      md += fmt::format("| {} | {} | {} | {} |\n", g, pm(m, 1), s ? pm(*s, 1) : "-",
-                        n ? pm(*n, 1) : "-");
+      md += fmt::format("| {} | {} | {} | {} |\n", g, moments_text(m, 1),
+                        s ? moments_text(*s, 1) : "-", n ? moments_text(*n, 1) : "-");
     }
   }
   return md;
