@@ -152,27 +152,29 @@ void walk(const YAML::Node& node, const std::string& prefix, const std::string& 
   }
 }
 
-std::string format_value(const ConfigField& f) {
+// A field's value as YAML scalar text: one, or a range's two; numbers as fmt's shortest
+// round-trip text.
+std::vector<std::string> value_texts(const ConfigField& f) {
   using T = ConfigField::Type;
   switch (f.type) {
     case T::kDouble:
-      return fmt::format("{}", *static_cast<const double*>(f.target));
+      return {fmt::format("{}", *static_cast<const double*>(f.target))};
     case T::kInt:
-      return fmt::format("{}", *static_cast<const int*>(f.target));
+      return {fmt::format("{}", *static_cast<const int*>(f.target))};
     case T::kBool:
-      return *static_cast<const bool*>(f.target) ? "true" : "false";
+      return {*static_cast<const bool*>(f.target) ? "true" : "false"};
     case T::kChoice:
-      return *static_cast<const std::string*>(f.target);
+      return {*static_cast<const std::string*>(f.target)};
     case T::kDoubleRange: {
       const auto* p = static_cast<const double*>(f.target);
-      return fmt::format("[{}, {}]", p[0], p[1]);
+      return {fmt::format("{}", p[0]), fmt::format("{}", p[1])};
     }
     case T::kIntRange: {
       const auto* p = static_cast<const int*>(f.target);
-      return fmt::format("[{}, {}]", p[0], p[1]);
+      return {fmt::format("{}", p[0]), fmt::format("{}", p[1])};
     }
   }
-  return "";
+  return {};
 }
 
 }  // namespace
@@ -327,20 +329,16 @@ std::vector<std::string> key_parts(const std::string& key) {
   }
 }
 
-// A field's value: a scalar, or a range as a flow sequence [low, high]; numbers as fmt's
-// shortest round-trip text.
+// A field's value: a scalar, or a range as a flow sequence [low, high].
 void emit_value(YAML::Emitter& out, const ConfigField& f) {
-  using T = ConfigField::Type;
-  if (f.type == T::kDoubleRange || f.type == T::kIntRange) {
-    const bool d = f.type == T::kDoubleRange;
-    const auto* pd = static_cast<const double*>(f.target);
-    const auto* pi = static_cast<const int*>(f.target);
-    out << YAML::Flow << YAML::BeginSeq;
-    for (int k = 0; k < 2; ++k) out << (d ? fmt::format("{}", pd[k]) : fmt::format("{}", pi[k]));
-    out << YAML::EndSeq;
+  const std::vector<std::string> v = value_texts(f);
+  if (v.size() == 1) {
+    out << v[0];
     return;
   }
-  out << format_value(f);
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& x : v) out << x;
+  out << YAML::EndSeq;
 }
 
 }  // namespace
