@@ -45,7 +45,6 @@ struct RenderOptions {
 // The RL environment's observations, step by step, with RVs holding their speed.
 void render_frames(const RenderOptions& o) {
   namespace fs = std::filesystem;
-  scenarios::require_environment(o.env);
   env::EnvConfig c = env::resolve_config(o.env, o.config, o.set);
   o.flags.apply_to(c);
   c.observation = "image";
@@ -101,7 +100,6 @@ void run_render(const RenderOptions& o) {
     return;
   }
   if (!o.network) throw std::invalid_argument("render: give --network or --frames N");
-  scenarios::require_environment(o.env);
   env::EnvConfig c = env::resolve_config(o.env, o.config, o.set);
   o.flags.apply_to(c);
   const scenarios::Scenario sc = env::episode_scenario(c, o.seed);

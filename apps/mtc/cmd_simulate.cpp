@@ -22,7 +22,6 @@
 #include "io/time_space.h"
 #include "io/time_space_buffer.h"
 #include "scenario_flags.h"
-#include "scenarios/registry.h"
 #include "seed_flag.h"
 #include "sim/step.h"
 
@@ -162,7 +161,6 @@ nlohmann::json summary_json(const SimulateOptions& o, const scenarios::Scenario&
 }
 
 void run_simulate(const SimulateOptions& o) {
-  scenarios::require_environment(o.env);
   env::EnvConfig c = env::resolve_config(o.env, o.config, o.set);
   o.flags.apply_to(c);
   const scenarios::Scenario sc = env::episode_scenario(c, o.seed);

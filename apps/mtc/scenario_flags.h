@@ -17,11 +17,13 @@ struct ScenarioFlags {
               *noise = nullptr, *warmup = nullptr;
 
   void add_to(CLI::App* cmd);
-  // Only the flags the user gave become overrides.
-  scenarios::Overrides overrides() const;
   // The given flags onto c (a fixed network of that size, no randomisation); a flag the
   // environment does not have throws naming it ("--length does not apply to merge").
   void apply_to(env::EnvConfig& c) const;
+
+ private:
+  // Only the flags the user gave become overrides (checked against the environment).
+  scenarios::Overrides overrides() const;
 };
 
 }  // namespace mtc::app

@@ -245,25 +245,9 @@ std::string to_yaml(EnvConfig c) {
   return io::dump_yaml(config_schema(c), "# mtc environment config (resolved)\n");
 }
 
-scenarios::Overrides scenario_overrides(const EnvConfig& c, double ring_length_m, double radius_m) {
-  scenarios::Overrides o;
-  o.hv_noise = c.hv_noise;
-  o.all_hv = c.all_hv;
-  const scenarios::EnvironmentInfo* e = scenarios::find_environment(c.env);
-  const scenarios::ScenarioParams p = e ? e->params : scenarios::ScenarioParams{};
-  if (p.length) {
-    o.ring_length_m = ring_length_m;
-    o.rv_warmup = c.rv_warmup == "reference" ? scenarios::RvWarmup::kReferenceSumoIdm
-                                             : scenarios::RvWarmup::kHuman;
-  }
-  if (p.radius) o.radius_m = radius_m;
-  if (p.inflow) o.inflow_vph = c.inflow_vph;
-  if (p.ramp_inflow) o.ramp_inflow_vph = c.ramp_inflow_vph;
-  return o;
-}
-
 EnvConfig resolve_config(const std::string& env, const std::string& path,
                          const std::vector<std::string>& key_values) {
+  scenarios::require_environment(env);  // "unknown environment 'rnig' (did you mean 'ring'?)"
   EnvConfig c = load_config(path.empty() ? default_config_path(env) : path, env);
   apply_overrides(c, key_values);
   return c;

@@ -96,12 +96,8 @@ inline int decisions_per_episode(const EnvConfig& c) {
 // The resolved config as YAML (saved into run folders; loads back to the same config).
 std::string to_yaml(EnvConfig c);
 
-// The scenario overrides this config implies for one episode (network randomisation is
-// drawn by the environment, then passed in here).
-scenarios::Overrides scenario_overrides(const EnvConfig& c, double ring_length_m, double radius_m);
-
 // A command's config: `path` (default configs/<env>.yaml) over the environment's defaults,
-// then the "key=value" overrides of --set.
+// then the "key=value" overrides of --set. Throws for an unknown environment name.
 EnvConfig resolve_config(const std::string& env, const std::string& path,
                          const std::vector<std::string>& key_values);
 

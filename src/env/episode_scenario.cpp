@@ -2,8 +2,30 @@
 
 #include "env/env_spec.h"
 #include "scenarios/build.h"
+#include "scenarios/registry.h"
 
 namespace mtc::env {
+namespace {
+
+// The scenario overrides c implies for one episode on a network of the given size.
+scenarios::Overrides scenario_overrides(const EnvConfig& c, double ring_length_m, double radius_m) {
+  scenarios::Overrides o;
+  o.hv_noise = c.hv_noise;
+  o.all_hv = c.all_hv;
+  const scenarios::EnvironmentInfo* e = scenarios::find_environment(c.env);
+  const scenarios::ScenarioParams p = e ? e->params : scenarios::ScenarioParams{};
+  if (p.length) {
+    o.ring_length_m = ring_length_m;
+    o.rv_warmup = c.rv_warmup == "reference" ? scenarios::RvWarmup::kReferenceSumoIdm
+                                             : scenarios::RvWarmup::kHuman;
+  }
+  if (p.radius) o.radius_m = radius_m;
+  if (p.inflow) o.inflow_vph = c.inflow_vph;
+  if (p.ramp_inflow) o.ramp_inflow_vph = c.ramp_inflow_vph;
+  return o;
+}
+
+}  // namespace
 
 scenarios::Scenario episode_scenario(const EnvConfig& c, double ring_length_m, double radius_m,
                                      uint64_t seed) {
