@@ -205,6 +205,28 @@ else
   fails=$((fails+1))
 fi
 
+# train.eval_randomize: the evaluation's rings drawn as training draws them (another metric,
+# the same training); train.keep_eval_checkpoints: each evaluated iteration's checkpoint kept
+# and evaluable by name.
+EV=(train ring --obs precise --profile fast --iterations 2 --set sim.horizon_steps=200
+    --set sim.warmup_steps=100 --set train.eval_every=1 --set train.eval_envs=3 --seed 2
+    --threads 2 --quiet)
+"$MTC" "${EV[@]}" --out "$TMP/ev-fixed" >/dev/null
+"$MTC" "${EV[@]}" --set train.eval_randomize=true --set train.keep_eval_checkpoints=true \
+  --out "$TMP/ev-rand" >/dev/null
+[[ $(cut -d, -f1-11 "$TMP/ev-fixed/progress.csv") == $(cut -d, -f1-11 "$TMP/ev-rand/progress.csv") ]] \
+  || { echo "FAIL: eval_randomize changed the training"; fails=$((fails+1)); }
+[[ $(cut -d, -f12 "$TMP/ev-fixed/progress.csv") != $(cut -d, -f12 "$TMP/ev-rand/progress.csv") ]] \
+  || { echo "FAIL: eval_randomize did not change the evaluation"; fails=$((fails+1)); }
+[[ ! -e "$TMP/ev-fixed/checkpoints" && -s "$TMP/ev-rand/checkpoints/it0001.pt" ]] \
+  || { echo "FAIL: keep_eval_checkpoints did not keep exactly when asked"; fails=$((fails+1)); }
+cmp -s "$TMP/ev-rand/checkpoints/it0002.pt" "$TMP/ev-rand/checkpoint.pt" \
+  || { echo "FAIL: the kept checkpoint of the last iteration is not checkpoint.pt"; fails=$((fails+1)); }
+"$MTC" eval "$TMP/ev-rand" --checkpoint checkpoints/it0001.pt --rollouts 1 >/dev/null 2>&1 \
+  && grep -q '"iteration": 1,' "$TMP/ev-rand/eval.json" \
+  || { echo "FAIL: eval --checkpoint checkpoints/it0001.pt"; fails=$((fails+1)); }
+expect_error "is not checkpoint.pt, best.pt or checkpoints/it<NNNN>.pt" eval "$TMP/ev-rand" --checkpoint ../best.pt
+
 # Same seed, same result; another seed, another result.
 # simulate, baseline and bench read configs/<env>.yaml (or --config) and --set like train and eval:
 # the config's horizon and noise reach them, and the default config gives the defaults' run.
@@ -283,6 +305,24 @@ if SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" "${R[@]}" "${TR[@]}" >"$TMP/re
     grep -q '"stochastic": true' "$TMP/repro/runs/ring-precise-s1/eval.json" || { echo "FAIL: reproduce --stochastic kept the old evaluation"; fails=$((fails+1)); }
     cmp -s "$TMP/summary-before.json" "$TMP/repro/runs/ring-precise-s1/summary.json" || { echo "FAIL: reproduce --stochastic retrained"; fails=$((fails+1)); }
     grep -q "sampled policy actions" "$TMP/repro/REPORT.md" || { echo "FAIL: REPORT.md does not say sampled actions"; fails=$((fails+1)); }
+    # --report-only: the same REPORT.md (but for its date and command) and figures from the
+    # files alone; nothing trained or evaluated, not even a missing all-HV evaluation.
+    body() { grep -v -e '^- command:' -e '^- date' "$1"; }
+    body "$TMP/repro/REPORT.md" >"$TMP/report-before.md"
+    runs_before=$(cd "$TMP/repro/runs" && find . -type f -exec sha256sum {} + | sort)
+    rm "$TMP/repro/figures/ring_grid.png" "$TMP/repro/figures/ring_eval_all_hv.json"
+    "$MTC" "${R[@]}" --stochastic --report-only >"$TMP/report-only.log" 2>&1 \
+      || { echo "FAIL: reproduce --report-only"; cat "$TMP/report-only.log"; fails=$((fails+1)); }
+    cmp -s <(body "$TMP/repro/REPORT.md") "$TMP/report-before.md" \
+      || { echo "FAIL: --report-only wrote another REPORT.md"; fails=$((fails+1)); }
+    [[ $(cd "$TMP/repro/runs" && find . -type f -exec sha256sum {} + | sort) == "$runs_before" ]] \
+      || { echo "FAIL: --report-only changed a run folder"; fails=$((fails+1)); }
+    [[ -s "$TMP/repro/figures/ring_grid.png" && ! -e "$TMP/repro/figures/ring_eval_all_hv.json" ]] \
+      || { echo "FAIL: --report-only did not redraw the grid or evaluated all-HV"; fails=$((fails+1)); }
+    grep -q "report-only evaluates nothing" "$TMP/report-only.log" \
+      || { echo "FAIL: --report-only did not say the all-HV evaluation is missing"; fails=$((fails+1)); }
+    ! grep -qE "\] (train|evaluate) " "$TMP/report-only.log" \
+      || { echo "FAIL: --report-only ran a training or evaluation stage"; fails=$((fails+1)); }
     echo "ok: reproduce --seeds 2 wrote REPORT.md (per seed, CI, learning curve); --stochastic re-evaluated without retraining"
   else
     echo "FAIL: reproduce --stochastic"; fails=$((fails+1))

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint_flag.h"
 #include "commands.h"
 #include "engine_flag.h"
 #include "eval/evaluator.h"
@@ -121,10 +122,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--rollouts", f->rollouts, "rollouts (the paper: 10)")
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--stochastic", f->stochastic, "sample actions instead of the policy mean");
-  cmd->add_option("--checkpoint", f->checkpoint,
-                  "checkpoint.pt (the last iteration) or best.pt (best deterministic evaluation "
-                  "during training)")
-      ->check(CLI::IsMember({"checkpoint.pt", "best.pt"}));
+  add_checkpoint_flag(cmd, f->checkpoint);
   add_engine_flag(cmd, f->engine);
   cmd->add_option("--set", f->set,
                   "override a config key, e.g. --set network.length_m=230 (repeatable)");

@@ -38,6 +38,7 @@ void run_reproduce(eval::ReproduceOptions o, const DistFlags& dist) {
   if (o.transfer_rollouts != 3) cmd += fmt::format(" --transfer-rollouts {}", o.transfer_rollouts);
   if (o.iterations > 0) cmd += fmt::format(" --iterations {}", o.iterations);
   for (const std::string& s : o.set) cmd += " --set " + s;
+  if (o.report_only) cmd += " --report-only";
   if (group) cmd += fmt::format(" --nproc {}", group->world());
   o.command = cmd;
   if (sumo_built()) o.sumo_engine = [] { return make_engine("sumo"); };
@@ -76,6 +77,9 @@ void add_reproduce_command(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_option("--rollouts", o->rollouts, "evaluation rollouts per setting (the paper: 10)")
       ->check(CLI::Range(1, 100000));
+  cmd->add_flag("--report-only", o->report_only,
+                "train and evaluate nothing: draw the figures and write REPORT.md from the run "
+                "folders' files");
   cmd->add_flag("--stochastic", o->stochastic,
                 "evaluate with sampled actions, as the reference did (default: policy mean); "
                 "a rerun with the other choice redoes the evaluations, not the training");

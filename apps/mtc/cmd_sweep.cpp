@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "checkpoint_flag.h"
 #include "commands.h"
 #include "dist_flags.h"
 #include "eval/evaluator.h"
@@ -96,10 +97,7 @@ void add_sweep_command(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_option("--seed", f->seed, "evaluation seed")->check(seed_range());
   cmd->add_flag("--stochastic", f->stochastic, "sample actions instead of the policy mean");
-  cmd->add_option("--checkpoint", f->checkpoint,
-                  "checkpoint.pt (the last iteration) or best.pt (best deterministic evaluation "
-                  "during training)")
-      ->check(CLI::IsMember({"checkpoint.pt", "best.pt"}));
+  add_checkpoint_flag(cmd, f->checkpoint);
   add_dist_flags(cmd, f->dist, "the settings spread over them; the same files as one process");
   cmd->callback([f] { run_sweep_cmd(*f); });
 }

@@ -414,6 +414,11 @@ void all_hv_at_setting(Pipeline& p, const std::string& e) {
       (!frame || fs::exists(p.figs / "intersection_final_all_hv.png"))) {
     return;
   }
+  if (p.o.report_only) {
+    warn(file.string() + " is missing or from another protocol, and --report-only evaluates "
+                         "nothing: the figures lack the all-HV evaluation");
+    return;
+  }
   const rl::RunConfig run = load_run((p.runs / seed_run_name(e, "image", 0)).string());
   EvalOptions eo = eval_options(p.o);
   eo.record_time_space = ts;
@@ -563,7 +568,7 @@ void reproduce(const ReproduceOptions& o) {
   rl::WorkQueue queue(o.group, "reproduce-runs");
   if (queue.world() > 1) p.st.who = fmt::format("rank {}: ", queue.rank());
   p.st.n = static_cast<int>(jobs.size()) * per_job + static_cast<int>(envs.size());
-  for (int64_t k; (k = queue.claim(static_cast<int64_t>(jobs.size()))) >= 0;) {
+  for (int64_t k; !o.report_only && (k = queue.claim(static_cast<int64_t>(jobs.size()))) >= 0;) {
     const Job& j = jobs[static_cast<size_t>(k)];
     p.st.k = static_cast<int>(k) * per_job;  // the job's own stage numbers, whoever runs it
     const fs::path dir = run_dir(p.runs, j.env, j.obs, j.seed);

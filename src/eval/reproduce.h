@@ -64,6 +64,10 @@ struct ReproduceOptions {
   std::vector<std::string> set;  // --set overrides for every run (smoke runs)
   std::string recipes;           // recipes folder (empty: recipes_dir(), configs/recipes)
   std::string command;           // the command line, for REPORT.md
+  // No training or evaluation: the figures and REPORT.md from the files already in the run
+  // folders (e.g. after copying in runs trained elsewhere). A missing all-HV evaluation is
+  // left out of the figures, not run.
+  bool report_only = false;
   // A job of several ranks (mtc reproduce --nproc N, or a launcher): the (env, obs, seed)
   // runs, each trained, evaluated and transferred by whichever rank claims it next
   // (rl/work_queue.h); rank 0 then draws the figures and writes REPORT.md. The run folders

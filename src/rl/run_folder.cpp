@@ -151,4 +151,15 @@ void save_best(const RunFiles& f, const std::string& checkpoint_bytes, int64_t i
   io::write_file_atomic(f.best_json, best_json_text(iteration, eval, selected_by), "best.json");
 }
 
+std::string kept_checkpoint_name(int64_t iteration) {
+  return fmt::format("checkpoints/it{:04d}.pt", iteration);
+}
+
+void save_kept_checkpoint(const RunFiles& f, const std::string& checkpoint_bytes,
+                          int64_t iteration) {
+  fs::create_directories(fs::path(f.dir) / "checkpoints");
+  io::write_file_atomic((fs::path(f.dir) / kept_checkpoint_name(iteration)).string(),
+                        checkpoint_bytes, "kept checkpoint");
+}
+
 }  // namespace mtc::rl

@@ -51,5 +51,10 @@ void commit_start(const RunFiles& f, const RunConfig& cfg, const StartState& st,
 // best.pt (the checkpoint's bytes) and best.json of a new best iteration.
 void save_best(const RunFiles& f, const std::string& checkpoint_bytes, int64_t iteration,
                double eval, const std::string& selected_by);
+// train.keep_eval_checkpoints: an evaluated iteration's checkpoint, kept under its number
+// ("checkpoints/it0004.pt", relative to the run folder).
+std::string kept_checkpoint_name(int64_t iteration);
+void save_kept_checkpoint(const RunFiles& f, const std::string& checkpoint_bytes,
+                          int64_t iteration);
 
 }  // namespace mtc::rl

@@ -100,6 +100,11 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "metric) or mean_speed_with_backlog (waiting vehicles at speed 0)",
       {"paper", "mean_speed_with_backlog"});
   add("eval_envs", T::kInt, &t.eval_envs, 1, 4096, "episodes per evaluation");
+  add("eval_randomize", T::kBool, &t.eval_randomize, 0, 0,
+      "evaluation networks drawn as in training (same episodes every time) instead of the "
+      "evaluation setting");
+  add("keep_eval_checkpoints", T::kBool, &t.keep_eval_checkpoints, 0, 0,
+      "keep each evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt");
   add("seed", T::kInt, &t.seed, 0, 2147483647, "the run's seed (mtc train --seed)");
   return s;
 }

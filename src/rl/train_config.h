@@ -76,6 +76,14 @@ struct TrainConfig {
   // policy that holds traffic out of the network does not rank first; equal on loops).
   std::string select_by = "paper";
   int eval_envs = 2;  // the reference stopped at 200 training iterations
+  // The evaluation's networks: false, the environment's evaluation setting (ring: L = 260);
+  // true, drawn per eval env as training draws them (ring: L ~ U{220..270}), the same
+  // episodes at every evaluation. best.pt chosen at one setting can be a policy that stalls
+  // at others (results/learning/README.md, "Selecting best.pt").
+  bool eval_randomize = false;
+  // Keep every evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt (for studies of
+  // the selection rule: each can be evaluated afterwards with mtc eval --checkpoint).
+  bool keep_eval_checkpoints = false;
   int seed = 0;
 };
 

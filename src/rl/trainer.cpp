@@ -63,7 +63,7 @@ struct Evaluation {
   Evaluation(const RunConfig& cfg, ActorCritic model, int threads, bool enabled) {
     if (!enabled || cfg.train.eval_every <= 0) return;
     env::EnvConfig eval_env = cfg.env;
-    eval_env.randomize_network = false;
+    eval_env.randomize_network = cfg.train.eval_randomize && cfg.env.randomize_network;
     vec = std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
                                         static_cast<uint64_t>(cfg.train.seed) + 1000003, threads);
     rollout =
@@ -162,6 +162,9 @@ void save_iteration(Session& s, const IterationLog& l, TrainLog& log) {
   // best.pt: the checkpoint with the highest deterministic evaluation so far, for
   // evaluations that want the selected policy (its iteration is in best.json too).
   if (improved) save_best(s.files, bytes, l.iteration, l.eval_metric, s.select);
+  if (s.cfg.train.keep_eval_checkpoints && !std::isnan(l.eval_metric)) {
+    save_kept_checkpoint(s.files, bytes, l.iteration);
+  }
 }
 
 int64_t parameter_count(ActorCritic& model) {

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The best.pt selection study (results/selection/README.md): ring image policies trained as
+# `mtc reproduce --budget quick` trains them (fast profile, configs/recipes/ring-image.yaml,
+# 12 iterations), with the in-training evaluation over 6 randomised rings (L ~ U{220..270})
+# and every evaluated checkpoint kept. Each kept checkpoint is then scored under the old
+# rule (2 deterministic episodes at L = 260, the fast profile's eval_envs) and the selected
+# checkpoints of both rules are swept over the paper's 7 densities (10 rollouts each,
+# reproduce's evaluation seed base, never used in training or selection).
+# Usage: bash results/selection/run.sh OUT SEED...   (resumable: finished steps are skipped)
+set -euo pipefail
+mtc=${MTC:-build/release/mtc}
+out=$1
+shift
+for seed in "$@"; do
+  dir=$out/s$seed
+  if [[ ! -s $dir/summary.json ]]; then
+    resume=()
+    [[ -s $dir/config.yaml ]] && resume=(--resume)
+    $mtc train ring --obs image --profile fast --config configs/recipes/ring-image.yaml \
+      --iterations 12 --seed "$seed" --threads 1 --quiet --out "$dir" "${resume[@]}" \
+      --set train.eval_randomize=true --set train.eval_envs=6 \
+      --set train.keep_eval_checkpoints=true
+  fi
+  # the old rule: 2 deterministic episodes at L = 260 (seeds apart from the sweep's)
+  for ck in "$dir"/checkpoints/it*.pt; do
+    name=$(basename "$ck" .pt)
+    f=$dir/old_rule_$name.json
+    [[ -s $f ]] || $mtc eval "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 2 \
+      --seed 1000003 --threads 1 --json > "$f.tmp" && mv "$f.tmp" "$f"
+  done
+done
+
+# The sweep of each rule's pick (the old rule's: its best score, the earliest on a tie, as
+# training's best.pt; the new rule's: best.json). Each sweep as sweep_it<NNNN>.json/.csv.
+for seed in "$@"; do
+  dir=$out/s$seed
+  old=$(python3 - "$dir" <<'PY'
+import glob, json, os, sys
+best = None
+for f in sorted(glob.glob(os.path.join(sys.argv[1], "old_rule_it*.json"))):
+    v = json.load(open(f))["metric_mean"]
+    if best is None or v > best[0]:
+        best = (v, os.path.basename(f)[len("old_rule_"):-len(".json")])
+print(best[1])
+PY
+)
+  new=$(python3 -c 'import json,sys; print("it%04d" % json.load(open(sys.argv[1]))["iteration"])' "$dir/best.json")
+  for name in $(printf '%s\n' "$old" "$new" | sort -u); do
+    [[ -s $dir/sweep_$name.json ]] && continue
+    $mtc sweep "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 10 --seed 1000000007 \
+      --threads 1 > /dev/null
+    mv "$dir/sweep.csv" "$dir/sweep_$name.csv"
+    mv "$dir/sweep.json" "$dir/sweep_$name.json"
+  done
+  echo "seed $seed: old rule $old, new rule $new"
+done
