@@ -17,6 +17,7 @@
 #include "eval/recipes.h"
 #include "eval/report.h"
 #include "eval/reproduce.h"
+#include "eval/run_outcome.h"
 #include "eval/results.h"
 #include "eval/seeds.h"
 #include "io/config.h"
@@ -202,6 +203,51 @@ TEST(EvalResults, JsonRoundTripIsExact) {
     EXPECT_TRUE(present);  // the lane groups survive the round trip
   }
   EXPECT_THROW(eval::eval_result_from_json(nlohmann::json::object()), std::exception);
+}
+
+// reproduce's typed outcomes read back from a run folder: the sweep exactly (sweep_json of
+// the rows read is the file's), a file an older mtc wrote (a key missing) as absent, and an
+// eval_sumo.json made with the other action choice dropped.
+TEST(EvalResults, RunOutcomeReadsTheRunFolderBack) {
+  eval::EvalOptions o;
+  o.rollouts = 2;
+  rl::RunConfig c = tiny_config("ring", "precise");
+  c.env.horizon_steps = 120;
+  const eval::EvalResult hv = eval::evaluate(c, eval::at_setting(c.env, {}), nullptr, o);
+  eval::SweepRow row;
+  row.setting.label = "L=260";
+  row.setting.x = 84.6;
+  row.policy = hv, row.hv = hv;
+  const nlohmann::json rows = eval::sweep_json({row, row});
+  const fs::path d = fs::temp_directory_path() / "mtc_run_outcome_test";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "sweep.json") << nlohmann::json{{"rows", rows}}.dump(2);
+  std::ofstream(d / "eval.json") << eval::to_json(hv).dump(2);
+  nlohmann::json old = eval::to_json(hv);
+  old.erase("backlog_at_end");
+  std::ofstream(d / "eval_sumo.json") << old.dump(2);
+  std::ofstream(d / "summary.json") << R"({"iterations": 7, "env_steps": 42, "train_seconds": 1.5,
+    "weights_digest": "abc"})";
+  eval::RunOutcome r = eval::read_run_outcome(d, "ring", "precise", 2, false);
+  ASSERT_EQ(r.sweep.size(), 2u);
+  EXPECT_EQ(eval::sweep_json(r.sweep).dump(), rows.dump());
+  ASSERT_TRUE(r.at_setting.has_value());
+  EXPECT_EQ(eval::to_json(*r.at_setting).dump(), eval::to_json(hv).dump());
+  EXPECT_FALSE(r.sumo.has_value());  // an older mtc's file
+  ASSERT_TRUE(r.trained.has_value());
+  EXPECT_EQ(r.trained->iterations, 7);
+  EXPECT_EQ(r.trained->weights_digest, "abc");
+  EXPECT_EQ(r.seed, 2);
+  std::ofstream(d / "eval_sumo.json") << eval::to_json(hv).dump(2);
+  EXPECT_TRUE(eval::read_run_outcome(d, "ring", "precise", 2, false).sumo.has_value());
+  EXPECT_FALSE(eval::read_run_outcome(d, "ring", "precise", 2, true).sumo.has_value());
+  fs::remove(d / "sweep.json");
+  fs::remove(d / "summary.json");
+  r = eval::read_run_outcome(d, "ring", "precise", 2, false);
+  EXPECT_TRUE(r.sweep.empty());
+  EXPECT_FALSE(r.trained.has_value());
+  fs::remove_all(d);
 }
 
 TEST(EvalMetrics, MomentsAreAcrossTheRollouts) {

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <nlohmann/json.hpp>
 
 #include "env/env_spec.h"
 #include "eval/protocol.h"
@@ -16,7 +15,6 @@
 
 namespace mtc::eval {
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 std::optional<PaperRow> paper_numbers(const std::string& env, const std::string& label) {
   const env::EnvironmentSpec* spec = env::find_environment_spec(env);
@@ -55,11 +53,6 @@ std::string paper_gap(const env::EnvironmentSpec& spec, const std::string& label
   return "";
 }
 
-// An evaluation's metric: mean and std across its rollouts.
-env::Moments moments(const json& e) {
-  return {e.at("metric_mean").get<double>(), e.at("metric_std").get<double>()};
-}
-
 std::string num(double v, bool outflow) {
   if (!std::isfinite(v)) return "—";
   return outflow ? fmt::format("{:.1f}", v) : fmt::format("{:.2f}", v);
@@ -76,30 +69,31 @@ std::string ci_only(const SeedStats& s, bool outflow) {
   return fmt::format("[{}, {}]", num(s.lo, outflow), num(s.hi, outflow));
 }
 
-// Every file reproduce wrote for one environment, per observation and training seed.
+// One environment's runs with what the tables ask of them.
 struct EnvFiles {
   std::string env;
   const env::EnvironmentSpec* spec = nullptr;
   bool outflow = false;
   std::vector<std::string> obs;
-  std::map<std::string, std::vector<std::optional<json>>> sweep, eval, sumo, summary;
+  const std::map<std::string, std::vector<RunOutcome>>* runs = nullptr;
 
+  const std::vector<RunOutcome>& of(const std::string& o) const {
+    static const std::vector<RunOutcome> none;
+    return runs->count(o) ? runs->at(o) : none;
+  }
   // The per-seed values of obs at sweep row k (seeds without the row are left out).
   SeedStats at(const std::string& o, size_t k) const {
     std::vector<double> v;
-    if (!sweep.count(o)) return seed_stats(v);
-    for (const auto& j : sweep.at(o)) {
-      if (j && k < j->at("rows").size()) {
-        v.push_back(moments(j->at("rows")[k].at("policy")).mean);
-      }
+    for (const RunOutcome& r : of(o)) {
+      if (k < r.sweep.size()) v.push_back(r.sweep[k].policy.metric.mean);
     }
     return seed_stats(v);
   }
   // The first sweep (image seed 0 if present): its rows give the settings and all-HV.
-  const json* rows() const {
+  const std::vector<SweepRow>* rows() const {
     for (const std::string& o : obs) {
-      for (const auto& j : sweep.at(o)) {
-        if (j) return &j->at("rows");
+      for (const RunOutcome& r : of(o)) {
+        if (!r.sweep.empty()) return &r.sweep;
       }
     }
     return nullptr;
@@ -107,36 +101,22 @@ struct EnvFiles {
   // Stalled rollouts of obs at row k summed over seeds, "s/n".
   std::string stalled(const std::string& o, size_t k) const {
     int s = 0, n = 0;
-    for (const auto& j : sweep.at(o)) {
-      if (!j || k >= j->at("rows").size()) continue;
-      const json& e = j->at("rows")[k].at("policy");
-      s += e.value("stalled", 0);
-      n += static_cast<int>(e.at("rollouts").size());
+    for (const RunOutcome& r : of(o)) {
+      if (k >= r.sweep.size()) continue;
+      s += r.sweep[k].policy.stalled;
+      n += static_cast<int>(r.sweep[k].policy.rollouts.size());
     }
     return n ? fmt::format("{}/{}", s, n) : "—";
   }
 };
 
-EnvFiles read_env_files(const ReportInputs& in, const std::string& e) {
+EnvFiles env_files(const EnvOutcomes& e) {
   EnvFiles f;
-  f.env = e;
-  f.spec = &env::environment_spec(e);
+  f.env = e.env;
+  f.spec = &env::environment_spec(e.env);
   f.outflow = f.spec->metric == env::PaperMetric::kOutflow;
-  f.obs = observations_for(e);
-  for (const std::string& o : f.obs) {
-    for (int s = 0; s < in.seeds; ++s) {
-      const fs::path dir = in.out / "runs" / seed_run_name(e, o, s);
-      f.sweep[o].push_back(read_json_file(dir / "sweep.json"));
-      f.eval[o].push_back(read_json_file(dir / "eval.json"));
-      auto sumo = read_json_file(dir / "eval_sumo.json");
-      if (sumo && (!sumo->contains("protocol") ||
-                   sumo->at("protocol").value("stochastic", false) != in.options->stochastic)) {
-        sumo.reset();  // made with the other action choice: not comparable
-      }
-      f.sumo[o].push_back(std::move(sumo));
-      f.summary[o].push_back(read_json_file(dir / "summary.json"));
-    }
-  }
+  f.obs = e.obs;
+  f.runs = &e.runs;
   return f;
 }
 
@@ -180,28 +160,32 @@ std::string paper_cells(const EnvFiles& f, const std::string& label) {
                      paper ? fmt_moments(paper->precise, outflow) : "—", gap.empty() ? "—" : gap);
 }
 
-std::string queue_cell(const EnvFiles& f, const std::string& o, size_t k, const char* side) {
-  if (!f.sweep.count(o) || f.sweep.at(o).empty() || !f.sweep.at(o)[0]) return "—";
-  const json& s = f.sweep.at(o)[0]->at("rows")[k].at(side).at("stopped_at_end");
-  if (!s.contains("east_west_approaches")) return "—";
-  return fmt::format("{:.1f} ± {:.1f}", s["east_west_approaches"]["mean"].get<double>(),
-                     s["east_west_approaches"]["std"].get<double>());
+// A sweep row's policy side, or its all-HV side.
+enum class Side { kPolicy, kAllHv };
+const EvalResult& side_of(const SweepRow& r, Side side) {
+  return side == Side::kPolicy ? r.policy : r.hv;
+}
+
+// The E/W vehicles stopped at the end in training seed 0's sweep.
+std::string queue_cell(const EnvFiles& f, const std::string& o, size_t k, Side side) {
+  const auto& runs = f.of(o);
+  if (runs.empty() || k >= runs[0].sweep.size()) return "—";
+  for (const auto& [group, m] : side_of(runs[0].sweep[k], side).stopped) {
+    if (group == "east_west_approaches") return fmt::format("{:.1f} ± {:.1f}", m.mean, m.std);
+  }
+  return "—";
 }
 
 // The mean over the seeds' sweeps of one moments field of a setting's side (e.g. the
-// vehicles still waiting to enter at the end, "backlog_at_end"): holding traffic out of the
-// network raises its mean speed, so the merge's speed needs these beside it. "—" for sweeps
-// written before the field existed.
-std::string seeds_mean_cell(const EnvFiles& f, const std::string& o, size_t k, const char* side,
-                            const char* field, int decimals) {
-  if (!f.sweep.count(o)) return "—";
+// vehicles still waiting to enter at the end, EvalResult::backlog): holding traffic out of
+// the network raises its mean speed, so the merge's speed needs these beside it.
+std::string seeds_mean_cell(const EnvFiles& f, const std::string& o, size_t k, Side side,
+                            env::Moments EvalResult::*field, int decimals) {
   double sum = 0.0;
   int n = 0;
-  for (const auto& sw : f.sweep.at(o)) {
-    if (!sw) continue;
-    const json& row = sw->at("rows")[k].at(side);
-    if (!row.contains(field)) continue;
-    sum += row[field]["mean"].get<double>(), ++n;
+  for (const RunOutcome& r : f.of(o)) {
+    if (k >= r.sweep.size()) continue;
+    sum += (side_of(r.sweep[k], side).*field).mean, ++n;
   }
   return n ? fmt::format("{:.{}f}", sum / n, decimals) : "—";
 }
@@ -213,17 +197,17 @@ struct EnvRows {
 };
 EnvRows beside_paper(const EnvFiles& f) {
   EnvRows out;
-  const json* rows = f.rows();
+  const std::vector<SweepRow>* rows = f.rows();
   if (!rows) return out;
   int img_hv = 0, pr_hv = 0, close = 0, n = 0;
   const double share = f.spec->goal_share_of_precise;
   for (size_t k = 0; k < rows->size(); ++k) {
-    const json& row = (*rows)[k];
-    const std::string label = row.at("setting");
-    const double hv = row.at("all_hv").at("metric_mean").get<double>();
-    const double density = row.at("policy").value("density_veh_per_km", 0.0);
+    const SweepRow& row = (*rows)[k];
+    const std::string& label = row.setting.label;
+    const double hv = row.hv.metric.mean;
+    const double density = row.policy.density_veh_per_km;
     const SeedStats im = f.at("image", k), pr = f.at("precise", k),
-                    po = f.sweep.count("position") ? f.at("position", k) : seed_stats({});
+                    po = f.runs->count("position") ? f.at("position", k) : seed_stats({});
     out.md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", f.env,
                           density > 0 ? fmt::format("{} ({:.1f} veh/km)", label, density) : label,
                           num(hv, f.outflow), mean_ci(im, f.outflow), mean_ci(pr, f.outflow),
@@ -233,19 +217,19 @@ EnvRows beside_paper(const EnvFiles& f) {
       out.md += fmt::format(
           "| intersection | E/W vehicles stopped at the end | {} | {} | {} | — | — | — | 5 | 3 "
           "| 3 | — |\n",
-          queue_cell(f, "image", k, "all_hv"), queue_cell(f, "image", k, "policy"),
-          queue_cell(f, "precise", k, "policy"));
+          queue_cell(f, "image", k, Side::kAllHv), queue_cell(f, "image", k, Side::kPolicy),
+          queue_cell(f, "precise", k, Side::kPolicy));
     }
     if (f.spec->report_backlog) {
       for (const auto& [what, field, decimals] :
-           {std::tuple{"vehicles waiting to enter at the end", "backlog_at_end", 1},
-            std::tuple{"mean speed with the waiting vehicles at 0 (m/s)", "mean_speed_with_backlog",
-                       2}}) {
+           {std::tuple{"vehicles waiting to enter at the end", &EvalResult::backlog, 1},
+            std::tuple{"mean speed with the waiting vehicles at 0 (m/s)",
+                       &EvalResult::mean_speed_with_backlog, 2}}) {
         out.md +=
             fmt::format("| merge | {}: {} | {} | {} | {} | — | — | — | — | — | — | — |\n", label,
-                        what, seeds_mean_cell(f, "image", k, "all_hv", field, decimals),
-                        seeds_mean_cell(f, "image", k, "policy", field, decimals),
-                        seeds_mean_cell(f, "precise", k, "policy", field, decimals));
+                        what, seeds_mean_cell(f, "image", k, Side::kAllHv, field, decimals),
+                        seeds_mean_cell(f, "image", k, Side::kPolicy, field, decimals),
+                        seeds_mean_cell(f, "precise", k, Side::kPolicy, field, decimals));
       }
     }
     if (im.values.empty() || pr.values.empty()) continue;
@@ -266,7 +250,7 @@ EnvRows beside_paper(const EnvFiles& f) {
 // Per setting and observation: every seed's mean ± std across rollouts, the mean over seeds,
 // its CI and the stalled rollouts.
 std::string per_seed_table(const EnvFiles& f, int seeds) {
-  const json* rows = f.rows();
+  const std::vector<SweepRow>* rows = f.rows();
   if (!rows) return "";
   std::string md = fmt::format("### {}\n\n| setting | observation | all-HV |", f.env);
   for (int s = 0; s < seeds; ++s) md += fmt::format(" seed {} |", s);
@@ -274,23 +258,19 @@ std::string per_seed_table(const EnvFiles& f, int seeds) {
   for (int s = 0; s < seeds; ++s) md += "---|";
   md += "---|---|---|---|---|\n";
   for (size_t k = 0; k < rows->size(); ++k) {
-    const json& hv = (*rows)[k].at("all_hv");
+    const EvalResult& hv = (*rows)[k].hv;
     for (const std::string& o : f.obs) {
       const SeedStats st = f.at(o, k);
       if (st.values.empty()) continue;
-      md += fmt::format("| {} | {} | {} |", (*rows)[k].at("setting").get<std::string>(), o,
-                        fmt_moments(moments(hv), f.outflow));
-      for (const auto& j : f.sweep.at(o)) {
-        if (!j || k >= j->at("rows").size()) {
-          md += " — |";
-          continue;
-        }
-        const json& p = j->at("rows")[k].at("policy");
-        md += " " + fmt_moments(moments(p), f.outflow) + " |";
+      md += fmt::format("| {} | {} | {} |", (*rows)[k].setting.label, o,
+                        fmt_moments(hv.metric, f.outflow));
+      for (const RunOutcome& r : f.of(o)) {
+        md += fmt::format(
+            " {} |", k < r.sweep.size() ? fmt_moments(r.sweep[k].policy.metric, f.outflow) : "—");
       }
       md += fmt::format(" {} | {} | {} | {} | {}/{} |\n", num(st.mean, f.outflow),
-                        ci_only(st, f.outflow), pct_change(st.mean, moments(hv).mean),
-                        f.stalled(o, k), hv.value("stalled", 0), hv.at("rollouts").size());
+                        ci_only(st, f.outflow), pct_change(st.mean, hv.metric.mean),
+                        f.stalled(o, k), hv.stalled, hv.rollouts.size());
     }
   }
   return md + "\n";
@@ -303,20 +283,22 @@ std::string transfer_rows(const EnvFiles& f) {
     std::vector<double> native, sumo;
     std::string per_native, per_sumo;
     int stalled_native = 0, stalled_sumo = 0, n_native = 0, n_sumo = 0;
-    for (size_t s = 0; s < f.eval.at(o).size(); ++s) {
-      const auto& ev = f.eval.at(o)[s];
-      const auto& su = f.sumo.at(o)[s];
-      per_native += (s ? ", " : "") + (ev ? num(moments(*ev).mean, f.outflow) : "—");
-      per_sumo += (s ? ", " : "") + (su ? num(moments(*su).mean, f.outflow) : "—");
+    const std::vector<RunOutcome>& runs = f.of(o);
+    for (size_t s = 0; s < runs.size(); ++s) {
+      const auto& ev = runs[s].at_setting;
+      const auto& su = runs[s].sumo;
+      const char* sep = s ? ", " : "";
+      per_native += fmt::format("{}{}", sep, ev ? num(ev->metric.mean, f.outflow) : "—");
+      per_sumo += fmt::format("{}{}", sep, su ? num(su->metric.mean, f.outflow) : "—");
       if (ev) {
-        native.push_back(moments(*ev).mean);
-        stalled_native += ev->value("stalled", 0);
-        n_native += static_cast<int>(ev->at("rollouts").size());
+        native.push_back(ev->metric.mean);
+        stalled_native += ev->stalled;
+        n_native += static_cast<int>(ev->rollouts.size());
       }
       if (su) {
-        sumo.push_back(moments(*su).mean);
-        stalled_sumo += su->value("stalled", 0);
-        n_sumo += static_cast<int>(su->at("rollouts").size());
+        sumo.push_back(su->metric.mean);
+        stalled_sumo += su->stalled;
+        n_sumo += static_cast<int>(su->rollouts.size());
       }
     }
     if (native.empty()) continue;
@@ -386,13 +368,12 @@ std::string runs_md(const std::vector<EnvFiles>& files) {
       "|---|---|---|---|---|---|\n";
   for (const EnvFiles& f : files) {
     for (const std::string& o : f.obs) {
-      for (size_t s = 0; s < f.summary.at(o).size(); ++s) {
-        const auto& j = f.summary.at(o)[s];
-        if (!j) continue;
-        md += fmt::format(
-            "| {} | {} | {} | {} | {:.0f} | `{}` |\n", seed_run_name(f.env, o, static_cast<int>(s)),
-            s, j->value("iterations", 0), j->value("env_steps", 0), j->value("train_seconds", 0.0),
-            j->value("weights_digest", std::string()));
+      for (const RunOutcome& r : f.of(o)) {
+        if (!r.trained) continue;
+        const TrainSummary& t = *r.trained;
+        md +=
+            fmt::format("| {} | {} | {} | {} | {:.0f} | `{}` |\n", seed_run_name(f.env, o, r.seed),
+                        r.seed, t.iterations, t.env_steps, t.train_seconds, t.weights_digest);
       }
     }
   }
@@ -404,9 +385,9 @@ std::string runs_md(const std::vector<EnvFiles>& files) {
 
 }  // namespace
 
-void write_report(const ReportInputs& in) {
+void write_report(const ReportInputs& in, const std::vector<EnvOutcomes>& outcomes) {
   std::vector<EnvFiles> files;
-  for (const std::string& e : in.envs) files.push_back(read_env_files(in, e));
+  for (const EnvOutcomes& e : outcomes) files.push_back(env_files(e));
   std::string md = header_md(in);
   md +=
       "## Results beside the paper\n\n"

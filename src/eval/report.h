@@ -1,7 +1,7 @@
 #pragma once
-// REPORT.md of `mtc reproduce`, written from the files on disk (so a resumed run reports
-// everything): the table beside the paper's numbers (the mean over training seeds with its
-// 95 % confidence interval), per-seed values and stalled rollouts per setting, the goals
+// REPORT.md of `mtc reproduce`, written from every run's typed outcome (eval/run_outcome.h):
+// the table beside the paper's numbers (the mean over training seeds with its 95 %
+// confidence interval), per-seed values and stalled rollouts per setting, the goals
 // under the rule, the SUMO transfer column, the figures and the runs.
 #include <filesystem>
 #include <optional>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "env/baseline.h"
+#include "eval/run_outcome.h"
 #include "eval/seeds.h"
 
 namespace mtc::eval {
@@ -37,7 +38,7 @@ struct ReportInputs {
   bool sumo_built = false;  // a SUMO engine was available
   std::filesystem::path out;
 };
-// Writes <out>/REPORT.md.
-void write_report(const ReportInputs& in);
+// Writes <out>/REPORT.md: one EnvOutcomes per environment of in.envs, in that order.
+void write_report(const ReportInputs& in, const std::vector<EnvOutcomes>& outcomes);
 
 }  // namespace mtc::eval

@@ -26,20 +26,6 @@ namespace mtc::eval {
 namespace fs = std::filesystem;
 namespace {
 
-// Line charts get points and dashes; bars only a colour.
-std::string style_for(const std::string& name, bool bars = false) {
-  const bool paper = name.rfind("paper", 0) == 0;
-  std::string colour = "#2ca02c", marks = " pt 11";
-  if (name.find("all-HV") != std::string::npos) {
-    colour = paper ? "#bbbbbb" : "#555555", marks = " pt 5 dt 2";
-  } else if (name.find("image") != std::string::npos) {
-    colour = paper ? "#f4a6a6" : "#d62728", marks = " pt 7";
-  } else if (name.find("precise") != std::string::npos) {
-    colour = paper ? "#a6c8e8" : "#1f77b4", marks = " pt 9";
-  }
-  return fmt::format("lc rgb '{}'{}", colour, bars ? "" : marks);
-}
-
 std::string colour_for(const std::string& obs) {
   if (obs == "image") return "#d62728";
   if (obs == "precise") return "#1f77b4";
@@ -53,21 +39,6 @@ bool up_to_date(const fs::path& product, const std::vector<fs::path>& inputs) {
     if (!fs::exists(in) || fs::last_write_time(in) > fs::last_write_time(product)) return false;
   }
   return true;
-}
-
-// The paper's all-HV, image and precise bars per category (NaN where it reports none).
-void add_paper_series(const std::string& env, const std::vector<std::string>& cats,
-                      std::vector<Series>& series) {
-  Series ph{"paper all-HV", {}, {}, style_for("paper all-HV", true)};
-  Series pi{"paper image", {}, {}, style_for("paper image", true)};
-  Series pp{"paper precise", {}, {}, style_for("paper precise", true)};
-  for (const std::string& l : cats) {
-    const auto p = paper_numbers(env, l);
-    ph.mean.push_back(p ? p->hv.mean : NAN), ph.std.push_back(p ? p->hv.std : NAN);
-    pi.mean.push_back(p ? p->image.mean : NAN), pi.std.push_back(p ? p->image.std : NAN);
-    pp.mean.push_back(p ? p->precise.mean : NAN), pp.std.push_back(p ? p->precise.std : NAN);
-  }
-  series.push_back(ph), series.push_back(pi), series.push_back(pp);
 }
 
 }  // namespace
@@ -122,84 +93,6 @@ std::string policy_checkpoint(const fs::path& run_dir) {
   // best.pt (best deterministic evaluation during training, written when eval_every > 0) is
   // the run's selected policy; checkpoint.pt (the last iteration) otherwise.
   return fs::exists(run_dir / "best.pt") ? "best.pt" : "checkpoint.pt";
-}
-
-std::pair<GridCurve, GridCurve> curves_from_sweep(const std::string& name,
-                                                  const nlohmann::json& rows) {
-  GridCurve p{name, {}, {}, {}}, h{"all-HV", {}, {}, {}};
-  for (const auto& r : rows) {
-    const std::string label = r.at("setting").get<std::string>();
-    const double density = r.at("policy").value("density_veh_per_km", 0.0);
-    const double x = density > 0 ? density : r.at("x").get<double>();
-    for (auto* c : {&p, &h}) {
-      const auto& e = r.at(c == &p ? "policy" : "all_hv");
-      c->labels.push_back(label);
-      c->x.push_back(x);
-      c->values.push_back({e.at("metric_mean").get<double>(), e.at("metric_std").get<double>()});
-    }
-  }
-  return {p, h};
-}
-
-std::string write_grid_figure(const std::string& dir, const std::string& stem,
-                              const std::string& env, const std::vector<GridCurve>& curves,
-                              std::string* warning) {
-  if (curves.empty()) return "";
-  const env::EnvironmentSpec& spec = env::environment_spec(env);
-  const bool bars = spec.figure == env::FigureLayout::kBarsPerSetting;
-  std::vector<Series> series;
-  for (const GridCurve& c : curves) {
-    Series s{c.name, {}, {}, style_for(c.name, bars)};
-    for (const env::Moments& m : c.values) s.mean.push_back(m.mean), s.std.push_back(m.std);
-    series.push_back(std::move(s));
-  }
-  if (!bars) {
-    return write_line_figure(dir, stem, std::string(spec.figure_title), "density (veh/km)",
-                             "mean speed (m/s)", curves[0].x, series, warning);
-  }
-  const std::vector<std::string>& cats = curves[0].labels;
-  if (!spec.paper.empty()) add_paper_series(env, cats, series);
-  // From the spec's floor unless a bar (minus its error bar) would fall below it: then from
-  // 0, so that no bar is hidden.
-  double floor = spec.figure_floor;
-  for (const Series& s : series) {
-    for (size_t i = 0; i < s.mean.size(); ++i) {
-      const double low = s.mean[i] - (std::isnan(s.std[i]) ? 0.0 : s.std[i]);
-      if (!std::isnan(s.mean[i]) && low < floor) floor = 0.0;
-    }
-  }
-  std::string title(spec.figure_title);
-  if (floor > 0.0) title += fmt::format(" (y axis from {:.0f})", floor);
-  const bool outflow = spec.metric == env::PaperMetric::kOutflow;
-  return write_bar_figure(dir, stem, title, outflow ? "outflow (veh/h)" : "mean speed (m/s)", cats,
-                          series, warning, floor);
-}
-
-std::string write_grid_figure(
-    const std::string& dir, const std::string& stem, const std::string& env,
-    const std::vector<std::pair<std::string, std::vector<SweepRow>>>& runs, std::string* warning) {
-  std::vector<GridCurve> curves;
-  for (const auto& [name, rows] : runs) {
-    auto [p, h] = curves_from_sweep(name, sweep_json(rows));
-    if (curves.empty()) curves.push_back(h);
-    curves.push_back(p);
-  }
-  return write_grid_figure(dir, stem, env, curves, warning);
-}
-
-std::string sweep_table(const std::vector<SweepRow>& rows) {
-  std::string md =
-      "| setting | density (veh/km) | policy | all-HV | policy vs all-HV |\n"
-      "|---|---|---|---|---|\n";
-  for (const SweepRow& r : rows) {
-    const bool outflow = r.policy.paper_metric == "outflow";
-    md += fmt::format(
-        "| {} | {} | {} | {} | {} |\n", r.setting.label,
-        r.policy.density_veh_per_km > 0 ? fmt::format("{:.1f}", r.policy.density_veh_per_km) : "—",
-        fmt_moments(r.policy.metric, outflow), fmt_moments(r.hv.metric, outflow),
-        pct_change(r.policy.metric.mean, r.hv.metric.mean));
-  }
-  return md;
 }
 
 namespace {
@@ -276,21 +169,28 @@ fs::path run_dir(const fs::path& runs, const std::string& e, const std::string& 
   return dir;
 }
 
-// Trains (or continues, or skips) one training seed of (env, obs).
-void train_run(Pipeline& p, const std::string& e, const std::string& obs, int seed,
-               const fs::path& dir) {
-  const rl::RunConfig cfg = reproduce_run_config(p.o, e, obs, seed);
-  const auto summary = read_json_file(dir / "summary.json");
-  const bool trained = summary && summary->value("iterations", 0) >= cfg.train.iterations;
-  p.st.say(fmt::format("train {} {} seed {} ({} iterations, {} profile){}", e, obs, seed,
+// One (env, obs, training seed) run and its folder.
+struct Job {
+  std::string env, obs;
+  int seed = 0;
+  fs::path dir;
+};
+
+// Trains (or continues, or skips) one training seed of (env, obs): its summary.
+std::optional<TrainSummary> train_run(Pipeline& p, const Job& j) {
+  const rl::RunConfig cfg = reproduce_run_config(p.o, j.env, j.obs, j.seed);
+  const auto before = read_train_summary(j.dir);
+  const bool trained = before && before->iterations >= cfg.train.iterations;
+  p.st.say(fmt::format("train {} {} seed {} ({} iterations, {} profile){}", j.env, j.obs, j.seed,
                        cfg.train.iterations, cfg.train.profile, trained ? ": done, skipped" : ""));
-  if (trained) return;
+  if (trained) return before;
   rl::TrainOptions t;
-  t.out = dir.string();
-  t.resume = fs::exists(dir / "config.yaml");
+  t.out = j.dir.string();
+  t.resume = fs::exists(j.dir / "config.yaml");
   t.threads = p.o.threads;
   t.after_rollout = p.o.after_rollout;
   rl::train(cfg, t);
+  return read_train_summary(j.dir);
 }
 
 // The figures drawn from one run's evaluation at the config's setting (seed 0 only).
@@ -344,91 +244,96 @@ void draw_run_figures(const Pipeline& p, const std::string& obs, const RunFigure
   warn(warning);
 }
 
-// eval.json (the config's setting) and sweep.json/.csv (the paper's grid) of one run.
-void evaluate_run(Pipeline& p, const std::string& e, const std::string& obs, int seed,
-                  const fs::path& dir) {
-  const std::string ckpt_name = policy_checkpoint(dir);
-  const fs::path ckpt = dir / ckpt_name;
-  const RunFigures f = run_figures(p, e, obs, seed);
+// What evaluate_run gives: eval.json's result and sweep.json's rows.
+struct Evaluated {
+  std::optional<EvalResult> at_setting;
+  std::vector<SweepRow> sweep;
+};
+
+void write_sweep_files(const Pipeline& p, const Job& j, const std::string& ckpt_name,
+                       const std::vector<SweepRow>& rows) {
+  const nlohmann::json sj = {
+      {"run", j.dir.string()},         {"env", j.env},
+      {"observation", j.obs},          {"training_seed", j.seed},
+      {"checkpoint", ckpt_name},       {"protocol", protocol_json(p.o, "native", p.o.rollouts)},
+      {"git_rev", io::git_revision()}, {"rows", sweep_json(rows)}};
+  io::write_file_atomic((j.dir / "sweep.json").string(), sj.dump(2) + "\n");
+  io::write_file_atomic((j.dir / "sweep.csv").string(), sweep_csv(rows));
+}
+
+// eval.json (the config's setting) and sweep.json/.csv (the paper's grid) of one run; read
+// back when they are up to date.
+Evaluated evaluate_run(Pipeline& p, const Job& j) {
+  const std::string ckpt_name = policy_checkpoint(j.dir);
+  const fs::path ckpt = j.dir / ckpt_name;
+  const RunFigures f = run_figures(p, j.env, j.obs, j.seed);
   const bool done =
-      up_to_date(dir / "sweep.json", {ckpt}) && up_to_date(dir / "eval.json", {ckpt}) &&
-      same_protocol(dir / "sweep.json", p.o) && same_protocol(dir / "eval.json", p.o) &&
+      up_to_date(j.dir / "sweep.json", {ckpt}) && up_to_date(j.dir / "eval.json", {ckpt}) &&
+      same_protocol(j.dir / "sweep.json", p.o) && same_protocol(j.dir / "eval.json", p.o) &&
       (!f.time_space || fs::exists(f.ts_png)) && (!f.final_frame || fs::exists(f.frame_png));
-  p.st.say(fmt::format("evaluate and sweep {} {} seed {}{}", e, obs, seed,
+  p.st.say(fmt::format("evaluate and sweep {} {} seed {}{}", j.env, j.obs, j.seed,
                        done ? ": done, skipped" : ""));
-  if (done) return;
-  const rl::RunConfig run = load_run(dir.string());
-  const auto policy = load_policy(dir.string(), run, ckpt_name);
+  if (done) return {read_eval_file(j.dir / "eval.json"), read_sweep_file(j.dir / "sweep.json")};
+  const rl::RunConfig run = load_run(j.dir.string());
+  const auto policy = load_policy(j.dir.string(), run, ckpt_name);
   EvalOptions eo = eval_options(p.o);
   eo.record_time_space = f.time_space;
   eo.record_final_frame = f.final_frame;
-  const EvalResult r = evaluate_at_setting(run, *policy, eo);
-  write_eval_json(dir / "eval.json", r, dir, ckpt_name, protocol_json(p.o, "native", p.o.rollouts));
-  fmt::print(stderr, "  {}\n", summary_line(r));
-  draw_run_figures(p, obs, f, run, r);
-  const auto rows =
+  Evaluated out;
+  out.at_setting = evaluate_at_setting(run, *policy, eo);
+  write_eval_json(j.dir / "eval.json", *out.at_setting, j.dir, ckpt_name,
+                  protocol_json(p.o, "native", p.o.rollouts));
+  fmt::print(stderr, "  {}\n", summary_line(*out.at_setting));
+  draw_run_figures(p, j.obs, f, run, *out.at_setting);
+  out.sweep =
       run_sweep(run, *policy, eval_options(p.o), [&](size_t k, size_t n, const std::string& l) {
         fmt::print(stderr, "  sweep {}/{}: {}\n", k + 1, n, l);
       });
-  const nlohmann::json sj = {{"run", dir.string()},
-                             {"env", e},
-                             {"observation", obs},
-                             {"training_seed", seed},
-                             {"checkpoint", ckpt_name},
-                             {"protocol", protocol_json(p.o, "native", p.o.rollouts)},
-                             {"git_rev", io::git_revision()},
-                             {"rows", sweep_json(rows)}};
-  io::write_file_atomic((dir / "sweep.json").string(), sj.dump(2) + "\n");
-  io::write_file_atomic((dir / "sweep.csv").string(), sweep_csv(rows));
+  write_sweep_files(p, j, ckpt_name, out.sweep);
+  return out;
 }
 
-// eval_sumo.json: the run's selected policy on SUMO at the config's setting.
-void transfer_run(Pipeline& p, const std::string& e, const std::string& obs, int seed,
-                  const fs::path& dir) {
-  const std::string ckpt_name = policy_checkpoint(dir);
-  const fs::path file = dir / "eval_sumo.json";
-  const bool done = up_to_date(file, {dir / ckpt_name}) &&
+// eval_sumo.json: the run's selected policy on SUMO at the config's setting; read back when
+// it is up to date.
+std::optional<EvalResult> transfer_run(Pipeline& p, const Job& j) {
+  const std::string ckpt_name = policy_checkpoint(j.dir);
+  const fs::path file = j.dir / "eval_sumo.json";
+  const bool done = up_to_date(file, {j.dir / ckpt_name}) &&
                     same_protocol(file, p.o, "sumo", p.o.transfer_rollouts);
-  p.st.say(
-      fmt::format("evaluate {} {} seed {} on SUMO{}", e, obs, seed, done ? ": done, skipped" : ""));
-  if (done) return;
-  const rl::RunConfig run = load_run(dir.string());
-  const auto policy = load_policy(dir.string(), run, ckpt_name);
+  p.st.say(fmt::format("evaluate {} {} seed {} on SUMO{}", j.env, j.obs, j.seed,
+                       done ? ": done, skipped" : ""));
+  if (done) return read_eval_file(file);
+  const rl::RunConfig run = load_run(j.dir.string());
+  const auto policy = load_policy(j.dir.string(), run, ckpt_name);
   EvalOptions eo = eval_options(p.o);
   eo.rollouts = p.o.transfer_rollouts;
   eo.threads = 1;
   eo.engine_factory = p.o.sumo_engine;
   eo.one_per_process = true;  // libsumo: one simulation at a time
   const EvalResult r = evaluate_at_setting(run, *policy, eo);
-  write_eval_json(file, r, dir, ckpt_name, protocol_json(p.o, "sumo", p.o.transfer_rollouts));
+  write_eval_json(file, r, j.dir, ckpt_name, protocol_json(p.o, "sumo", p.o.transfer_rollouts));
   fmt::print(stderr, "  sumo: {}\n", summary_line(r));
+  return r;
 }
 
-// figures/<env>_eval_all_hv.json: all-HV at the config's setting, same protocol and seeds
-// (the learning curve's line; ring and intersection: the all-HV figures too).
-void all_hv_at_setting(Pipeline& p, const std::string& e) {
-  const fs::path file = p.figs / (e + "_eval_all_hv.json");
-  const env::EnvironmentSpec& spec = env::environment_spec(e);
-  const bool ts = spec.records_time_space, frame = spec.records_final_frame;
-  if (same_protocol(file, p.o) && (!ts || fs::exists(p.figs / "ring_time_space_all_hv.png")) &&
-      (!frame || fs::exists(p.figs / "intersection_final_all_hv.png"))) {
-    return;
+// One job's stages: train, evaluate and sweep, transfer (without --transfer: an earlier
+// eval_sumo.json made with the same action choice, if any).
+RunOutcome run_job(Pipeline& p, const Job& j, bool sumo) {
+  RunOutcome r{j.env, j.obs, j.seed, train_run(p, j), {}, {}, {}};
+  Evaluated e = evaluate_run(p, j);
+  r.at_setting = std::move(e.at_setting);
+  r.sweep = std::move(e.sweep);
+  if (sumo) {
+    r.sumo = transfer_run(p, j);
+  } else {
+    r.sumo = read_eval_file(j.dir / "eval_sumo.json");
+    if (r.sumo && r.sumo->stochastic != p.o.stochastic) r.sumo.reset();
   }
-  if (p.o.report_only) {
-    warn(file.string() + " is missing or from another protocol, and --report-only evaluates "
-                         "nothing: the figures lack the all-HV evaluation");
-    return;
-  }
-  const rl::RunConfig run = load_run((p.runs / seed_run_name(e, "image", 0)).string());
-  EvalOptions eo = eval_options(p.o);
-  eo.record_time_space = ts;
-  eo.record_final_frame = frame;
-  env::EnvConfig at = run.env;
-  at.randomize_network = false;
-  const EvalResult r = evaluate(run, at, nullptr, eo);
-  nlohmann::json j = to_json(r);
-  j["protocol"] = protocol_json(p.o, "native", p.o.rollouts);
-  io::write_file_atomic(file.string(), j.dump(2) + "\n");
+  return r;
+}
+
+void draw_all_hv_figures(const Pipeline& p, const EvalResult& r, const rl::RunConfig& run, bool ts,
+                         bool frame) {
   std::string warning;
   if (ts) {
     write_time_space_figure(p.figs.string(), "ring_time_space_all_hv",
@@ -443,18 +348,48 @@ void all_hv_at_setting(Pipeline& p, const std::string& e) {
   warn(warning);
 }
 
+// figures/<env>_eval_all_hv.json: all-HV at the config's setting, same protocol and seeds
+// (the learning curve's line; ring and intersection: the all-HV figures too); read back
+// when it is up to date (and with --report-only, which evaluates nothing).
+std::optional<EvalResult> all_hv_at_setting(Pipeline& p, const std::string& e) {
+  const fs::path file = p.figs / (e + "_eval_all_hv.json");
+  const env::EnvironmentSpec& spec = env::environment_spec(e);
+  const bool ts = spec.records_time_space, frame = spec.records_final_frame;
+  if (same_protocol(file, p.o) && (!ts || fs::exists(p.figs / "ring_time_space_all_hv.png")) &&
+      (!frame || fs::exists(p.figs / "intersection_final_all_hv.png"))) {
+    return read_eval_file(file);
+  }
+  if (p.o.report_only) {
+    warn(file.string() +
+         " is missing or from another protocol, and --report-only evaluates "
+         "nothing: the figures lack the all-HV evaluation");
+    return read_eval_file(file);
+  }
+  const rl::RunConfig run = load_run((p.runs / seed_run_name(e, "image", 0)).string());
+  EvalOptions eo = eval_options(p.o);
+  eo.record_time_space = ts;
+  eo.record_final_frame = frame;
+  env::EnvConfig at = run.env;
+  at.randomize_network = false;
+  const EvalResult r = evaluate(run, at, nullptr, eo);
+  nlohmann::json j = to_json(r);
+  j["protocol"] = protocol_json(p.o, "native", p.o.rollouts);
+  io::write_file_atomic(file.string(), j.dump(2) + "\n");
+  draw_all_hv_figures(p, r, run, ts, frame);
+  return r;
+}
+
 // One grid curve per observation: the seeds' mean per setting. Error bars: the std across
 // rollouts with one seed, the std across the seeds' means (ddof 1) with several.
-std::vector<GridCurve> seed_curves(const Pipeline& p, const std::string& e) {
+std::vector<GridCurve> seed_curves(const EnvOutcomes& e) {
   std::vector<GridCurve> curves;
-  for (const std::string& obs : observations_for(e)) {
+  for (const std::string& obs : e.obs) {
     std::vector<GridCurve> per_seed;
-    for (int s = 0; s < p.seeds; ++s) {
-      if (const auto sj = read_json_file(p.runs / seed_run_name(e, obs, s) / "sweep.json")) {
-        auto [c, h] = curves_from_sweep(obs, sj->at("rows"));
-        if (curves.empty()) curves.push_back(h);
-        per_seed.push_back(c);
-      }
+    for (const RunOutcome& r : e.runs.at(obs)) {
+      if (r.sweep.empty()) continue;
+      auto [c, h] = curves_from_rows(obs, r.sweep);
+      if (curves.empty()) curves.push_back(h);
+      per_seed.push_back(c);
     }
     if (per_seed.empty()) continue;
     GridCurve c = per_seed[0];
@@ -478,7 +413,7 @@ std::vector<GridCurve> seed_curves(const Pipeline& p, const std::string& e) {
 
 // figures/<env>_learning.png: progress.csv's eval_metric_mean vs env steps, the seeds' mean
 // with their min..max band per observation, all-HV at the same setting as a line.
-void learning_figure(const Pipeline& p, const std::string& e) {
+void learning_figure(const Pipeline& p, const std::string& e, const std::optional<EvalResult>& hv) {
   std::vector<BandSeries> bands;
   for (const std::string& obs : observations_for(e)) {
     std::vector<ProgressCurve> runs;
@@ -501,10 +436,9 @@ void learning_figure(const Pipeline& p, const std::string& e) {
   if (bands.empty()) return;
   std::vector<HLine> lines;
   std::string ylabel = "mean speed (m/s)";
-  if (const auto hv = read_json_file(p.figs / (e + "_eval_all_hv.json"))) {
-    lines.push_back(
-        {"all-HV (evaluation setting)", hv->at("metric_mean").get<double>(), "#555555"});
-    if (hv->value("paper_metric", std::string()) == "outflow") ylabel = "outflow (veh/h)";
+  if (hv) {
+    lines.push_back({"all-HV (evaluation setting)", hv->metric.mean, "#555555"});
+    if (hv->paper_metric == "outflow") ylabel = "outflow (veh/h)";
   }
   std::string warning;
   write_band_figure(p.figs.string(), e + "_learning",
@@ -513,13 +447,13 @@ void learning_figure(const Pipeline& p, const std::string& e) {
   warn(warning);
 }
 
-void figures_for(Pipeline& p, const std::string& e) {
-  p.st.say(fmt::format("baselines and figures for {}", e));
-  all_hv_at_setting(p, e);
+void figures_for(Pipeline& p, const EnvOutcomes& e) {
+  p.st.say(fmt::format("baselines and figures for {}", e.env));
+  const std::optional<EvalResult> hv = all_hv_at_setting(p, e.env);
   std::string warning;
-  write_grid_figure(p.figs.string(), e + "_grid", e, seed_curves(p, e), &warning);
+  write_grid_figure(p.figs.string(), e.env + "_grid", e.env, seed_curves(e), &warning);
   warn(warning);
-  learning_figure(p, e);
+  learning_figure(p, e.env, hv);
 }
 
 std::vector<std::string> chosen_envs(const ReproduceOptions& o) {
@@ -529,6 +463,35 @@ std::vector<std::string> chosen_envs(const ReproduceOptions& o) {
   }
   for (const std::string& e : envs) scenarios::require_environment(e);
   return envs;
+}
+
+// Every (env, obs, seed) run of the chosen environments, in report order.
+std::vector<Job> all_jobs(const Pipeline& p, const std::vector<std::string>& envs) {
+  std::vector<Job> jobs;
+  for (const std::string& e : envs) {
+    for (const std::string& obs : observations_for(e)) {
+      for (int s = 0; s < p.seeds; ++s)
+        jobs.push_back({e, obs, s, p.runs / seed_run_name(e, obs, s)});
+    }
+  }
+  return jobs;
+}
+
+// The outcomes grouped per environment; the runs this process did not do itself (another
+// rank's, or every run with --report-only) read back from their folders.
+std::vector<EnvOutcomes> outcomes_by_env(const Pipeline& p, const std::vector<std::string>& envs,
+                                         const std::vector<Job>& jobs,
+                                         std::vector<std::optional<RunOutcome>>& done) {
+  std::vector<EnvOutcomes> out;
+  for (const std::string& e : envs) out.push_back({e, observations_for(e), {}});
+  for (size_t k = 0; k < jobs.size(); ++k) {
+    const Job& j = jobs[k];
+    if (!done[k]) done[k] = read_run_outcome(j.dir, j.env, j.obs, j.seed, p.o.stochastic);
+    for (EnvOutcomes& e : out) {
+      if (e.env == j.env) e.runs[j.obs].push_back(std::move(*done[k]));
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -553,34 +516,24 @@ void reproduce(const ReproduceOptions& o) {
   }
   io::ensure_writable_dir(p.figs.string());
   io::ensure_writable_dir(p.runs.string());
-  // Every (env, obs, seed) run is one job: train, evaluate and sweep, transfer.
-  struct Job {
-    std::string env, obs;
-    int seed;
-  };
-  std::vector<Job> jobs;
-  for (const std::string& e : envs) {
-    for (const std::string& obs : observations_for(e)) {
-      for (int s = 0; s < p.seeds; ++s) jobs.push_back({e, obs, s});
-    }
-  }
+  std::vector<Job> jobs = all_jobs(p, envs);
+  std::vector<std::optional<RunOutcome>> done(jobs.size());
   const int per_job = sumo ? 3 : 2;
   rl::WorkQueue queue(o.group, "reproduce-runs");
   if (queue.world() > 1) p.st.who = fmt::format("rank {}: ", queue.rank());
   p.st.n = static_cast<int>(jobs.size()) * per_job + static_cast<int>(envs.size());
   for (int64_t k; !o.report_only && (k = queue.claim(static_cast<int64_t>(jobs.size()))) >= 0;) {
-    const Job& j = jobs[static_cast<size_t>(k)];
+    Job& j = jobs[static_cast<size_t>(k)];
     p.st.k = static_cast<int>(k) * per_job;  // the job's own stage numbers, whoever runs it
-    const fs::path dir = run_dir(p.runs, j.env, j.obs, j.seed);
-    train_run(p, j.env, j.obs, j.seed, dir);
-    evaluate_run(p, j.env, j.obs, j.seed, dir);
-    if (sumo) transfer_run(p, j.env, j.obs, j.seed, dir);
+    j.dir = run_dir(p.runs, j.env, j.obs, j.seed);
+    done[static_cast<size_t>(k)] = run_job(p, j, sumo);
   }
   queue.finish(0);
   if (!queue.lead()) return;  // rank 0 draws and writes for the job
   p.st.k = static_cast<int>(jobs.size()) * per_job;
-  for (const std::string& e : envs) figures_for(p, e);
-  write_report({&o, envs, p.seeds, p.transfer, sumo, p.out});
+  const std::vector<EnvOutcomes> outcomes = outcomes_by_env(p, envs, jobs, done);
+  for (const EnvOutcomes& e : outcomes) figures_for(p, e);
+  write_report({&o, envs, p.seeds, p.transfer, sumo, p.out}, outcomes);
 }
 
 }  // namespace mtc::eval

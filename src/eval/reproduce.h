@@ -14,36 +14,11 @@
 
 #include "env/engine.h"
 #include "eval/results.h"
+#include "eval/sweep_figures.h"
 #include "rl/process_group.h"
 #include "rl/train_config.h"
 
 namespace mtc::eval {
-
-// One line of a grid figure: a run's (or the all-HV baseline's) metric per setting.
-struct GridCurve {
-  std::string name;
-  std::vector<std::string> labels;
-  std::vector<double> x;  // density (ring, figure eight) or the setting's axis value
-  std::vector<env::Moments> values;
-};
-
-// The curves of sweep.json's "rows" (policy, then all-HV) under `name`.
-std::pair<GridCurve, GridCurve> curves_from_sweep(const std::string& name,
-                                                  const nlohmann::json& rows);
-
-// The grid figure of an environment: mean speed vs density (ring: Fig. 3 left, figure
-// eight: Fig. 4 left), merge bars per inflow pair (Fig. 4 right), bottleneck outflow bars
-// (with the paper's numbers beside), intersection speed bars. First curve: all-HV.
-std::string write_grid_figure(const std::string& dir, const std::string& stem,
-                              const std::string& env, const std::vector<GridCurve>& curves,
-                              std::string* warning);
-// Convenience for one run's sweep.
-std::string write_grid_figure(
-    const std::string& dir, const std::string& stem, const std::string& env,
-    const std::vector<std::pair<std::string, std::vector<SweepRow>>>& runs, std::string* warning);
-
-// The sweep as a Markdown table (policy, all-HV, gain).
-std::string sweep_table(const std::vector<SweepRow>& rows);
 
 struct ReproduceOptions {
   std::string budget = "quick";  // quick | standard | paper

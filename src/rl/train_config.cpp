@@ -27,13 +27,40 @@ void apply_profile(TrainConfig& t, const std::string& profile) {
   }
 }
 
-std::vector<io::ConfigField> train_schema(TrainConfig& t) {
-  using T = io::ConfigField::Type;
-  std::vector<io::ConfigField> s;
-  auto add = [&](std::string key, T type, void* target, double lo, double hi, std::string help,
-                 std::vector<std::string> choices = {}) {
+namespace {
+
+using T = io::ConfigField::Type;
+
+// Appends `train.<key>` fields to a schema.
+struct TrainFields {
+  std::vector<io::ConfigField>& s;
+  void operator()(std::string key, T type, void* target, double lo, double hi, std::string help,
+                  std::vector<std::string> choices = {}) const {
     s.push_back({"train." + key, type, target, lo, hi, std::move(choices), std::move(help)});
-  };
+  }
+};
+
+// The evaluation during training and what best.pt is chosen by.
+void add_evaluation_fields(const TrainFields& add, TrainConfig& t) {
+  add("eval_every", T::kInt, &t.eval_every, 0, 1e9,
+      "deterministic evaluation every N iterations (0: never)");
+  add("select_by", T::kChoice, &t.select_by, 0, 0,
+      "what the evaluation during training and best.pt rank by: paper (the environment's "
+      "metric) or mean_speed_with_backlog (waiting vehicles at speed 0)",
+      {"paper", "mean_speed_with_backlog"});
+  add("eval_envs", T::kInt, &t.eval_envs, 1, 4096, "episodes per evaluation");
+  add("eval_randomize", T::kBool, &t.eval_randomize, 0, 0,
+      "evaluation networks drawn as in training (same episodes every time) instead of the "
+      "evaluation setting");
+  add("keep_eval_checkpoints", T::kBool, &t.keep_eval_checkpoints, 0, 0,
+      "keep each evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt");
+}
+
+}  // namespace
+
+std::vector<io::ConfigField> train_schema(TrainConfig& t) {
+  std::vector<io::ConfigField> s;
+  const TrainFields add{s};
   add("profile", T::kChoice, &t.profile, 0, 0, "paper or fast (the values it set are below)",
       {"paper", "fast"});
   add("model", T::kChoice, &t.model, 0, 0, "auto (cnn for images, mlp otherwise), cnn or mlp",
@@ -93,18 +120,7 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("episodes_per_batch", T::kInt, &t.episodes_per_batch, 1, 1e6, "train batch = horizon x this");
   add("envs", T::kInt, &t.envs, 1, 4096, "rollout environments");
   add("iterations", T::kInt, &t.iterations, 1, 1e9, "training iterations");
-  add("eval_every", T::kInt, &t.eval_every, 0, 1e9,
-      "deterministic evaluation every N iterations (0: never)");
-  add("select_by", T::kChoice, &t.select_by, 0, 0,
-      "what the evaluation during training and best.pt rank by: paper (the environment's "
-      "metric) or mean_speed_with_backlog (waiting vehicles at speed 0)",
-      {"paper", "mean_speed_with_backlog"});
-  add("eval_envs", T::kInt, &t.eval_envs, 1, 4096, "episodes per evaluation");
-  add("eval_randomize", T::kBool, &t.eval_randomize, 0, 0,
-      "evaluation networks drawn as in training (same episodes every time) instead of the "
-      "evaluation setting");
-  add("keep_eval_checkpoints", T::kBool, &t.keep_eval_checkpoints, 0, 0,
-      "keep each evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt");
+  add_evaluation_fields(add, t);
   add("seed", T::kInt, &t.seed, 0, 2147483647, "the run's seed (mtc train --seed)");
   return s;
 }
