@@ -20,9 +20,9 @@ double total_lane_length(const sim::Network& net) {
   return t;
 }
 
-const scenarios::LaneGroup& group(const scenarios::Scenario& sc, const char* name) {
+const scenarios::LaneGroup& group(const scenarios::Scenario& sc, std::string_view name) {
   const scenarios::LaneGroup* g = sc.group(name);
-  if (!g) throw std::invalid_argument(std::string("scenario lacks lane group ") + name);
+  if (!g) throw std::invalid_argument("scenario lacks lane group " + std::string(name));
   return *g;
 }
 
@@ -110,15 +110,15 @@ int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
     case PreciseKind::kCrossingEgo:
       return kCrossingEgoDim * c.slots;
     case PreciseKind::kApproaches: {
-      const auto& in = group(sc, "obs_incoming");
-      const auto& all = group(sc, "obs_edges");
+      const auto& in = group(sc, scenarios::kObsIncoming);
+      const auto& all = group(sc, scenarios::kObsEdges);
       return static_cast<int32_t>(in.lanes.size() * 2 * 3 + all.lanes.size() * 2);
     }
     case PreciseKind::kSlotNeighbours:
       return 5 * c.slots;
     case PreciseKind::kLaneSegments: {
       int32_t n = 0;
-      for (int32_t k : group(sc, "obs_segments").segments) n += k;
+      for (int32_t k : group(sc, scenarios::kObsSegments).segments) n += k;
       return 4 * n + 1;
     }
   }
@@ -152,7 +152,7 @@ void approaches_bounds(const scenarios::Scenario& sc, int32_t dim, double vmax, 
       lo[k] = static_cast<float>(a), hi[k] = static_cast<float>(b);
   };
   const double capacity = sc.initial.capacity();
-  const auto& in = group(sc, "obs_incoming");
+  const auto& in = group(sc, scenarios::kObsIncoming);
   double longest = 0.0, shortest = 1e300;
   for (const sim::Lane& l : sc.network.lanes) {
     longest = std::max(longest, l.length_m), shortest = std::min(shortest, l.length_m);
@@ -277,8 +277,8 @@ void all_vehicles_observation(const scenarios::Scenario& sc, const sim::State& s
 // every observed lane's density and mean speed.
 void approaches_observation(const scenarios::Scenario& sc, const sim::State& s, float* out) {
   const sim::Network& net = sc.network;
-  const auto& in = group(sc, "obs_incoming");
-  const auto& all = group(sc, "obs_edges");
+  const auto& in = group(sc, scenarios::kObsIncoming);
+  const auto& all = group(sc, scenarios::kObsEdges);
   const double vnorm = 25.0, dnorm = 100.0;
   const double edge_norm = std::max<double>(1, all.lanes.size() - 1);
   int32_t k = 0;
@@ -336,7 +336,7 @@ void slot_neighbours_observation(const EnvConfig& c, const scenarios::Scenario& 
 // the outflow / 2000.
 void lane_segments_observation(const EnvConfig& c, const scenarios::Scenario& sc,
                                const sim::State& s, double outflow_vph, float* out) {
-  const auto& g = group(sc, "obs_segments");
+  const auto& g = group(sc, scenarios::kObsSegments);
   int32_t nseg = 0;
   for (int32_t k : g.segments) nseg += k;
   int32_t base = 0;

@@ -12,6 +12,7 @@
 #include "eval/results.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
+#include "scenarios/scenario.h"
 
 namespace mtc::eval {
 namespace fs = std::filesystem;
@@ -171,7 +172,8 @@ std::string queue_cell(const EnvFiles& f, const std::string& o, size_t k, Side s
   const auto& runs = f.of(o);
   if (runs.empty() || k >= runs[0].sweep.size()) return "—";
   for (const auto& [group, m] : side_of(runs[0].sweep[k], side).stopped) {
-    if (group == "east_west_approaches") return fmt::format("{:.1f} ± {:.1f}", m.mean, m.std);
+    if (group == scenarios::kEastWestApproaches)
+      return fmt::format("{:.1f} ± {:.1f}", m.mean, m.std);
   }
   return "—";
 }

@@ -21,6 +21,7 @@
 #include "rl/trainer.h"
 #include "rl/work_queue.h"
 #include "scenarios/registry.h"
+#include "scenarios/scenario.h"
 
 namespace mtc::eval {
 namespace fs = std::filesystem;
@@ -146,7 +147,7 @@ bool same_protocol(const fs::path& file, const ReproduceOptions& o,
 
 std::string ew_queue_note(const EvalResult& r) {
   for (const auto& [g, n] : r.rollouts[0].stopped) {
-    if (g == "east_west_approaches") return fmt::format(" (E/W vehicles stopped: {})", n);
+    if (g == scenarios::kEastWestApproaches) return fmt::format(" (E/W vehicles stopped: {})", n);
   }
   return "";
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "eval/protocol.h"
+#include "scenarios/scenario.h"
 
 namespace mtc::eval {
 
@@ -33,7 +34,7 @@ env::Moments moments_from(const nlohmann::json& j) {
 
 env::Moments east_west_queue(const EvalResult& r, bool* present) {
   for (const auto& [g, m] : r.stopped) {
-    if (g == "east_west_approaches") {
+    if (g == scenarios::kEastWestApproaches) {
       if (present) *present = true;
       return m;
     }

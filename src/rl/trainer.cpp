@@ -32,8 +32,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void warn(const std::string& text) { fmt::print(stderr, "mtc: warning: {}\n", text); }
-
 void check_engine(const RunConfig& cfg, const TrainOptions& opt) {
   if (cfg.train.engine == "native") return;
   if (!opt.engine_factory) {

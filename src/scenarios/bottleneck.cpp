@@ -97,7 +97,7 @@ void bottleneck_demand(const BottleneckDef& def, const std::vector<int32_t>& rou
 
 // The precise observation's lane segments: edges 1..5 split into 1, 3, 3, 3, 1 segments.
 LaneGroup obs_segments(const BottleneckLanes& l) {
-  LaneGroup seg{"obs_segments", {}, {}};
+  LaneGroup seg{std::string(kObsSegments), {}, {}};
   for (int k = 0; k < 4; ++k) seg.lanes.push_back(l.e1[k]), seg.segments.push_back(1);
   for (int k = 0; k < 4; ++k) seg.lanes.push_back(l.e2[k]), seg.segments.push_back(3);
   for (int k = 0; k < 4; ++k) seg.lanes.push_back(l.e3[k]), seg.segments.push_back(3);

@@ -115,13 +115,13 @@ Scenario build_intersection(const IntersectionDef& def, uint64_t seed) {
   sc.speed_window_s = def.horizon_steps * def.dt_s;
   sc.outflow_window_s = def.horizon_steps * def.dt_s;
   sc.lane_groups = {{"north_south_approaches", {in_lane[0], in_lane[1]}},
-                    {"east_west_approaches", {in_lane[2], in_lane[3]}},
+                    {std::string(kEastWestApproaches), {in_lane[2], in_lane[3]}},
                     {"eastbound_approach", {in_lane[2]}},
                     {"westbound_approach", {in_lane[3]}},
                     // The precise observation's edge order: incoming (east-, north-, west-,
                     // southbound), then all eight edges.
-                    {"obs_incoming", {in_lane[2], in_lane[0], in_lane[3], in_lane[1]}},
-                    {"obs_edges", {in_lane[2], in_lane[0], in_lane[3], in_lane[1]}}};
+                    {std::string(kObsIncoming), {in_lane[2], in_lane[0], in_lane[3], in_lane[1]}},
+                    {std::string(kObsEdges), {in_lane[2], in_lane[0], in_lane[3], in_lane[1]}}};
   for (int k : {2, 0, 3, 1}) {
     sc.lane_groups.back().lanes.push_back(sc.network.route_lane(route[k], 2));
   }

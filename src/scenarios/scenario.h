@@ -3,6 +3,7 @@
 // Builders (ring.h, ...) fill it; tests, benchmarks and the CLI all use the same builders.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/network.h"
@@ -10,6 +11,12 @@
 #include "sim/step.h"
 
 namespace mtc::scenarios {
+
+// The lane groups that other layers look up, named once here (the builders make them).
+inline constexpr std::string_view kEastWestApproaches = "east_west_approaches";  // E/W queue
+inline constexpr std::string_view kObsIncoming = "obs_incoming";  // precise: approach lanes
+inline constexpr std::string_view kObsEdges = "obs_edges";        // precise: observed lanes
+inline constexpr std::string_view kObsSegments = "obs_segments";  // precise: segmented lanes
 
 // Named sets of lanes the metrics need (e.g. the intersection's east/west approaches).
 struct LaneGroup {
@@ -36,7 +43,7 @@ struct Scenario {
   // Length of one lap of the main route for time-space diagrams (0: open network).
   double loop_length_m = 0.0;
 
-  const LaneGroup* group(const std::string& group_name) const {
+  const LaneGroup* group(std::string_view group_name) const {
     for (const LaneGroup& g : lane_groups) {
       if (g.name == group_name) return &g;
     }
