@@ -7,6 +7,7 @@
 # checkpoints of both rules are swept over the paper's 7 densities (10 rollouts each,
 # reproduce's evaluation seed base, never used in training or selection).
 # Usage: bash results/selection/run.sh OUT SEED...   (resumable: finished steps are skipped)
+# EXTRA_SET="key=value ..." adds --set overrides to the training (the ablations).
 set -euo pipefail
 mtc=${MTC:-build/release/mtc}
 out=$1
@@ -19,14 +20,17 @@ for seed in "$@"; do
     $mtc train ring --obs image --profile fast --config configs/recipes/ring-image.yaml \
       --iterations 12 --seed "$seed" --threads 1 --quiet --out "$dir" "${resume[@]}" \
       --set train.eval_randomize=true --set train.eval_envs=6 \
-      --set train.keep_eval_checkpoints=true
+      --set train.keep_eval_checkpoints=true $(for kv in ${EXTRA_SET:-}; do echo --set "$kv"; done)
   fi
   # the old rule: 2 deterministic episodes at L = 260 (seeds apart from the sweep's)
   for ck in "$dir"/checkpoints/it*.pt; do
     name=$(basename "$ck" .pt)
     f=$dir/old_rule_$name.json
-    [[ -s $f ]] || $mtc eval "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 2 \
-      --seed 1000003 --threads 1 --json > "$f.tmp" && mv "$f.tmp" "$f"
+    if [[ ! -s $f ]]; then
+      $mtc eval "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 2 \
+        --seed 1000003 --threads 1 --json > "$f.tmp"
+      mv "$f.tmp" "$f"
+    fi
   done
 done
 
