@@ -319,7 +319,7 @@ if SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" "${R[@]}" "${TR[@]}" >"$TMP/re
       || { echo "FAIL: --report-only changed a run folder"; fails=$((fails+1)); }
     [[ -s "$TMP/repro/figures/ring_grid.png" && ! -e "$TMP/repro/figures/ring_eval_all_hv.json" ]] \
       || { echo "FAIL: --report-only did not redraw the grid or evaluated all-HV"; fails=$((fails+1)); }
-    grep -q "report-only evaluates nothing" "$TMP/report-only.log" \
+    grep -q "report-only evaluates nothing: the figures lack the all-HV evaluation" "$TMP/report-only.log" \
       || { echo "FAIL: --report-only did not say the all-HV evaluation is missing"; fails=$((fails+1)); }
     ! grep -qE "\] (train|evaluate) " "$TMP/report-only.log" \
       || { echo "FAIL: --report-only ran a training or evaluation stage"; fails=$((fails+1)); }

@@ -324,12 +324,7 @@ RunOutcome run_job(Pipeline& p, const Job& j, bool sumo) {
   Evaluated e = evaluate_run(p, j);
   r.at_setting = std::move(e.at_setting);
   r.sweep = std::move(e.sweep);
-  if (sumo) {
-    r.sumo = transfer_run(p, j);
-  } else {
-    r.sumo = read_eval_file(j.dir / "eval_sumo.json");
-    if (r.sumo && r.sumo->stochastic != p.o.stochastic) r.sumo.reset();
-  }
+  r.sumo = sumo ? transfer_run(p, j) : read_transfer_file(j.dir, p.o.stochastic);
   return r;
 }
 
@@ -361,10 +356,12 @@ std::optional<EvalResult> all_hv_at_setting(Pipeline& p, const std::string& e) {
     return read_eval_file(file);
   }
   if (p.o.report_only) {
-    warn(file.string() +
-         " is missing or from another protocol, and --report-only evaluates "
-         "nothing: the figures lack the all-HV evaluation");
-    return read_eval_file(file);
+    std::optional<EvalResult> r = read_eval_file(file);
+    warn(file.string() + (r ? " is from another protocol (or lacks its figures); --report-only "
+                              "evaluates nothing, so the figures use it as it is"
+                            : " is missing, and --report-only evaluates nothing: the figures "
+                              "lack the all-HV evaluation"));
+    return r;
   }
   const rl::RunConfig run = load_run((p.runs / seed_run_name(e, "image", 0)).string());
   EvalOptions eo = eval_options(p.o);

@@ -45,6 +45,12 @@ std::vector<SweepRow> read_sweep_file(const fs::path& file) {
   }
 }
 
+std::optional<EvalResult> read_transfer_file(const fs::path& dir, bool stochastic) {
+  std::optional<EvalResult> r = read_eval_file(dir / "eval_sumo.json");
+  if (r && r->stochastic != stochastic) r.reset();
+  return r;
+}
+
 RunOutcome read_run_outcome(const fs::path& dir, const std::string& env, const std::string& obs,
                             int seed, bool stochastic) {
   RunOutcome r{env,
@@ -52,9 +58,8 @@ RunOutcome read_run_outcome(const fs::path& dir, const std::string& env, const s
                seed,
                read_train_summary(dir),
                read_eval_file(dir / "eval.json"),
-               read_eval_file(dir / "eval_sumo.json"),
+               read_transfer_file(dir, stochastic),
                read_sweep_file(dir / "sweep.json")};
-  if (r.sumo && r.sumo->stochastic != stochastic) r.sumo.reset();
   return r;
 }
 

@@ -48,6 +48,9 @@ std::optional<TrainSummary> read_train_summary(const std::filesystem::path& dir)
 // sweep.json; nullopt / empty when missing or unreadable by this mtc (an older mtc's).
 std::optional<EvalResult> read_eval_file(const std::filesystem::path& file);
 std::vector<SweepRow> read_sweep_file(const std::filesystem::path& file);
+// A run folder's eval_sumo.json, dropped when it was made with the other action choice than
+// `stochastic` (not comparable).
+std::optional<EvalResult> read_transfer_file(const std::filesystem::path& dir, bool stochastic);
 // A run folder's outcome from its files. A missing file, or one this mtc cannot read (an
 // older mtc's), leaves its part empty; so does an eval_sumo.json made with the other action
 // choice than `stochastic` (not comparable).
