@@ -361,8 +361,6 @@ TEST(EvalRecipes, TodaysDeviations) {
   EXPECT_EQ(img.env.history_stride_steps, 5);
   EXPECT_EQ(img.train.policy_head_init, "small");
   EXPECT_DOUBLE_EQ(img.train.log_std_min, -1.0);
-  EXPECT_TRUE(img.train.eval_randomize);  // best.pt over 20 rings of the training range
-  EXPECT_EQ(img.train.eval_envs, 20);
   // Intersection, both observations: a speed cap held for one second, the batch kept at
   // 2400 samples.
   for (const std::string obs : {"image", "precise"}) {

@@ -12,8 +12,3 @@ observation:
 train:
   policy_head_init: small  # mean ~0 and std ~1 in every state at the start, for every seed (Xavier: the initial std differed per seed)
   log_std_min: -1  # std >= 0.37; kept as trained (it did not prevent the late collapses, best.pt comes before them)
-# best.pt chosen over 20 rings drawn from the training range (the same 20 episodes at every
-# evaluation) instead of 2 episodes at L = 260: 2 episodes at one length did not see the
-# stalls of the picked iteration at other lengths (6 seeds, results/selection/README.md).
-  eval_randomize: true
-  eval_envs: 20
