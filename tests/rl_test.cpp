@@ -364,6 +364,50 @@ TEST(Networks, LogStdFloorHoldsWhateverTheHeadSays) {
   EXPECT_LT(mean.max().item<float>(), -5.0f);  // the floor is on the log-std only
 }
 
+TEST(Networks, StdCeilingFallsLogLinearlyAndWinsOverTheFloor) {
+  TrainConfig t;
+  t.iterations = 11;
+  EXPECT_TRUE(std::isinf(log_std_ceiling(t, 0)));  // off by default
+  t.std_ceiling_final = 0.1;
+  EXPECT_DOUBLE_EQ(log_std_ceiling(t, 0), 0.0);  // std 1 at the first iteration
+  EXPECT_NEAR(log_std_ceiling(t, 5), 0.5 * std::log(0.1), 1e-12);
+  EXPECT_NEAR(log_std_ceiling(t, 10), std::log(0.1), 1e-12);
+  EXPECT_NEAR(log_std_ceiling(t, 20), std::log(0.1), 1e-12);  // past the end: stays there
+
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 8;
+  spec.log_std_min = -1.5;
+  ActorCritic ac = make_actor_critic(spec, 1, 1);
+  for (auto& item : ac->named_parameters()) {
+    torch::NoGradGuard no_grad;
+    if (item.key() == "pi.head.bias") item.value().fill_(3.0);  // means and log-stds high
+  }
+  const auto x = torch::zeros({2, 1});
+  EXPECT_GT(ac->policy(x).second.min().item<float>(), 2.0f);  // no ceiling yet
+  ac->set_log_std_max(-0.5);
+  auto [mean, log_std] = ac->policy(x);
+  EXPECT_FLOAT_EQ(log_std.max().item<float>(), -0.5f);
+  EXPECT_GT(mean.min().item<float>(), 2.0f);  // the ceiling is on the log-std only
+  ac->set_log_std_max(-2.3);                  // below the floor of -1.5: the ceiling wins
+  EXPECT_FLOAT_EQ(ac->policy(x).second.max().item<float>(), -2.3f);
+}
+
+TEST(Ppo, StdCeilingReachesEveryShardReplica) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 16;
+  Ppo ppo(make_actor_critic(spec, 1, 3), toy_config(), 1);  // 2 shards
+  ppo.set_log_std_max(-2.0);
+  Toy toy = collect_toy(ppo.model(), 256, 0);
+  EXPECT_FLOAT_EQ(toy.batch.dist_inputs[1], -2.0f);  // the rollout's model
+  ppo.compute_advantages(toy.batch);
+  // The update's entropy is computed on the replicas: at the ceiling in every sample.
+  const PpoStats st = ppo.update(toy.batch, 0);
+  EXPECT_NEAR(st.entropy, -2.0 + 0.5 + 0.5 * std::log(2.0 * M_PI), 1e-5);
+}
+
 TEST(Ppo, KlStopEndsThePassesAtTheFirstMinibatchOverTheLimit) {
   at::set_num_threads(1);
   NetSpec spec;

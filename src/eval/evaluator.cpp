@@ -3,6 +3,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -54,6 +55,9 @@ std::shared_ptr<const Policy> load_policy(const std::string& run_dir, const rl::
   // The checkpoint must be this run's: same environment, observation, model and config.
   const rl::CheckpointHeader identity = rl::run_identity(cfg, spec, probe.num_slots(), p->model);
   const rl::CheckpointMeta meta = rl::load_weights(path, p->model, &identity);
+  // Sampled actions as the last trained iteration drew them (the mean does not depend on it).
+  p->model->set_log_std_max(
+      rl::log_std_ceiling(cfg.train, std::max<int64_t>(0, meta.iteration - 1)));
   p->info.model = spec.model;
   p->info.iteration = meta.iteration;
   p->info.env_steps = meta.env_steps;

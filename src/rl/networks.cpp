@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace mtc::rl {
 namespace {
@@ -94,6 +95,8 @@ std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::policy(const torch::Ten
     log_std = out.narrow(1, action_dim_, action_dim_);
   }
   if (spec_.log_std_min > kNoLogStdFloor) log_std = torch::clamp_min(log_std, spec_.log_std_min);
+  // The ceiling after the floor: where the schedule has gone below the floor, it wins.
+  if (std::isfinite(log_std_max_)) log_std = torch::clamp_max(log_std, log_std_max_);
   return {mean, log_std};
 }
 

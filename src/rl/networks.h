@@ -7,6 +7,7 @@
 // function is a separate network of the same shape (vf_share_layers False).
 #include <torch/torch.h>
 
+#include <limits>
 #include <string>
 
 #include "rl/train_config.h"
@@ -63,12 +64,18 @@ class ActorCriticImpl : public torch::nn::Module {
   torch::Tensor value(const torch::Tensor& x);  // [N]
   int64_t action_dim() const { return action_dim_; }
   const NetSpec& spec() const { return spec_; }
+  // A ceiling on the log-std from now on (train.std_ceiling_final's schedule; +inf: none).
+  // Not a weight: the trainer sets it per iteration from the config, a checkpoint's reader
+  // from the checkpoint's iteration.
+  void set_log_std_max(double v) { log_std_max_ = v; }
+  double log_std_max() const { return log_std_max_; }
 
  private:
   NetSpec spec_;
   int64_t action_dim_;
   Net pi_{nullptr}, vf_{nullptr};
   torch::Tensor log_std_;  // [A], with spec.free_log_std
+  double log_std_max_ = std::numeric_limits<double>::infinity();
 };
 TORCH_MODULE(ActorCritic);
 

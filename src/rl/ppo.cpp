@@ -265,6 +265,11 @@ void Ppo::set_lr(double lr) {
   for (auto& g : opt_->param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
 }
 
+void Ppo::set_log_std_max(double v) {
+  model_->set_log_std_max(v);
+  for (auto& r : replicas_) r->set_log_std_max(v);
+}
+
 namespace {
 
 // Runs shards first..last-1, `threads` at a time (the calling thread takes the first of each

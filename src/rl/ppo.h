@@ -49,6 +49,9 @@ class Ppo {
   PpoStats update(const SampleBatch& b, uint64_t shuffle_key);
   // Adam's learning rate from now on (train.lr_schedule).
   void set_lr(double lr);
+  // The policy's log-std ceiling from now on, in the model and every shard replica
+  // (train.std_ceiling_final).
+  void set_log_std_max(double v);
   // Shares the update with the other ranks of `group` (nullptr: this process alone).
   // Needs at least as many shards as ranks.
   void set_group(ProcessGroup* group);

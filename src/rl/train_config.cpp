@@ -1,6 +1,8 @@
 #include "rl/train_config.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mtc::rl {
@@ -98,6 +100,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       {"xavier", "small"});
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
+  add("std_ceiling_final", T::kDouble, &t.std_ceiling_final, 0, 1,
+      "ceiling on the policy's std, falling log-linearly from 1 at the first iteration to this "
+      "at the last (normalised action units; 0: none, the reference)");
   add("sgd_iters", T::kInt, &t.sgd_iters, 1, 1e6, "SGD passes over the batch per iteration");
   add("minibatch", T::kInt, &t.minibatch, 1, 1e7, "SGD minibatch size");
   add("precision", T::kChoice, &t.precision, 0, 0,
@@ -187,6 +192,13 @@ double scheduled_lr(const TrainConfig& t, int64_t it) {
   if (t.lr_schedule != "linear") return t.lr;
   const double frac = 1.0 - static_cast<double>(it) / std::max(1, t.iterations);
   return t.lr * std::max(0.0, frac);
+}
+
+double log_std_ceiling(const TrainConfig& t, int64_t it) {
+  if (t.std_ceiling_final <= 0.0) return std::numeric_limits<double>::infinity();
+  const double frac =
+      t.iterations > 1 ? static_cast<double>(it) / static_cast<double>(t.iterations - 1) : 1.0;
+  return std::log(t.std_ceiling_final) * std::clamp(frac, 0.0, 1.0);
 }
 
 std::string resolved_model(const RunConfig& r) {

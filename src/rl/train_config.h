@@ -45,7 +45,11 @@ struct TrainConfig {
   // fully connected nets: initial mean ~0 and std ~1 in every state, for every seed).
   std::string policy_head_init = "xavier";
   double log_std_min = -20.0;  // floor under the log-std (-20: none)
-  int sgd_iters = 10;          // passes over the batch per iteration
+  // > 0: a ceiling on the policy's std (normalised action units) that falls log-linearly
+  // from 1 at the first iteration to this at the last, so that the late rollouts act about
+  // as the mean action will in evaluation (0: none, the reference).
+  double std_ceiling_final = 0.0;
+  int sgd_iters = 10;  // passes over the batch per iteration
   int minibatch = 128;
   std::string precision =
       "fp32";  // fp32 | bf16: the SGD shards compute in bfloat16 (fp32 master weights)
@@ -112,6 +116,8 @@ void check(const RunConfig& r);
 
 // The learning rate of iteration `it` (0-based) under train.lr_schedule.
 double scheduled_lr(const TrainConfig& t, int64_t it);
+// The log-std ceiling of iteration `it` (0-based; train.std_ceiling_final), +inf when off.
+double log_std_ceiling(const TrainConfig& t, int64_t it);
 
 // The model a run uses ("cnn" or "mlp") once "auto" is resolved.
 std::string resolved_model(const RunConfig& r);

@@ -99,6 +99,9 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
   const int64_t steps = steps_per_env(s.cfg);
   const int64_t episodes_per_env =
       std::max<int64_t>(1, steps / env::decisions_per_episode(s.cfg.env));
+  // The same ceiling for this iteration's rollouts and update, so that PPO's ratio compares
+  // policies under one ceiling (it changes between iterations, never inside one).
+  s.ppo.set_log_std_max(log_std_ceiling(s.cfg.train, it));
   const auto t0 = std::chrono::steady_clock::now();
   s.rollout.collect(steps, static_cast<uint64_t>(it), it * episodes_per_env, false,
                     s.group ? s.mine : batch, rstats);
