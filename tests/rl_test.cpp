@@ -349,7 +349,9 @@ TEST(Networks, SmallCnnPolicyHeadStartsNearZeroMeanAndUnitStd) {
   EXPECT_GT(torch::cat({m0, ls0}).abs().max().item<float>(), 0.05f);
 }
 
-TEST(Networks, LogStdFloorHoldsWhateverTheHeadSays) {
+// A one-input MLP policy with a log-std floor of -1.5 whose output biases (means and
+// log-stds) are all `bias`, so that its outputs sit far from the usual ~0.
+ActorCritic policy_with_head_bias(float bias) {
   NetSpec spec;
   spec.input_dim = 1;
   spec.hidden = 8;
@@ -357,8 +359,13 @@ TEST(Networks, LogStdFloorHoldsWhateverTheHeadSays) {
   ActorCritic ac = make_actor_critic(spec, 1, 1);
   for (auto& item : ac->named_parameters()) {
     torch::NoGradGuard no_grad;
-    if (item.key() == "pi.head.bias") item.value().fill_(-6.0);  // means and log-stds far below
+    if (item.key() == "pi.head.bias") item.value().fill_(bias);
   }
+  return ac;
+}
+
+TEST(Networks, LogStdFloorHoldsWhateverTheHeadSays) {
+  ActorCritic ac = policy_with_head_bias(-6.0f);  // means and log-stds far below the floor
   auto [mean, log_std] = ac->policy(torch::zeros({2, 1}));
   EXPECT_FLOAT_EQ(log_std.min().item<float>(), -1.5f);
   EXPECT_LT(mean.max().item<float>(), -5.0f);  // the floor is on the log-std only
@@ -374,15 +381,7 @@ TEST(Networks, StdCeilingFallsLogLinearlyAndWinsOverTheFloor) {
   EXPECT_NEAR(log_std_ceiling(t, 10), std::log(0.1), 1e-12);
   EXPECT_NEAR(log_std_ceiling(t, 20), std::log(0.1), 1e-12);  // past the end: stays there
 
-  NetSpec spec;
-  spec.input_dim = 1;
-  spec.hidden = 8;
-  spec.log_std_min = -1.5;
-  ActorCritic ac = make_actor_critic(spec, 1, 1);
-  for (auto& item : ac->named_parameters()) {
-    torch::NoGradGuard no_grad;
-    if (item.key() == "pi.head.bias") item.value().fill_(3.0);  // means and log-stds high
-  }
+  ActorCritic ac = policy_with_head_bias(3.0f);  // means and log-stds high
   const auto x = torch::zeros({2, 1});
   EXPECT_GT(ac->policy(x).second.min().item<float>(), 2.0f);  // no ceiling yet
   ac->set_log_std_max(-0.5);

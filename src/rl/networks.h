@@ -68,7 +68,6 @@ class ActorCriticImpl : public torch::nn::Module {
   // Not a weight: the trainer sets it per iteration from the config, a checkpoint's reader
   // from the checkpoint's iteration.
   void set_log_std_max(double v) { log_std_max_ = v; }
-  double log_std_max() const { return log_std_max_; }
 
  private:
   NetSpec spec_;
