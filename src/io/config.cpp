@@ -59,15 +59,15 @@ double as_number(const YAML::Node& n, const std::string& name, const ConfigField
     v = n.as<double>();
   } catch (const YAML::Exception&) {
     throw ConfigError(fmt::format("{}: '{}' must be {}, not '{}'", where(name, n), f.key,
-                                  type_name(f.type), n.Scalar()));
+                                  type_name(f.type), escape_control(n.Scalar())));
   }
   if (integer && v != std::floor(v)) {
-    throw ConfigError(
-        fmt::format("{}: '{}' must be an integer, not {}", where(name, n), f.key, n.Scalar()));
+    throw ConfigError(fmt::format("{}: '{}' must be an integer, not {}", where(name, n), f.key,
+                                  escape_control(n.Scalar())));
   }
   if (!(v >= f.min && v <= f.max)) {
     throw ConfigError(fmt::format("{}: '{}' = {} is out of range [{}, {}]{}", where(name, n), f.key,
-                                  n.Scalar(), f.min, f.max,
+                                  escape_control(n.Scalar()), f.min, f.max,
                                   f.help.empty() ? "" : " (" + f.help + ")"));
   }
   return v;
@@ -96,7 +96,8 @@ void assign(const YAML::Node& n, const std::string& name, const ConfigField& f) 
         std::string all;
         for (const auto& c : f.choices) all += (all.empty() ? "" : ", ") + c;
         throw ConfigError(
-            fmt::format("{}: '{}' must be one of {}, not '{}'", where(name, n), f.key, all, v));
+            fmt::format("{}: '{}' must be one of {}, not '{}'", where(name, n), f.key, all,
+                        escape_control(v)));  // a folded YAML scalar can hold line breaks
       }
       *static_cast<std::string*>(f.target) = v;
       return;
