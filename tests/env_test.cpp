@@ -334,6 +334,54 @@ TEST(Env, FrameHistoryHoldsTheLastFramesNewestFirst) {
   EXPECT_THROW(env::check(bad), std::invalid_argument);
 }
 
+// observation.speedometer_mps: the view is the paper's but for its top-left 8 x 8 corner (black
+// under the mask), which shows the RV's own speed as a gray level, white at the given speed.
+TEST(Env, SpeedometerShowsTheRvSpeedInTheMaskedCorner) {
+  env::EnvConfig c = env::default_config("ring");
+  c.warmup_steps = 50;
+  c.horizon_steps = 40;
+  env::EnvConfig m = c;
+  m.speedometer_mps = 4.0;
+  env::check(m);
+  env::Env plain(c, 5), meter(m, 5);
+  const int n = 84;
+  std::vector<uint8_t> p(n * n), o(n * n);
+  plain.reset(p.data(), nullptr);
+  meter.reset(o.data(), nullptr);
+  int saturated = 0, partial = 0;
+  for (int t = 0; t < 30; ++t) {
+    const float a[1] = {t < 15 ? 1.0f : -1.0f};  // speed up past 4 m/s, then brake
+    plain.step(a, p.data(), nullptr);
+    meter.step(a, o.data(), nullptr);
+    const double v = meter.state().speed_mps[meter.slots().vehicle(0)];
+    const long want = std::lround(255.0 * std::min(v / 4.0, 1.0));
+    for (int r = 0; r < n; ++r) {
+      for (int col = 0; col < n; ++col) {
+        const size_t i = static_cast<size_t>(r) * n + col;
+        if (r < 8 && col < 8) {
+          ASSERT_EQ(p[i], 0) << "the mask leaves the corner black";
+          ASSERT_EQ(o[i], want) << "step " << t << " v " << v;
+        } else {
+          ASSERT_EQ(o[i], p[i]) << "step " << t << " pixel " << r << "," << col;
+        }
+      }
+    }
+    saturated += want == 255;
+    partial += want > 0 && want < 255;
+  }
+  EXPECT_GT(saturated, 0);
+  EXPECT_GT(partial, 0);
+  // It draws where the mask is black, so it needs a masked view centred on the RV.
+  for (auto bad : {&env::EnvConfig::camera_mask, &env::EnvConfig::camera_fixed}) {
+    env::EnvConfig b = m;
+    b.*bad = !(b.*bad);
+    EXPECT_THROW(env::check(b), std::invalid_argument);
+  }
+  env::EnvConfig precise = m;
+  precise.observation = "precise";
+  EXPECT_THROW(env::check(precise), std::invalid_argument);
+}
+
 TEST(Env, RingLengthIsDrawnPerResetFromTheTrainingRange) {
   env::EnvConfig c = env::default_config("ring");
   c.observation = "precise";

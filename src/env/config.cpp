@@ -102,6 +102,9 @@ void observation_keys(Schema& s, EnvConfig& c, const EnvironmentSpec& spec) {
         "each view as its last K frames, newest first (paper: 1)");
   s.add("observation.history_stride_steps", T::kInt, &c.history_stride_steps, 1, 1000,
         "steps between the frames of the history");
+  s.add("observation.speedometer_mps", T::kDouble, &c.speedometer_mps, 0, 1000,
+        "the RV's speed as the gray level of its view's top-left 8x8 corner, white at this "
+        "speed (0: off, paper)");
   if (spec.precise_layout_choice) {
     s.add("observation.precise_layout", T::kChoice, &c.precise_layout, 0, 0,
           "precise observation: paper (every vehicle's speed and lap position) or ego (the RV's "
@@ -200,6 +203,11 @@ void check(const EnvConfig& c) {
   if (c.observation != "image" && (c.history_frames != 1 || c.history_stride_steps != 1)) {
     throw std::invalid_argument(
         "observation.history_frames and history_stride_steps apply to image observations only");
+  }
+  if (c.speedometer_mps > 0.0 && (c.observation != "image" || c.camera_fixed || !c.camera_mask)) {
+    throw std::invalid_argument(
+        "observation.speedometer_mps needs an image observation centred on the RV with the "
+        "circle mask (it draws into the corner the mask leaves black)");
   }
   if (c.ring_length_range_m[0] * 1.0 / 22 <= 5.0) {
     throw std::invalid_argument("ring length range too short for 22 vehicles");

@@ -50,6 +50,11 @@ struct EnvConfig {
   // own speed, the change between frames does (issue 13).
   int history_frames = 1;
   int history_stride_steps = 1;
+  // Speedometer: the RV's own speed as the gray level of the 8 x 8 pixels in its view's
+  // top-left corner, which the circle mask leaves black (white at this speed, 0: off, the
+  // paper). Without it a stopped RV with nothing in view sees what a moving one sees, and
+  // its mean action can hold it still for good (results/selection/README.md; issue 13).
+  double speedometer_mps = 0.0;
 
   // --- rewards ---
   double reward_speed_weight = 1.0;  // ring: w mean(v) - c mean|a|  (reference w = 0.2)

@@ -183,6 +183,16 @@ void Env::render_view(int32_t k, uint8_t* out) {
   const sim::Vec2 c = camera_front_ ? sc_->network.position(s_.lane[id], s_.pos_m[id])
                                     : render::vehicle_center(sc_->network, sc_->params, s_, id);
   renderer_->render(sc_->params, s_, slots_->controlled(), c, out);
+  if (cfg_.speedometer_mps > 0.0) draw_speedometer(s_.speed_mps[id], out);
+}
+
+void Env::draw_speedometer(double speed_mps, uint8_t* out) const {
+  // The top-left 8 x 8 pixels lie wholly outside the inscribed circle (the mask's), so the
+  // patch hides nothing of the road; 8 x 8 is also one window of the CNN's first layer.
+  constexpr int kPatch = 8;
+  const double level = std::clamp(speed_mps / cfg_.speedometer_mps, 0.0, 1.0);
+  const auto gray = static_cast<uint8_t>(std::lround(255.0 * level));
+  for (int r = 0; r < kPatch; ++r) std::fill_n(out + r * kImageSize, kPatch, gray);
 }
 
 void Env::observe_history(uint8_t* image) {

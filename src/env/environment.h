@@ -80,6 +80,8 @@ class Env {
   int32_t views() const { return cfg_.camera_fixed ? 1 : cfg_.slots; }
   // Renders view k (slot k's RV, or the fixed view) into out.
   void render_view(int32_t k, uint8_t* out);
+  // observation.speedometer_mps: the RV's speed as the gray level of the view's corner.
+  void draw_speedometer(double speed_mps, uint8_t* out) const;
   // observe() with observation.history_frames > 1: records the current frames in the
   // history ring and writes each view's last K frames.
   void observe_history(uint8_t* image);
