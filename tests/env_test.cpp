@@ -382,6 +382,43 @@ TEST(Env, SpeedometerShowsTheRvSpeedInTheMaskedCorner) {
   EXPECT_THROW(env::check(precise), std::invalid_argument);
 }
 
+// standstill_start_share (the trainer's train.standstill_start_share): that share of the
+// episodes start the RL period with the RV braked to a stop during the warm-up's last
+// standstill_start_s; the others are the paper's. Which episodes is a function of the seed.
+TEST(Env, StandstillStartsStopTheRvForTheirShareOfEpisodes) {
+  env::EnvConfig c = env::default_config("ring");
+  c.observation = "precise";
+  c.warmup_steps = 600;
+  c.horizon_steps = 10;
+  auto rv_speeds = [&](double share) {
+    env::EnvConfig e = c;
+    e.standstill_start_share = share;
+    e.standstill_start_s = 20.0;
+    env::Env env(e, 11);
+    std::vector<float> obs(static_cast<size_t>(env.vector_dim()));
+    std::vector<double> v;
+    for (int ep = 0; ep < 12; ++ep) {
+      env.reset(nullptr, obs.data());
+      v.push_back(env.state().speed_mps[env.slots().vehicle(0)]);
+    }
+    return v;
+  };
+  const std::vector<double> none = rv_speeds(0.0), all = rv_speeds(1.0), half = rv_speeds(0.5);
+  int stopped = 0;
+  for (size_t ep = 0; ep < none.size(); ++ep) {
+    EXPECT_GT(none[ep], 0.5) << ep;  // after 60 s of warm-up every RV drives
+    EXPECT_EQ(all[ep], 0.0) << ep;
+    if (half[ep] == 0.0) {
+      ++stopped;
+    } else {
+      EXPECT_EQ(half[ep], none[ep]) << ep;  // an episode not stopped is the paper's
+    }
+  }
+  EXPECT_GT(stopped, 2);
+  EXPECT_LT(stopped, 10);
+  EXPECT_EQ(rv_speeds(0.5), half);
+}
+
 TEST(Env, RingLengthIsDrawnPerResetFromTheTrainingRange) {
   env::EnvConfig c = env::default_config("ring");
   c.observation = "precise";

@@ -39,6 +39,40 @@ rl::RunConfig tiny_config(const std::string& env, const std::string& obs) {
   return c;
 }
 
+// train.standstill_start_share reaches the training envs (the weights change) but is not an
+// env key: the run's env config, which every evaluation reads, keeps the paper's warm-up.
+// The ring only, and the braking must start within the warm-up.
+TEST(TrainConfig, StandstillStartsChangeOnlyTheTraining) {
+  rl::RunConfig c = tiny_config("ring", "precise");
+  rl::check(c);
+  auto digest = [](rl::RunConfig r, const std::string& name) {
+    const fs::path d =
+        fs::temp_directory_path() / ("mtc_standstill_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    rl::TrainOptions t;
+    t.out = d.string();
+    t.progress = false;
+    const std::string w = rl::train(r, t).weights_digest;
+    const rl::RunConfig stored = rl::load_run_config((d / "config.yaml").string(), "ring");
+    EXPECT_EQ(stored.train.standstill_start_share, r.train.standstill_start_share);
+    EXPECT_EQ(stored.env.standstill_start_share, 0.0);
+    fs::remove_all(d);
+    return w;
+  };
+  rl::RunConfig stop = c;
+  stop.train.standstill_start_share = 1.0;
+  stop.train.standstill_start_s = 5.0;
+  rl::check(stop);
+  EXPECT_NE(digest(c, "off"), digest(stop, "on"));
+  rl::RunConfig late = stop;
+  late.train.standstill_start_s = 11.0;  // the warm-up is 10 s
+  EXPECT_THROW(rl::check(late), std::invalid_argument);
+  rl::RunConfig merge = tiny_config("merge", "precise");
+  merge.train.standstill_start_share = 0.5;
+  merge.train.standstill_start_s = 5.0;
+  EXPECT_THROW(rl::check(merge), std::invalid_argument);
+}
+
 // One tiny trained run shared by the tests (trained once per process).
 const std::string& tiny_run() {
   static const std::string dir = [] {

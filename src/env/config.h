@@ -56,6 +56,12 @@ struct EnvConfig {
   // its mean action can hold it still for good (results/selection/README.md; issue 13).
   double speedometer_mps = 0.0;
 
+  // Training only, set by the trainer from train.standstill_start_share / _s (not a config
+  // key, so evaluations never have it): the share of episodes whose RVs brake at 1 m/s^2 and
+  // hold still from standstill_start_s before the end of the warm-up.
+  double standstill_start_share = 0.0;
+  double standstill_start_s = 0.0;
+
   // --- rewards ---
   double reward_speed_weight = 1.0;  // ring: w mean(v) - c mean|a|  (reference w = 0.2)
   double reward_accel_penalty = 4.0;

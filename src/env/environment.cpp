@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "env/env_spec.h"
@@ -77,6 +78,13 @@ void Env::start_episode(int64_t episode) {
       renderer_network_key_ = key;
     }
   }
+  standstill_from_step_ = std::numeric_limits<int32_t>::max();
+  if (cfg_.standstill_start_share > 0.0 &&
+      rng.uniform(sim::Stream::kScenario, static_cast<uint64_t>(episode), 8) <
+          cfg_.standstill_start_share) {
+    standstill_from_step_ =
+        sc.warmup_steps - static_cast<int32_t>(std::lround(cfg_.standstill_start_s / cfg_.dt_s));
+  }
   recorder_ = std::make_unique<EpisodeRecorder>(sc, sc.warmup_steps + sc.horizon_steps);
   std::fill(arrivals_.begin(), arrivals_.end(), s_.arrivals);
   t_ = 0;
@@ -89,6 +97,7 @@ void Env::reset(uint8_t* image, float* vec) {
   std::fill(arrivals_.begin(), arrivals_.end(), s_.arrivals);
   // Warm-up: every vehicle (RVs too) driven by its driver model; nothing is returned.
   for (int32_t k = 1; k <= sc.warmup_steps; ++k) {
+    if (k > standstill_from_step_) hold_rvs_still();
     engine_->step(sc, s_);
     recorder_->add(s_, k);
     arrivals_[static_cast<size_t>(s_.step) % arrivals_.size()] = s_.arrivals;
@@ -97,6 +106,16 @@ void Env::reset(uint8_t* image, float* vec) {
   // A new episode's history starts from its first frame (the warm-up is not recorded).
   std::fill(history_vehicle_.begin(), history_vehicle_.end(), -2);
   observe(image, vec);
+}
+
+void Env::hold_rvs_still() {
+  // The ring's action bound (1 m/s^2) as the braking; the simulator clips at speed 0.
+  constexpr double kBrakeMps2 = 1.0;
+  for (int32_t id = 0; id < s_.capacity(); ++id) {
+    if (!s_.active[id] || !s_.is_rv[id]) continue;
+    s_.control[id] = static_cast<uint8_t>(sim::Control::kAccel);
+    s_.command[id] = -kBrakeMps2;
+  }
 }
 
 double Env::outflow_vph(double window_s) const {

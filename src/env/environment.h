@@ -82,6 +82,8 @@ class Env {
   void render_view(int32_t k, uint8_t* out);
   // observation.speedometer_mps: the RV's speed as the gray level of the view's corner.
   void draw_speedometer(double speed_mps, uint8_t* out) const;
+  // A standstill start's warm-up steps (standstill_start_share): every RV brakes to a stop.
+  void hold_rvs_still();
   // observe() with observation.history_frames > 1: records the current frames in the
   // history ring and writes each view's last K frames.
   void observe_history(uint8_t* image);
@@ -112,6 +114,7 @@ class Env {
   // vehicle changed (and every view after a reset) starts with its current frame repeated.
   std::vector<uint8_t> history_;
   int32_t history_depth_ = 1;
+  int32_t standstill_from_step_ = INT32_MAX;  // warm-up steps after this one hold the RVs still
   int32_t history_newest_ = 0;
   std::vector<int32_t> history_vehicle_;  // per view: whose frames the ring holds (-2: none)
 };

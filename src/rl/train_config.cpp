@@ -103,6 +103,11 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("std_ceiling_final", T::kDouble, &t.std_ceiling_final, 0, 1,
       "ceiling on the policy's std, falling log-linearly from 1 at the first iteration to this "
       "at the last (normalised action units; 0: none, the reference)");
+  add("standstill_start_share", T::kDouble, &t.standstill_start_share, 0, 1,
+      "ring: share of training episodes whose RV brakes and holds still for the warm-up's last "
+      "standstill_start_s (0: none, the paper; evaluations never)");
+  add("standstill_start_s", T::kDouble, &t.standstill_start_s, 1, 10000,
+      "how long before the RL period such an RV starts braking (s)");
   add("sgd_iters", T::kInt, &t.sgd_iters, 1, 1e6, "SGD passes over the batch per iteration");
   add("minibatch", T::kInt, &t.minibatch, 1, 1e7, "SGD minibatch size");
   add("precision", T::kChoice, &t.precision, 0, 0,
@@ -150,6 +155,12 @@ void check(const RunConfig& r) {
   }
   if (r.train.log_std_init != 0.0 && !r.train.free_log_std) {
     throw std::invalid_argument("train.log_std_init needs train.free_log_std: true");
+  }
+  if (r.train.standstill_start_share > 0.0 &&
+      (r.env.env != "ring" || r.train.standstill_start_s > r.env.warmup_steps * r.env.dt_s)) {
+    throw std::invalid_argument(
+        "train.standstill_start_share is for the ring, with standstill_start_s within the "
+        "warm-up");
   }
   if (r.train.minibatch > steps_per_env(r) * r.train.envs) {
     throw std::invalid_argument("train.minibatch is larger than the train batch");

@@ -49,6 +49,11 @@ struct TrainConfig {
   // from 1 at the first iteration to this at the last, so that the late rollouts act about
   // as the mean action will in evaluation (0: none, the reference).
   double std_ceiling_final = 0.0;
+  // Ring: the share of training episodes whose RV is made to brake (1 m/s^2) and hold still
+  // for the last `standstill_start_s` of the warm-up, so that the RL period starts in the
+  // state where the mean action stalled in evaluation (issue 13). Evaluations never do it.
+  double standstill_start_share = 0.0;
+  double standstill_start_s = 30.0;
   int sgd_iters = 10;  // passes over the batch per iteration
   int minibatch = 128;
   std::string precision =

@@ -317,7 +317,10 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
   at::set_num_threads(1);
   const EnvSlice slice = group ? env_slice(cfg.train.envs, group->rank(), group->world())
                                : EnvSlice{0, cfg.train.envs};
-  env::VecEnv vec(cfg.env, slice.count, static_cast<uint64_t>(cfg.train.seed), opt.threads,
+  env::EnvConfig train_env = cfg.env;  // the training envs' own: evaluations never stop the RV
+  train_env.standstill_start_share = cfg.train.standstill_start_share;
+  train_env.standstill_start_s = cfg.train.standstill_start_s;
+  env::VecEnv vec(train_env, slice.count, static_cast<uint64_t>(cfg.train.seed), opt.threads,
                   slice.first);
   if (cfg.train.engine != "native") vec.set_engine(0, opt.engine_factory());  // before any reset
   const NetSpec spec =

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The fresh-seed judge of results/speedometer/README.md: for each seed, the 2 x L = 260 rule's
+# pick (reproduce's best.pt rule: the highest old_rule_it*.json, the earliest on a tie) of the
+# recipe's run (ROOT/sel/s<seed>, results/selection/run.sh) and of the speedometer run
+# (ROOT/spd/s<seed>) swept over the 7 ring lengths x 10 rollouts with mean actions, on seed
+# base 9100000019, which no earlier decision used; written as fresh9_<it>.csv/.json into the
+# run folder. ROOT holds the run folders with their checkpoints (not in git).
+# Usage: bash results/speedometer/fresh_sweeps.sh ROOT SEED...   (resumable)
+set -euo pipefail
+mtc=${MTC:-build/release/mtc}
+root=$1
+shift
+for seed in "$@"; do
+  for kind in sel spd; do
+    dir=$root/$kind/s$seed
+    name=$(python3 - "$dir" <<'PY'
+import glob, json, os, sys
+best = None
+for f in sorted(glob.glob(os.path.join(sys.argv[1], "old_rule_it*.json"))):
+    v = json.load(open(f))["metric_mean"]
+    if best is None or v > best[0]:
+        best = (v, os.path.basename(f)[len("old_rule_"):-len(".json")])
+print(best[1])
+PY
+)
+    [[ -s $dir/fresh9_$name.json ]] && continue
+    $mtc sweep "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 10 --seed 9100000019 \
+      --threads 1 > /dev/null
+    mv "$dir/sweep.csv" "$dir/fresh9_$name.csv"
+    mv "$dir/sweep.json" "$dir/fresh9_$name.json"
+    echo "seed $seed $kind: $name"
+  done
+done
