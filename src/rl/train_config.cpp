@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "env/env_spec.h"
+
 namespace mtc::rl {
 
 void apply_profile(TrainConfig& t, const std::string& profile) {
@@ -157,7 +159,8 @@ void check(const RunConfig& r) {
     throw std::invalid_argument("train.log_std_init needs train.free_log_std: true");
   }
   if (r.train.standstill_start_share > 0.0 &&
-      (r.env.env != "ring" || r.train.standstill_start_s > r.env.warmup_steps * r.env.dt_s)) {
+      (env::environment_spec(r.env.env).id != scenarios::EnvId::kRing ||
+       r.train.standstill_start_s > r.env.warmup_steps * r.env.dt_s)) {
     throw std::invalid_argument(
         "train.standstill_start_share is for the ring, with standstill_start_s within the "
         "warm-up");
