@@ -41,7 +41,7 @@ rl::RunConfig tiny_config(const std::string& env, const std::string& obs) {
 
 // train.standstill_start_share reaches the training envs (the weights change) but is not an
 // env key: the run's env config, which every evaluation reads, keeps the paper's warm-up.
-// The ring only, and the braking must start within the warm-up.
+// The ring only.
 TEST(TrainConfig, StandstillStartsChangeOnlyTheTraining) {
   rl::RunConfig c = tiny_config("ring", "precise");
   rl::check(c);
@@ -65,8 +65,8 @@ TEST(TrainConfig, StandstillStartsChangeOnlyTheTraining) {
   rl::check(stop);
   EXPECT_NE(digest(c, "off"), digest(stop, "on"));
   rl::RunConfig late = stop;
-  late.train.standstill_start_s = 11.0;  // the warm-up is 10 s
-  EXPECT_THROW(rl::check(late), std::invalid_argument);
+  late.train.standstill_start_s = 11.0;  // the warm-up is 10 s: it brakes from its start
+  EXPECT_NO_THROW(rl::check(late));
   rl::RunConfig merge = tiny_config("merge", "precise");
   merge.train.standstill_start_share = 0.5;
   merge.train.standstill_start_s = 5.0;
@@ -381,7 +381,8 @@ TEST(EvalRecipes, EveryRecipeFileLoads) {
 TEST(EvalRecipes, TodaysDeviations) {
   // Ring precise and position: the reference's speed scale. Ring image: the paper's reward,
   // two frames 0.5 s apart, the small policy head and the log-std floor
-  // (results/learning/README.md). Precision stays fp32 (bf16 is emulated, and far slower, on
+  // (results/learning/README.md), the speedometer and the standstill starts
+  // (results/speedometer/README.md). Precision stays fp32 (bf16 is emulated, and far slower, on
   // CPUs without AVX512: docs/training.md).
   for (const std::string obs : {"image", "precise", "position"}) {
     rl::RunConfig c = fast_config("ring", obs);
@@ -395,6 +396,9 @@ TEST(EvalRecipes, TodaysDeviations) {
   EXPECT_EQ(img.env.history_stride_steps, 5);
   EXPECT_EQ(img.train.policy_head_init, "small");
   EXPECT_DOUBLE_EQ(img.train.log_std_min, -1.0);
+  EXPECT_DOUBLE_EQ(img.env.speedometer_mps, 10.0);  // results/speedometer/README.md
+  EXPECT_DOUBLE_EQ(img.train.standstill_start_share, 0.5);
+  EXPECT_DOUBLE_EQ(img.train.standstill_start_s, 30.0);
   // Intersection, both observations: a speed cap held for one second, the batch kept at
   // 2400 samples.
   for (const std::string obs : {"image", "precise"}) {

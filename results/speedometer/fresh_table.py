@@ -4,11 +4,15 @@
 per seed, and their totals: mean over the lengths, rollouts stalled (< 0.5 m/s), lengths
 above all-HV.
 Usage: python3 results/speedometer/fresh_table.py LABEL=RUNS_DIR...   (RUNS_DIR/s<seed>/)
+TAG=fresh92 reads fresh92_<it>.csv instead (the second fresh base, 9200000023).
 """
 import csv
 import glob
 import os
+import re
 import sys
+
+TAG = os.environ.get("TAG", "fresh9")
 
 
 def load(path):
@@ -20,16 +24,16 @@ print("| seed | " + " | ".join(label for label, _ in cols) + " |")
 print("|---|" + "---|" * len(cols))
 totals = {label: [] for label, _ in cols}
 seeds = sorted({int(os.path.basename(d)[1:]) for _, root in cols
-                for d in glob.glob(os.path.join(root, "s*")) if glob.glob(os.path.join(d, "fresh9_*.csv"))})
+                for d in glob.glob(os.path.join(root, "s*")) if glob.glob(os.path.join(d, TAG + "_it*.csv"))})
 for s in seeds:
     cells = []
     for label, root in cols:
-        found = sorted(glob.glob(os.path.join(root, f"s{s}", "fresh9_*.csv")))
+        found = sorted(glob.glob(os.path.join(root, f"s{s}", TAG + "_it*.csv")))
         if not found:
             cells.append("-")
             continue
         rows = load(found[0])
-        it = int(os.path.basename(found[0])[9:13])
+        it = int(re.search(r"_it(\d+)\.csv$", found[0]).group(1))
         mean = sum(float(r["policy_mean"]) for r in rows) / len(rows)
         stalled = sum(int(r["policy_stalled"]) for r in rows)
         n = sum(int(r["rollouts"]) for r in rows)
@@ -46,3 +50,33 @@ for label, _ in cols:
     cells.append(f"{sum(x[0] for x in t) / len(t):.2f} m/s, {sum(x[1] for x in t)}/{sum(x[2] for x in t)} stalled, "
                  f"above all-HV {sum(x[3] for x in t)}/{sum(x[4] for x in t)}")
 print("| all | " + " | ".join(cells) + " |")
+
+
+def uniform_flow(length_m, v0=30.0, headway_s=1.0, min_gap_m=2.0):
+    """The IDM uniform-flow speed of 22 evenly spaced 5 m vehicles on the ring (its network
+    length is L + 0.4 m of junction lanes; docs/dynamics.md: 4.834 m/s at L = 260)."""
+    gap = (length_m + 0.4 - 22 * 5.0) / 22
+    lo, hi = 0.0, v0 * (1 - 1e-12)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if (min_gap_m + mid * headway_s) / (1 - (mid / v0) ** 4) ** 0.5 < gap:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+print()
+print("Each pick's mean speed as % of the IDM uniform-flow speed, per ring length:")
+print()
+print("| run | seed | L = 290 | 275 | 259 | 244 | 232 | 220 | 210 | at 95 % or more |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for label, root in cols:
+    for s in seeds:
+        found = sorted(glob.glob(os.path.join(root, f"s{s}", TAG + "_it*.csv")))
+        if not found:
+            continue
+        rows = load(found[0])
+        pct = [100 * float(r["policy_mean"]) / uniform_flow(float(r["setting"].split("=")[1])) for r in rows]
+        print(f"| {label} | {s} | " + " | ".join(f"{p:.0f}" for p in pct) +
+              f" | {sum(p >= 95 for p in pct)}/{len(pct)} |")

@@ -82,8 +82,10 @@ void Env::start_episode(int64_t episode) {
   if (cfg_.standstill_start_share > 0.0 &&
       rng.uniform(sim::Stream::kScenario, static_cast<uint64_t>(episode), 8) <
           cfg_.standstill_start_share) {
+    // A warm-up shorter than standstill_start_s (tests' tiny episodes) brakes from its start.
     standstill_from_step_ =
-        sc.warmup_steps - static_cast<int32_t>(std::lround(cfg_.standstill_start_s / cfg_.dt_s));
+        std::max(0, sc.warmup_steps -
+                        static_cast<int32_t>(std::lround(cfg_.standstill_start_s / cfg_.dt_s)));
   }
   recorder_ = std::make_unique<EpisodeRecorder>(sc, sc.warmup_steps + sc.horizon_steps);
   std::fill(arrivals_.begin(), arrivals_.end(), s_.arrivals);

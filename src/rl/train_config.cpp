@@ -109,7 +109,8 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "ring: share of training episodes whose RV brakes and holds still for the warm-up's last "
       "standstill_start_s (0: none, the paper; evaluations never)");
   add("standstill_start_s", T::kDouble, &t.standstill_start_s, 1, 10000,
-      "how long before the RL period such an RV starts braking (s)");
+      "how long before the RL period such an RV starts braking (s; a shorter warm-up: from its "
+      "start)");
   add("sgd_iters", T::kInt, &t.sgd_iters, 1, 1e6, "SGD passes over the batch per iteration");
   add("minibatch", T::kInt, &t.minibatch, 1, 1e7, "SGD minibatch size");
   add("precision", T::kChoice, &t.precision, 0, 0,
@@ -159,11 +160,8 @@ void check(const RunConfig& r) {
     throw std::invalid_argument("train.log_std_init needs train.free_log_std: true");
   }
   if (r.train.standstill_start_share > 0.0 &&
-      (env::environment_spec(r.env.env).id != scenarios::EnvId::kRing ||
-       r.train.standstill_start_s > r.env.warmup_steps * r.env.dt_s)) {
-    throw std::invalid_argument(
-        "train.standstill_start_share is for the ring, with standstill_start_s within the "
-        "warm-up");
+      env::environment_spec(r.env.env).id != scenarios::EnvId::kRing) {
+    throw std::invalid_argument("train.standstill_start_share is for the ring only");
   }
   if (r.train.minibatch > steps_per_env(r) * r.train.envs) {
     throw std::invalid_argument("train.minibatch is larger than the train batch");
