@@ -18,8 +18,9 @@ mtc=build/release/mtc
 if [[ -e "$out/checkpoint.pt" ]]; then
   $mtc train ring --resume --iterations "$iterations" --threads "$threads" --out "$out"
 else
-  # The ring/image recipe (configs/recipes/ring-image.yaml: two frames 0.5 s apart, a small
-  # initial policy head, the paper's reward), fp32 (bf16 pays only with AVX512-BF16 and is
+  # The ring/image recipe (configs/recipes/ring-image.yaml: two frames 0.5 s apart, the RV's
+  # speed in its view's corner, standstill starts, a small initial policy head, the paper's
+  # reward), fp32 (bf16 pays only with AVX512-BF16 and is
   # emulated, far slower, without it: docs/training.md).
   $mtc train ring --obs image --profile fast --config configs/recipes/ring-image.yaml \
     --iterations "$iterations" --threads "$threads" --out "$out"
