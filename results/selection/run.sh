@@ -38,16 +38,7 @@ done
 # training's best.pt; the new rule's: best.json). Each sweep as sweep_it<NNNN>.json/.csv.
 for seed in "$@"; do
   dir=$out/s$seed
-  old=$(python3 - "$dir" <<'PY'
-import glob, json, os, sys
-best = None
-for f in sorted(glob.glob(os.path.join(sys.argv[1], "old_rule_it*.json"))):
-    v = json.load(open(f))["metric_mean"]
-    if best is None or v > best[0]:
-        best = (v, os.path.basename(f)[len("old_rule_"):-len(".json")])
-print(best[1])
-PY
-)
+  old=$(python3 "$(dirname "$0")/old_rule_pick.py" "$dir")
   new=$(python3 -c 'import json,sys; print("it%04d" % json.load(open(sys.argv[1]))["iteration"])' "$dir/best.json")
   for name in $(printf '%s\n' "$old" "$new" | sort -u); do
     [[ -s $dir/sweep_$name.json ]] && continue

@@ -18,16 +18,7 @@ shift
 for seed in "$@"; do
   for kind in ${KINDS:-sel spd}; do
     dir=$root/$kind/s$seed
-    name=$(python3 - "$dir" <<'PY'
-import glob, json, os, sys
-best = None
-for f in sorted(glob.glob(os.path.join(sys.argv[1], "old_rule_it*.json"))):
-    v = json.load(open(f))["metric_mean"]
-    if best is None or v > best[0]:
-        best = (v, os.path.basename(f)[len("old_rule_"):-len(".json")])
-print(best[1])
-PY
-)
+    name=$(python3 "$(dirname "$0")/../selection/old_rule_pick.py" "$dir")
     [[ -s $dir/${tag}_$name.json ]] && continue
     $mtc sweep "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 10 --seed "$base" \
       --threads 1 > /dev/null

@@ -10,16 +10,7 @@ root=$1
 shift
 for seed in "$@"; do
   dir=$root/ss/s$seed
-  name=$(python3 - "$dir" <<'PY'
-import glob, json, os, sys
-best = None
-for f in sorted(glob.glob(os.path.join(sys.argv[1], "old_rule_it*.json"))):
-    v = json.load(open(f))["metric_mean"]
-    if best is None or v > best[0]:
-        best = (v, os.path.basename(f)[len("old_rule_"):-len(".json")])
-print(best[1])
-PY
-)
+  name=$(python3 "$(dirname "$0")/../selection/old_rule_pick.py" "$dir")
   [[ -s $dir/sampled92_$name.json ]] && continue
   $mtc sweep "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 10 --seed 9200000023 \
     --stochastic --threads 1 > /dev/null
