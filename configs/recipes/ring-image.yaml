@@ -11,8 +11,8 @@ observation:
   history_stride_steps: 5
   # The RV's own speed in the corner the circle mask leaves black: with an empty view a
   # stopped RV saw what a moving one sees, and its mean action held it still for good
-  # (results/speedometer/README.md: with the standstill starts below, 0 of 280 rollouts
-  # stalled on fresh evaluation seeds; the recipe before them: 28).
+  # (results/speedometer/README.md: with the standstill starts below, 0 of 420 rollouts
+  # stalled on fresh evaluation seeds, 6 training seeds; the recipe before them: 30).
   speedometer_mps: 10
 train:
   # Half the training episodes start the RL period with the RV braked to a stop, so PPO
