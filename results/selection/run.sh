@@ -7,7 +7,10 @@
 # checkpoints of both rules are swept over the paper's 7 densities (10 rollouts each,
 # reproduce's evaluation seed base, never used in training or selection).
 # Usage: bash results/selection/run.sh OUT SEED...   (resumable: finished steps are skipped)
-# EXTRA_SET="key=value ..." adds --set overrides to the training (the ablations).
+# EXTRA_SET="key=value ..." adds --set overrides to the training (the ablations). The recipe
+# has had the speedometer and the standstill starts since results/speedometer: the runs of
+# this study and of results/std_ceiling, accel_penalty and reward_scale are reproduced with
+# EXTRA_SET="observation.speedometer_mps=0 train.standstill_start_share=0 ..." on top.
 set -euo pipefail
 mtc=${MTC:-build/release/mtc}
 out=$1
