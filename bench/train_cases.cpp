@@ -34,7 +34,8 @@ rl::SampleBatch random_batch(int64_t channels, int64_t action_dim, int64_t n) {
 // variant: "libtorch_fp32" = one shard, libtorch's own 2 intra-op threads and its Adam (the
 // baseline); "sharded_fp32" / "sharded_bf16" = two single-threaded shards on 2 threads with
 // the fused optimizer step (mtc's update); "sharded_bf16_torch_adam" = the bf16 shards with
-// libtorch's Adam (what the fused step saves).
+// libtorch's Adam (what the fused step saves); "sharded_fp32_shared_trunk" = mtc's fp32 update
+// with the value head on the policy's trunk (train.shared_trunk: one CNN instead of two).
 void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   constexpr int64_t kBatch = 1024;
   const int64_t action_dim = channels;  // ring 1 RV, merge 5 slots, bottleneck 15
@@ -43,12 +44,13 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   cfg.minibatch = 128;
   const bool baseline = variant == "libtorch_fp32";
   cfg.sgd_shards = baseline ? 1 : 2;
-  cfg.precision = variant.rfind("sharded_bf16", 0) == 0 ? "bf16" : "fp32";
+  cfg.precision = variant.rfind("sharded_bf16", 0) == 0 ? "bf16" : "fp32";  // the rest: fp32
   cfg.fused_adam = !baseline && variant != "sharded_bf16_torch_adam";
   cfg.channels_last = !baseline;  // the baseline is libtorch's default layout
   rl::NetSpec spec;
   spec.model = "cnn";
   spec.channels = channels;
+  spec.shared_trunk = variant == "sharded_fp32_shared_trunk";
   rl::Ppo ppo(rl::make_actor_critic(spec, action_dim, 1), cfg, baseline ? 1 : 2);
   const rl::SampleBatch b = random_batch(channels, action_dim, kBatch);
   // The baseline's shard runs on this thread; let libtorch use both cores inside it. The
@@ -67,8 +69,8 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
 
 void register_train_cases() {
   for (int64_t c : {1, 5, 15}) {
-    for (const char* v :
-         {"libtorch_fp32", "sharded_fp32", "sharded_bf16", "sharded_bf16_torch_adam"}) {
+    for (const char* v : {"libtorch_fp32", "sharded_fp32", "sharded_fp32_shared_trunk",
+                          "sharded_bf16", "sharded_bf16_torch_adam"}) {
       benchmark::RegisterBenchmark(
           ("ppo_update/" + std::string(v) + "/c" + std::to_string(c)).c_str(),
           [c, v](benchmark::State& s) { ppo_update(s, c, v); })

@@ -619,6 +619,32 @@ TEST(EvalEndToEnd, TrainOneIterationEvaluateAndSweep) {
   }
 }
 
+// train.shared_trunk end to end: a pixel run trains, stores the switch, and its checkpoint
+// loads into the same shared network for evaluation (another shape is refused by name).
+TEST(EvalEndToEnd, SharedTrunkRunTrainsAndEvaluates) {
+  rl::RunConfig c = tiny_config("ring", "image");
+  c.train.shared_trunk = true;
+  c.train.envs = 2;
+  const fs::path d = fs::temp_directory_path() / ("mtc_shared_trunk_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  rl::TrainOptions t;
+  t.out = d.string();
+  t.progress = false;
+  rl::train(c, t);
+  const rl::RunConfig stored = eval::load_run(d.string());
+  EXPECT_TRUE(stored.train.shared_trunk);
+  const auto policy = eval::load_policy(d.string(), stored);
+  env::EnvConfig at = stored.env;
+  at.randomize_network = false;
+  eval::EvalOptions o;
+  o.rollouts = 1;
+  EXPECT_GT(eval::evaluate(stored, at, policy.get(), o).metric.mean, 0.0);
+  rl::RunConfig separate = stored;
+  separate.train.shared_trunk = false;
+  EXPECT_THROW(eval::load_policy(d.string(), separate), std::runtime_error);
+  fs::remove_all(d);
+}
+
 // The bottleneck's bars start at 1000 veh/h unless one would be hidden below it.
 TEST(EvalFigures, BottleneckAxisStartsAtZeroWhenABarIsBelow1000) {
   const fs::path dir = fs::temp_directory_path() / ("mtc_bn_fig_" + std::to_string(getpid()));

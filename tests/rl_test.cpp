@@ -87,6 +87,37 @@ TEST(Networks, CnnShapesFollowThePaper) {
   EXPECT_EQ(n, 2 * per_net_trunk + (256 * 10 + 10) + (256 * 1 + 1));
 }
 
+// train.shared_trunk: one CNN trunk, a policy head and a value head on it. The combined
+// pass gives what the two separate calls give, and the value loss reaches the trunk.
+TEST(Networks, SharedTrunkIsOneNetworkWithTwoHeads) {
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  spec.shared_trunk = true;
+  ActorCritic ac = make_actor_critic(spec, 1, 0);
+  int64_t n = 0;
+  for (const auto& p : ac->parameters()) n += p.numel();
+  const int64_t trunk = (16 * 2 * 64 + 16) + (32 * 16 * 16 + 32) + (3872 * 256 + 256);
+  EXPECT_EQ(n, trunk + (256 * 2 + 2) + (256 * 1 + 1));
+  auto x = torch::rand({3, 2, kPaddedSide, kPaddedSide});
+  auto [mean, log_std, v] = ac->policy_and_value(x);
+  auto [mean1, log_std1] = ac->policy(x);
+  EXPECT_TRUE(torch::equal(mean, mean1));
+  EXPECT_TRUE(torch::equal(log_std, log_std1));
+  EXPECT_TRUE(torch::equal(v, ac->value(x)));
+  ac->value(x).sum().backward();
+  const auto& conv1 = ac->named_parameters()["pi.conv1.weight"];
+  ASSERT_TRUE(conv1.grad().defined());
+  EXPECT_GT(conv1.grad().abs().sum().item<double>(), 0.0);
+  // Without the switch, the value's gradient stays out of the policy network.
+  spec.shared_trunk = false;
+  ActorCritic separate = make_actor_critic(spec, 1, 0);
+  separate->value(x).sum().backward();
+  EXPECT_FALSE(separate->named_parameters()["pi.conv1.weight"].grad().defined());
+  auto [m2, s2, v2] = separate->policy_and_value(x);
+  EXPECT_TRUE(torch::equal(v2, separate->value(x)));
+}
+
 // A one-step continuous control toy: observe x ~ U(-1, 1), act a, reward -(a - x)^2.
 // The optimal policy's mean is a = x; a fresh policy (mean ~ 0, std 1) earns about -1.33.
 struct Toy {
@@ -200,10 +231,12 @@ TEST(Ppo, SameSeedSameWeightsForAnyThreadCountAnotherSeedOthers) {
 
 // The CNN after PPO updates on a fixed random batch (2 passes of 2 minibatches, 2 shards).
 ActorCritic cnn_updated(int threads, const std::string& precision, bool fused_adam = true,
-                        double grad_clip = 0.0, PpoStats* stats = nullptr) {
+                        double grad_clip = 0.0, PpoStats* stats = nullptr,
+                        bool shared_trunk = false) {
   NetSpec spec;
   spec.model = "cnn";
   spec.channels = 2;
+  spec.shared_trunk = shared_trunk;
   TrainConfig cfg;
   cfg.grad_clip = grad_clip;
   cfg.sgd_iters = 2;
@@ -247,6 +280,36 @@ TEST(Ppo, CnnUpdateIsThreadCountInvariantInFp32AndBf16) {
     EXPECT_EQ(one, cnn_update(2, precision)) << precision;
   }
   EXPECT_NE(cnn_update(1, "fp32"), cnn_update(1, "bf16"));
+}
+
+// A shared trunk's update is as thread-count invariant as two networks' are.
+TEST(Ppo, SharedTrunkUpdateIsThreadCountInvariant) {
+  at::set_num_threads(1);
+  auto digest = [](int threads) {
+    ActorCritic net = cnn_updated(threads, "fp32", true, 0.0, nullptr, true);
+    return weights_digest(net);
+  };
+  const std::string one = digest(1);
+  EXPECT_EQ(one, digest(2));
+  EXPECT_NE(one, cnn_update(1, "fp32"));
+}
+
+// With the value head on the policy's trunk, PPO still learns the toy.
+TEST(Ppo, SharedTrunkSolvesTheToy) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.input_dim = 1;
+  spec.hidden = 32;
+  spec.shared_trunk = true;
+  Ppo ppo(make_actor_critic(spec, 1, 3), toy_config(), 2);
+  const double before = collect_toy(ppo.model(), 512, 1000).mean_reward;
+  for (uint64_t it = 0; it < 60; ++it) {
+    Toy toy = collect_toy(ppo.model(), 512, it);
+    ppo.compute_advantages(toy.batch);
+    ppo.update(toy.batch, it);
+  }
+  const double after = collect_toy(ppo.model(), 512, 1000).mean_reward;
+  EXPECT_GT(after, before + 0.7) << "before " << before << " after " << after;
 }
 
 // The fused optimizer step (rl/shard_adam.h) is libtorch's Adam up to rounding: after four

@@ -92,6 +92,7 @@ CheckpointHeader run_identity(const RunConfig& cfg, const NetSpec& spec, int64_t
                 ? fmt::format("{} frame(s) of 84x84, {} slot(s)", spec.channels, slots)
                 : fmt::format("{} inputs, {}-{} tanh, {} slot(s)", spec.input_dim, spec.hidden,
                               spec.hidden, slots);
+  if (spec.shared_trunk) h.shape += ", value head on the policy's trunk";
   h.shape_digest = shape_digest(model);
   h.config = to_yaml(cfg);
   return h;

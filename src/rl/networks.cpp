@@ -57,7 +57,7 @@ void NetImpl::init_head_normc(double std) {
   head_->bias.zero_();
 }
 
-torch::Tensor NetImpl::forward(const torch::Tensor& x) {
+torch::Tensor NetImpl::features(const torch::Tensor& x) {
   if (spec_.model == "cnn") {
     const auto layout =
         spec_.channels_last ? at::MemoryFormat::ChannelsLast : at::MemoryFormat::Contiguous;
@@ -65,18 +65,28 @@ torch::Tensor NetImpl::forward(const torch::Tensor& x) {
     // TensorFlow's "same" for 4x4/2 on 21: one row/column before, two after.
     h = torch::constant_pad_nd(h, {1, 2, 1, 2}).contiguous(layout);
     h = torch::relu(conv2_->forward(h));  // [N, 32, 11, 11]
-    h = torch::relu(fc_->forward(h.flatten(1)));
-    return head_->forward(h);
+    return torch::relu(fc_->forward(h.flatten(1)));
   }
   auto h = torch::tanh(fc_->forward(x));
-  h = torch::tanh(fc2_->forward(h));
-  return head_->forward(h);
+  return torch::tanh(fc2_->forward(h));
 }
 
 ActorCriticImpl::ActorCriticImpl(const NetSpec& spec, int64_t action_dim)
     : spec_(spec), action_dim_(action_dim) {
   pi_ = register_module("pi", Net(spec, spec.free_log_std ? action_dim : 2 * action_dim, 0.01));
-  vf_ = register_module("vf", Net(spec, 1, 0.01));
+  if (spec.shared_trunk) {
+    // Initialised as the separate value network's output layer is: Xavier-uniform for the
+    // CNN, normc 0.01 for the MLP; zero bias.
+    vf_head_ = register_module("vf_head", torch::nn::Linear(pi_->feature_dim(), 1));
+    if (spec.model == "cnn") {
+      torch::nn::init::xavier_uniform_(vf_head_->weight);
+    } else {
+      normc_(vf_head_->weight, 0.01);
+    }
+    torch::nn::init::zeros_(vf_head_->bias);
+  } else {
+    vf_ = register_module("vf", Net(spec, 1, 0.01));
+  }
   if (spec.model == "cnn" && spec.small_policy_head) pi_->init_head_normc(0.01);
   // Initial std exp(log_std_init) in the normalised action units (0: std 1, CleanRL's).
   if (spec.free_log_std) {
@@ -85,7 +95,10 @@ ActorCriticImpl::ActorCriticImpl(const NetSpec& spec, int64_t action_dim)
 }
 
 std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::policy(const torch::Tensor& x) {
-  auto out = pi_->forward(x);
+  return split_policy(pi_->forward(x));
+}
+
+std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::split_policy(const torch::Tensor& out) {
   torch::Tensor mean, log_std;
   if (spec_.free_log_std) {
     mean = out;
@@ -100,7 +113,21 @@ std::pair<torch::Tensor, torch::Tensor> ActorCriticImpl::policy(const torch::Ten
   return {mean, log_std};
 }
 
-torch::Tensor ActorCriticImpl::value(const torch::Tensor& x) { return vf_->forward(x).squeeze(1); }
+torch::Tensor ActorCriticImpl::value(const torch::Tensor& x) {
+  if (spec_.shared_trunk) return vf_head_->forward(pi_->features(x)).squeeze(1);
+  return vf_->forward(x).squeeze(1);
+}
+
+std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> ActorCriticImpl::policy_and_value(
+    const torch::Tensor& x) {
+  if (!spec_.shared_trunk) {
+    auto [mean, log_std] = policy(x);
+    return {mean, log_std, value(x)};
+  }
+  const auto h = pi_->features(x);
+  auto [mean, log_std] = split_policy(pi_->forward_head(h));
+  return {mean, log_std, vf_head_->forward(h).squeeze(1)};
+}
 
 NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim) {
   NetSpec spec;
@@ -115,6 +142,7 @@ NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim) {
   spec.log_std_min = r.train.log_std_min;
   spec.log_std_init = r.train.log_std_init;
   spec.small_policy_head = r.train.policy_head_init == "small";
+  spec.shared_trunk = r.train.shared_trunk;
   return spec;
 }
 

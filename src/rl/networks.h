@@ -4,11 +4,13 @@
 // (the reference's 256x11x11 "valid" conv, written as the fully connected layer it is)
 // -> the output layer (the reference's 1x1 conv). Those last two are the paper's "two fully
 // connected layers". Precise and position observations: MLP 256-256 tanh. The value
-// function is a separate network of the same shape (vf_share_layers False).
+// function is a separate network of the same shape (vf_share_layers False), or, with
+// NetSpec::shared_trunk, one more linear output on the policy's trunk.
 #include <torch/torch.h>
 
 #include <limits>
 #include <string>
+#include <tuple>
 
 #include "rl/train_config.h"
 
@@ -34,16 +36,24 @@ struct NetSpec {
   // A floor under the log-std (train.log_std_min; <= kNoLogStdFloor: none). Bounds how
   // sharply the policy can peak, and so the KL a small change of the mean can cause.
   double log_std_min = -20.0;
+  // The value function a linear head on the policy network's trunk (RLlib's
+  // vf_share_layers True, CleanRL's Atari PPO) instead of a second network: one trunk's
+  // forward and backward per sample instead of two (train.shared_trunk).
+  bool shared_trunk = false;
 };
 inline constexpr double kNoLogStdFloor = -20.0;
 
-// One trunk + linear head with `outputs` units.
+// One trunk (`features`) + linear head with `outputs` units.
 class NetImpl : public torch::nn::Module {
  public:
   NetImpl(const NetSpec& spec, int64_t outputs, double head_init_std);
   // cnn: x is [N, C, 88, 88] floats in [0, 1], already zero-padded by 2 on every side
   // (conv1's "same" padding, folded into the uint8 -> float conversion); mlp: [N, D].
-  torch::Tensor forward(const torch::Tensor& x);
+  torch::Tensor forward(const torch::Tensor& x) { return forward_head(features(x)); }
+  torch::Tensor forward_head(const torch::Tensor& h) { return head_->forward(h); }
+  // Everything before the output layer: [N, 256] for the CNN, [N, hidden] for the MLP.
+  torch::Tensor features(const torch::Tensor& x);
+  int64_t feature_dim() const { return head_->options.in_features(); }
   // Re-initialises the output layer: normc weights of row norm `std`, zero bias.
   void init_head_normc(double std);
 
@@ -62,6 +72,8 @@ class ActorCriticImpl : public torch::nn::Module {
   // Returns {mean [N, A], log_std [N, A]}.
   std::pair<torch::Tensor, torch::Tensor> policy(const torch::Tensor& x);
   torch::Tensor value(const torch::Tensor& x);  // [N]
+  // Both at once, {mean, log_std, value}: with a shared trunk, one trunk pass for the two.
+  std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> policy_and_value(const torch::Tensor& x);
   int64_t action_dim() const { return action_dim_; }
   const NetSpec& spec() const { return spec_; }
   // A ceiling on the log-std from now on (train.std_ceiling_final's schedule; +inf: none).
@@ -72,8 +84,11 @@ class ActorCriticImpl : public torch::nn::Module {
  private:
   NetSpec spec_;
   int64_t action_dim_;
-  Net pi_{nullptr}, vf_{nullptr};
-  torch::Tensor log_std_;  // [A], with spec.free_log_std
+  // The policy network's output as {mean, log_std} (floor and ceiling applied).
+  std::pair<torch::Tensor, torch::Tensor> split_policy(const torch::Tensor& out);
+  Net pi_{nullptr}, vf_{nullptr};       // vf_ without a shared trunk
+  torch::nn::Linear vf_head_{nullptr};  // with a shared trunk
+  torch::Tensor log_std_;               // [A], with spec.free_log_std
   double log_std_max_ = std::numeric_limits<double>::infinity();
 };
 TORCH_MODULE(ActorCritic);

@@ -146,7 +146,7 @@ Ppo::ShardSums Ppo::shard_grad(const SampleBatch& b, const int64_t* idx, int64_t
   auto adv = gather_rows(b.advantages, 1, idx, n).squeeze(1);
   auto vtarg = gather_rows(b.value_targets, 1, idx, n).squeeze(1);
 
-  auto [mean_raw, log_std_raw] = net->policy(obs);
+  auto [mean_raw, log_std_raw, v_raw] = net->policy_and_value(obs);
   auto mean = mean_raw.to(torch::kFloat32), log_std = log_std_raw.to(torch::kFloat32);
   auto logp = gaussian_logp(mean, log_std, actions);
   auto ratio = torch::exp(logp - logp_old);
@@ -154,7 +154,7 @@ Ppo::ShardSums Ppo::shard_grad(const SampleBatch& b, const int64_t* idx, int64_t
       gaussian_kl(dist_old.narrow(1, 0, a_dim), dist_old.narrow(1, a_dim, a_dim), mean, log_std);
   auto entropy = gaussian_entropy(log_std);
   auto surrogate = torch::min(adv * ratio, adv * torch::clamp(ratio, 1.0 - clip, 1.0 + clip));
-  auto v = net->value(obs).to(torch::kFloat32);
+  auto v = v_raw.to(torch::kFloat32);
   auto vf1 = (v - vtarg).pow(2);
   auto v_clipped = vpred_old + torch::clamp(v - vpred_old, -vf_clip, vf_clip);
   auto vf_loss = torch::max(vf1, (v_clipped - vtarg).pow(2));

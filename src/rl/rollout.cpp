@@ -61,6 +61,17 @@ torch::Tensor Rollout::value(const torch::Tensor& x) {
   return torch::cat(values);
 }
 
+std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> Rollout::policy_and_value(
+    const torch::Tensor& x) {
+  if (blocks_.size() == 1) return model_->policy_and_value(x);
+  std::vector<torch::Tensor> means, log_stds, values;
+  for (const auto& [lo, n] : blocks_) {
+    auto [m, s, v] = model_->policy_and_value(x.narrow(0, lo, n));
+    means.push_back(m), log_stds.push_back(s), values.push_back(v);
+  }
+  return {torch::cat(means), torch::cat(log_stds), torch::cat(values)};
+}
+
 torch::Tensor Rollout::input() {
   if (vec_.image_observation()) {
     const int64_t c = frame_channels(vec_.image_bytes());
@@ -74,7 +85,13 @@ void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, fl
                   float* dist, float* logp, float* values) {
   torch::InferenceMode guard;
   auto x = input();
-  auto [mean_t, log_std_t] = policy(x);
+  // A shared trunk computes the values in the same pass (separate networks: a second one).
+  torch::Tensor mean_t, log_std_t, value_t;
+  if (values && model_->spec().shared_trunk) {
+    std::tie(mean_t, log_std_t, value_t) = policy_and_value(x);
+  } else {
+    std::tie(mean_t, log_std_t) = policy(x);
+  }
   mean_t = mean_t.contiguous(), log_std_t = log_std_t.contiguous();
   const float* mean = mean_t.data_ptr<float>();
   const float* log_std = log_std_t.data_ptr<float>();
@@ -103,7 +120,7 @@ void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, fl
     if (logp) logp[i] = static_cast<float>(lp);
   }
   if (values) {
-    auto v = value(x).contiguous();
+    auto v = (value_t.defined() ? value_t : value(x)).contiguous();
     std::copy_n(v.data_ptr<float>(), n_, values);
   }
 }

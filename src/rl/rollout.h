@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "env/vec_env.h"
@@ -56,6 +57,7 @@ class Rollout {
   // The policy's (mean, log-std) and the value of x's rows, block by block.
   std::pair<torch::Tensor, torch::Tensor> policy(const torch::Tensor& x);
   torch::Tensor value(const torch::Tensor& x);
+  std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> policy_and_value(const torch::Tensor& x);
 
   env::VecEnv& vec_;
   ActorCritic model_;

@@ -100,6 +100,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("policy_head_init", T::kChoice, &t.policy_head_init, 0, 0,
       "CNN policy output layer: xavier (reference) or small (normc 0.01: mean ~0, std ~1)",
       {"xavier", "small"});
+  add("shared_trunk", T::kBool, &t.shared_trunk, 0, 0,
+      "the value function a linear head on the policy network's trunk, one trunk pass for "
+      "both (false: a separate value network, the reference's vf_share_layers False)");
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
   add("std_ceiling_final", T::kDouble, &t.std_ceiling_final, 0, 1,

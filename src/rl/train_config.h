@@ -45,6 +45,9 @@ struct TrainConfig {
   // fully connected nets: initial mean ~0 and std ~1 in every state, for every seed).
   std::string policy_head_init = "xavier";
   double log_std_min = -20.0;  // floor under the log-std (-20: none)
+  // The value function a linear head on the policy network's trunk (RLlib's vf_share_layers
+  // True) instead of a separate network (the reference: False). Halves the update's work.
+  bool shared_trunk = false;
   // > 0: a ceiling on the policy's std (normalised action units) that falls log-linearly
   // from 1 at the first iteration to this at the last, so that the late rollouts act about
   // as the mean action will in evaluation (0: none, the reference).
