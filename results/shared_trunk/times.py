@@ -9,7 +9,7 @@ import glob
 import os
 import sys
 
-print("| runs | seeds | rollout s/iteration | update s/iteration | 12 iterations, s |")
+print("| runs | seeds | rollout s/iteration | update s/iteration | training wall s (last row of progress.csv) |")
 print("|---|---|---|---|---|")
 for arg in sys.argv[1:]:
     label, root = arg.split("=", 1)

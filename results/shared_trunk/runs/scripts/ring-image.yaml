@@ -1,0 +1,23 @@
+# configs/recipes/ring-image.yaml: where `mtc reproduce` (and scripts/run.sh, through
+# `mtc train --config`) trains ring/image differently from the paper (applied after the
+# budget's training profile, before --set; docs/evaluation.md). Every key says why it
+# deviates. Measured in results/learning/README.md (3 seeds each).
+env: ring
+# reward.speed_weight stays the paper's 1: with the reference's 0.2 the noisy pixel policy
+# fell into a standstill in 2 of 3 seeds (its acceleration penalty on the exploration noise
+# outweighs the speed term), with 1 it did not.
+observation:
+  history_frames: 2  # two frames 0.5 s apart: a still frame does not show the RV's own speed
+  history_stride_steps: 5
+  # The RV's own speed in the corner the circle mask leaves black: with an empty view a
+  # stopped RV saw what a moving one sees, and its mean action held it still for good
+  # (results/speedometer/README.md: with the standstill starts below, 0 of 420 rollouts
+  # stalled on fresh evaluation seeds, 6 training seeds; the recipe before them: 30).
+  speedometer_mps: 10
+train:
+  # Half the training episodes start the RL period with the RV braked to a stop, so PPO
+  # trains the action in the state where the mean action stalled (evaluations never do it).
+  standstill_start_share: 0.5
+  standstill_start_s: 30
+  policy_head_init: small  # mean ~0 and std ~1 in every state at the start, for every seed (Xavier: the initial std differed per seed)
+  log_std_min: -1  # std >= 0.37; kept as trained (it did not prevent the late collapses, best.pt comes before them)
