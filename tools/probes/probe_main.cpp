@@ -6,6 +6,7 @@
 //   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
 //   mtc_probe merge                                   (RVs slowing before the merges)
 //   mtc_probe bottleneck                              (RV speed caps 4..23 m/s)
+//   mtc_probe ring                                    (the RV holding its speed or a target)
 // Seeds 1000..1009 (the evaluation protocol's rollouts per setting: 10).
 #include <algorithm>
 #include <cmath>
@@ -152,11 +153,51 @@ int probe_bottleneck(int /*argc*/, char** /*argv*/) {
   return 0;
 }
 
+// The IDM uniform-flow speed of the ring's 22 evenly spaced 5 m vehicles (v0 30 m/s, T 1 s,
+// s0 2 m, delta 4; the network is L + 0.4 m long with its junction lanes): 4.834 m/s at
+// L = 260 (docs/dynamics.md; results/speedometer/fresh_table.py computes the same).
+double ring_uniform_flow(double length_m) {
+  const double gap = (length_m + 0.4 - 22 * 5.0) / 22;
+  double lo = 0.0, hi = 30.0 * (1 - 1e-12);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const double need = (2.0 + mid * 1.0) / std::sqrt(1 - std::pow(mid / 30.0, 4));
+    (need < gap ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+int probe_ring(int /*argc*/, char** /*argv*/) {
+  // The paper's 7 ring lengths: the RV as an HV (all-HV), asking for zero acceleration
+  // throughout ("hold"), and steering to a fixed fraction of the uniform-flow speed.
+  std::printf(
+      "length_m,uniform_flow_mps,controller,mean_speed_mps,pct_of_uniform_flow,collisions\n");
+  for (const double length : {290.0, 275.0, 259.0, 244.0, 232.0, 220.0, 210.0}) {
+    const double uf = ring_uniform_flow(length);
+    auto row = [&](const char* name, double target, bool all_hv) {
+      double v = 0;
+      long coll = 0;
+      for (int s = 0; s < kSeeds; ++s) {
+        const ProbeResult p = ring_cruise(length, target, 1000 + s, all_hv);
+        v += p.mean_speed_mps, coll += p.collisions;
+      }
+      std::printf("%.0f,%.3f,%s,%.3f,%.1f,%ld\n", length, uf, name, v / kSeeds,
+                  100.0 * v / kSeeds / uf, coll);
+    };
+    row("all_hv", 0.0, true);
+    row("hold", -1.0, false);
+    row("target_0.9_uf", 0.9 * uf, false);
+    row("target_1.0_uf", uf, false);
+  }
+  return 0;
+}
+
 struct Probe {
   const char* name;
   int (*run)(int argc, char** argv);
 };
-constexpr Probe kProbes[] = {{"figure_eight", probe_figure_eight},
+constexpr Probe kProbes[] = {{"ring", probe_ring},
+                             {"figure_eight", probe_figure_eight},
                              {"figure_eight_explore", probe_figure_eight_explore},
                              {"figure_eight_reward", probe_figure_eight_reward},
                              {"intersection", probe_intersection},

@@ -43,4 +43,11 @@ ProbeResult merge_slow(double inflow_vph, double ramp_vph, double zone_m, double
 // over the paper's last 500 s (veh/h). cap_mps = 23: the lane limit, no control.
 ProbeResult bottleneck_cap(double inflow_vph, double cap_mps, uint64_t seed);
 
+// Ring (precise observation, network length fixed at length_m): the RV steers its speed to
+// target_mps (as fast as the action range of +-1 m/s^2 allows; the engine's safe speed brakes
+// it behind its leader), or with target_mps < 0 asks for zero acceleration throughout (keeps
+// the speed the warm-up left it, braking only when the safe speed makes it). all_hv: the
+// same episode with the RV an HV (the baseline).
+ProbeResult ring_cruise(double length_m, double target_mps, uint64_t seed, bool all_hv = false);
+
 }  // namespace mtc::probes
