@@ -25,6 +25,7 @@ observation:
     anchor: center  # centre the view on the RV's centre or its front bumper (reference)
   history_frames: 1  # each view as its last K frames, newest first (paper: 1)
   history_stride_steps: 1  # steps between the frames of the history
+  speedometer_mps: 0  # the RV's speed as the gray level of its view's top-left 8x8 corner, white at this speed (0: off, paper)
 reward:
   speed_weight: 0.2  # paper 1, reference 0.2
   accel_penalty: 4  # weight of mean |a_RV|
@@ -49,7 +50,11 @@ train:
   free_log_std: false  # policy log-std: a learned vector, the same in every state (false: a network output, the reference)
   log_std_init: 0  # initial value of the free log-std (normalised action units; 0: std 1)
   policy_head_init: xavier  # CNN policy output layer: xavier (reference) or small (normc 0.01: mean ~0, std ~1)
+  shared_trunk: false  # the value function a linear head on the policy network's trunk, one trunk pass for both (false: a separate value network, the reference's vf_share_layers False)
   log_std_min: -20  # floor under the policy's log-std in normalised action units (-20: none)
+  std_ceiling_final: 0  # ceiling on the policy's std, falling log-linearly from 1 at the first iteration to this at the last (normalised action units; 0: none, the reference)
+  standstill_start_share: 0  # ring: share of training episodes whose RV brakes and holds still for the warm-up's last standstill_start_s (0: none, the paper; evaluations never)
+  standstill_start_s: 30  # how long before the RL period such an RV starts braking (s; a shorter warm-up: from its start)
   sgd_iters: 5  # SGD passes over the batch per iteration
   minibatch: 512  # SGD minibatch size
   precision: fp32  # fp32, or bf16 for the SGD passes (fp32 master weights and Adam; see docs/training.md)
@@ -64,4 +69,6 @@ train:
   eval_every: 2  # deterministic evaluation every N iterations (0: never)
   select_by: paper  # what the evaluation during training and best.pt rank by: paper (the environment's metric) or mean_speed_with_backlog (waiting vehicles at speed 0)
   eval_envs: 2  # episodes per evaluation
+  eval_randomize: false  # evaluation networks drawn as in training (same episodes every time) instead of the evaluation setting
+  keep_eval_checkpoints: false  # keep each evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt
   seed: 0  # the run's seed (mtc train --seed)
