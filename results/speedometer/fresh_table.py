@@ -5,9 +5,12 @@ per seed, and their totals: mean over the lengths, rollouts stalled (< 0.5 m/s),
 above all-HV.
 Usage: python3 results/speedometer/fresh_table.py LABEL=RUNS_DIR...   (RUNS_DIR/s<seed>/)
 TAG=fresh92 reads fresh92_<it>.csv instead (the second fresh base, 9200000023).
+Where a run folder holds several TAG_<it>.csv (TAG=sweep: results/selection/run.sh sweeps
+both rules' picks), the one of reproduce's pick (old_rule_it*.json) is read.
 """
 import csv
 import glob
+import json
 import os
 import re
 import sys
@@ -19,6 +22,19 @@ def load(path):
     return list(csv.DictReader(open(path)))
 
 
+def pick_file(run_dir):
+    """The run's TAG_<it>.csv, that of reproduce's pick where there are several (None: none)."""
+    found = sorted(glob.glob(os.path.join(run_dir, TAG + "_it*.csv")))
+    if len(found) > 1:
+        best = None
+        for f in sorted(glob.glob(os.path.join(run_dir, "old_rule_it*.json"))):
+            v = json.load(open(f))["metric_mean"]
+            if best is None or v > best[0]:
+                best = (v, os.path.basename(f)[len("old_rule_"):-len(".json")])
+        found = [f for f in found if best and f.endswith(f"_{best[1]}.csv")]
+    return found[0] if found else None
+
+
 cols = [a.split("=", 1) for a in sys.argv[1:]]
 print("| seed | " + " | ".join(label for label, _ in cols) + " |")
 print("|---|" + "---|" * len(cols))
@@ -28,12 +44,12 @@ seeds = sorted({int(os.path.basename(d)[1:]) for _, root in cols
 for s in seeds:
     cells = []
     for label, root in cols:
-        found = sorted(glob.glob(os.path.join(root, f"s{s}", TAG + "_it*.csv")))
+        found = pick_file(os.path.join(root, f"s{s}"))
         if not found:
             cells.append("-")
             continue
-        rows = load(found[0])
-        it = int(re.search(r"_it(\d+)\.csv$", found[0]).group(1))
+        rows = load(found)
+        it = int(re.search(r"_it(\d+)\.csv$", found).group(1))
         mean = sum(float(r["policy_mean"]) for r in rows) / len(rows)
         stalled = sum(int(r["policy_stalled"]) for r in rows)
         n = sum(int(r["rollouts"]) for r in rows)
@@ -73,10 +89,10 @@ print("| run | seed | L = 290 | 275 | 259 | 244 | 232 | 220 | 210 | at 95 % or m
 print("|---|---|---|---|---|---|---|---|---|---|")
 for label, root in cols:
     for s in seeds:
-        found = sorted(glob.glob(os.path.join(root, f"s{s}", TAG + "_it*.csv")))
+        found = pick_file(os.path.join(root, f"s{s}"))
         if not found:
             continue
-        rows = load(found[0])
+        rows = load(found)
         pct = [100 * float(r["policy_mean"]) / uniform_flow(float(r["setting"].split("=")[1])) for r in rows]
         print(f"| {label} | {s} | " + " | ".join(f"{p:.0f}" for p in pct) +
               f" | {sum(p >= 95 for p in pct)}/{len(pct)} |")
