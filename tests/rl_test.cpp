@@ -115,6 +115,9 @@ TEST(Networks, SharedTrunkIsOneNetworkWithTwoHeads) {
   separate->value(x).sum().backward();
   EXPECT_FALSE(separate->named_parameters()["pi.conv1.weight"].grad().defined());
   auto [m2, s2, v2] = separate->policy_and_value(x);
+  auto [m3, s3] = separate->policy(x);
+  EXPECT_TRUE(torch::equal(m2, m3));
+  EXPECT_TRUE(torch::equal(s2, s3));
   EXPECT_TRUE(torch::equal(v2, separate->value(x)));
 }
 
@@ -282,7 +285,8 @@ TEST(Ppo, CnnUpdateIsThreadCountInvariantInFp32AndBf16) {
   EXPECT_NE(cnn_update(1, "fp32"), cnn_update(1, "bf16"));
 }
 
-// A shared trunk's update is as thread-count invariant as two networks' are.
+// A shared trunk's update is as thread-count invariant as two networks' are, and it moves
+// the weights (cnn_updated starts from the seed-5 network).
 TEST(Ppo, SharedTrunkUpdateIsThreadCountInvariant) {
   at::set_num_threads(1);
   auto digest = [](int threads) {
@@ -291,7 +295,12 @@ TEST(Ppo, SharedTrunkUpdateIsThreadCountInvariant) {
   };
   const std::string one = digest(1);
   EXPECT_EQ(one, digest(2));
-  EXPECT_NE(one, cnn_update(1, "fp32"));
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  spec.shared_trunk = true;
+  ActorCritic initial = make_actor_critic(spec, 2, 5);
+  EXPECT_NE(one, weights_digest(initial));
 }
 
 // With the value head on the policy's trunk, PPO still learns the toy.

@@ -44,32 +44,42 @@ Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double 
   }
 }
 
-std::pair<torch::Tensor, torch::Tensor> Rollout::policy(const torch::Tensor& x) {
-  if (blocks_.size() == 1) return model_->policy(x);
-  std::vector<torch::Tensor> means, log_stds;
+std::vector<torch::Tensor> Rollout::by_blocks(
+    const torch::Tensor& x,
+    const std::function<std::vector<torch::Tensor>(const torch::Tensor&)>& f) const {
+  if (blocks_.size() == 1) return f(x);
+  std::vector<std::vector<torch::Tensor>> parts;  // [output][block]
   for (const auto& [lo, n] : blocks_) {
-    auto [m, s] = model_->policy(x.narrow(0, lo, n));
-    means.push_back(m), log_stds.push_back(s);
+    std::vector<torch::Tensor> out = f(x.narrow(0, lo, n));
+    parts.resize(out.size());
+    for (size_t k = 0; k < out.size(); ++k) parts[k].push_back(std::move(out[k]));
   }
-  return {torch::cat(means), torch::cat(log_stds)};
+  std::vector<torch::Tensor> joined;
+  for (auto& p : parts) joined.push_back(torch::cat(p));
+  return joined;
+}
+
+std::pair<torch::Tensor, torch::Tensor> Rollout::policy(const torch::Tensor& x) {
+  auto o = by_blocks(x, [this](const torch::Tensor& t) -> std::vector<torch::Tensor> {
+    auto [m, s] = model_->policy(t);
+    return {m, s};
+  });
+  return {o[0], o[1]};
 }
 
 torch::Tensor Rollout::value(const torch::Tensor& x) {
-  if (blocks_.size() == 1) return model_->value(x);
-  std::vector<torch::Tensor> values;
-  for (const auto& [lo, n] : blocks_) values.push_back(model_->value(x.narrow(0, lo, n)));
-  return torch::cat(values);
+  return by_blocks(x, [this](const torch::Tensor& t) -> std::vector<torch::Tensor> {
+    return {model_->value(t)};
+  })[0];
 }
 
 std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> Rollout::policy_and_value(
     const torch::Tensor& x) {
-  if (blocks_.size() == 1) return model_->policy_and_value(x);
-  std::vector<torch::Tensor> means, log_stds, values;
-  for (const auto& [lo, n] : blocks_) {
-    auto [m, s, v] = model_->policy_and_value(x.narrow(0, lo, n));
-    means.push_back(m), log_stds.push_back(s), values.push_back(v);
-  }
-  return {torch::cat(means), torch::cat(log_stds), torch::cat(values)};
+  auto o = by_blocks(x, [this](const torch::Tensor& t) -> std::vector<torch::Tensor> {
+    auto [m, s, v] = model_->policy_and_value(t);
+    return {m, s, v};
+  });
+  return {o[0], o[1], o[2]};
 }
 
 torch::Tensor Rollout::input() {

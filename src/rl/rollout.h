@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <functional>
 #include <tuple>
 #include <vector>
 
@@ -58,6 +59,10 @@ class Rollout {
   std::pair<torch::Tensor, torch::Tensor> policy(const torch::Tensor& x);
   torch::Tensor value(const torch::Tensor& x);
   std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> policy_and_value(const torch::Tensor& x);
+  // f's outputs over x: in one pass with one block, else block by block, each output joined.
+  std::vector<torch::Tensor> by_blocks(
+      const torch::Tensor& x,
+      const std::function<std::vector<torch::Tensor>(const torch::Tensor&)>& f) const;
 
   env::VecEnv& vec_;
   ActorCritic model_;
