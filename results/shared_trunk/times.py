@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Per-iteration time of the runs in each folder (results/shared_trunk/README.md): the mean
-rollout_s and update_s over the iterations of every RUNS_DIR/s<seed>/progress.csv, and the
+rollout_s and update_s over the iterations (with their range) of every RUNS_DIR/s<seed>/progress.csv, and the
 mean of the training's final wall_s.
 Usage: python3 results/shared_trunk/times.py LABEL=RUNS_DIR...
 """
@@ -9,7 +9,7 @@ import glob
 import os
 import sys
 
-print("| runs | seeds | rollout s/iteration | update s/iteration | training wall s (last row of progress.csv) |")
+print("| runs | seeds | rollout s/iteration | update s/iteration | training wall s (last row of progress.csv, mean) |")
 print("|---|---|---|---|---|")
 for arg in sys.argv[1:]:
     label, root = arg.split("=", 1)
@@ -20,5 +20,5 @@ for arg in sys.argv[1:]:
         roll += [float(r["rollout_s"]) for r in rows]
         upd += [float(r["update_s"]) for r in rows]
         wall.append(float(rows[-1]["wall_s"]))
-    print(f"| {label} | {','.join(seeds)} | {sum(roll) / len(roll):.1f} | {sum(upd) / len(upd):.1f} | "
-          f"{sum(wall) / len(wall):.0f} |")
+    print(f"| {label} | {','.join(seeds)} | {sum(roll) / len(roll):.1f} ({min(roll):.1f}-{max(roll):.1f}) | "
+          f"{sum(upd) / len(upd):.1f} ({min(upd):.1f}-{max(upd):.1f}) | {sum(wall) / len(wall):.0f} |")

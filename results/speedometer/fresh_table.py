@@ -88,11 +88,17 @@ print()
 print("| run | seed | L = 290 | 275 | 259 | 244 | 232 | 220 | 210 | at 95 % or more |")
 print("|---|---|---|---|---|---|---|---|---|---|")
 for label, root in cols:
+    runs = []
     for s in seeds:
         found = pick_file(os.path.join(root, f"s{s}"))
         if not found:
             continue
         rows = load(found)
         pct = [100 * float(r["policy_mean"]) / uniform_flow(float(r["setting"].split("=")[1])) for r in rows]
+        runs.append(pct)
         print(f"| {label} | {s} | " + " | ".join(f"{p:.0f}" for p in pct) +
               f" | {sum(p >= 95 for p in pct)}/{len(pct)} |")
+    if len(runs) > 1:  # the seeds' mean per length (issue 13's goal 3 is judged on it)
+        mean = [sum(col) / len(col) for col in zip(*runs)]
+        print(f"| {label} | mean | " + " | ".join(f"{p:.0f}" for p in mean) +
+              f" | {sum(p >= 95 for p in mean)}/{len(mean)} |")
