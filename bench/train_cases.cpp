@@ -31,17 +31,31 @@ rl::SampleBatch random_batch(int64_t channels, int64_t action_dim, int64_t n) {
   return b;
 }
 
+// Removes `suffix` from the end of `s`; whether it was there.
+bool strip_suffix(std::string& s, const std::string& suffix) {
+  if (s.size() <= suffix.size() || s.compare(s.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  s.resize(s.size() - suffix.size());
+  return true;
+}
+
 // variant: "libtorch_fp32" = one shard, libtorch's own 2 intra-op threads and its Adam (the
 // baseline); "sharded_fp32" / "sharded_bf16" = two single-threaded shards on 2 threads with
 // the fused optimizer step (mtc's update); "sharded_bf16_torch_adam" = the bf16 shards with
 // libtorch's Adam (what the fused step saves); "sharded_fp32_shared_trunk" = mtc's fp32 update
 // with the value head on the policy's trunk (train.shared_trunk: one CNN instead of two).
+// A "_mb512" suffix runs the variant with the fast profile's minibatch of 512 instead of the
+// reference's 128: a minibatch's activations grow with it (the bottleneck's 15 channels at
+// 512 are about 0.4 GB in conv1's backward), so the per-sample cost may too. "_micro64" then
+// computes each shard's part in chunks of 64 (train.micro_batch: the same gradient).
 void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   constexpr int64_t kBatch = 1024;
   const int64_t action_dim = channels;  // ring 1 RV, merge 5 slots, bottleneck 15
   rl::TrainConfig cfg;
   cfg.sgd_iters = 1;
   cfg.minibatch = 128;
+  if (strip_suffix(variant, "_micro64")) cfg.micro_batch = 64;
+  if (strip_suffix(variant, "_mb512")) cfg.minibatch = 512;
   const bool baseline = variant == "libtorch_fp32";
   cfg.sgd_shards = baseline ? 1 : 2;
   cfg.precision = variant.rfind("sharded_bf16", 0) == 0 ? "bf16" : "fp32";  // the rest: fp32
@@ -70,7 +84,9 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
 void register_train_cases() {
   for (int64_t c : {1, 5, 15}) {
     for (const char* v : {"libtorch_fp32", "sharded_fp32", "sharded_fp32_shared_trunk",
-                          "sharded_bf16", "sharded_bf16_torch_adam"}) {
+                          "sharded_bf16", "sharded_bf16_torch_adam", "sharded_fp32_mb512",
+                          "sharded_fp32_mb512_micro64", "sharded_fp32_shared_trunk_mb512",
+                          "sharded_fp32_shared_trunk_mb512_micro64"}) {
       benchmark::RegisterBenchmark(
           ("ppo_update/" + std::string(v) + "/c" + std::to_string(c)).c_str(),
           [c, v](benchmark::State& s) { ppo_update(s, c, v); })

@@ -235,7 +235,7 @@ TEST(Ppo, SameSeedSameWeightsForAnyThreadCountAnotherSeedOthers) {
 // The CNN after PPO updates on a fixed random batch (2 passes of 2 minibatches, 2 shards).
 ActorCritic cnn_updated(int threads, const std::string& precision, bool fused_adam = true,
                         double grad_clip = 0.0, PpoStats* stats = nullptr,
-                        bool shared_trunk = false) {
+                        bool shared_trunk = false, int micro_batch = 0) {
   NetSpec spec;
   spec.model = "cnn";
   spec.channels = 2;
@@ -247,6 +247,7 @@ ActorCritic cnn_updated(int threads, const std::string& precision, bool fused_ad
   cfg.sgd_shards = 2;
   cfg.precision = precision;
   cfg.fused_adam = fused_adam;
+  cfg.micro_batch = micro_batch;
   Ppo ppo(make_actor_critic(spec, 2, 5), cfg, threads);
   SampleBatch b;
   b.resize(1, 32, 2 * 84 * 84, 0, 2);
@@ -319,6 +320,35 @@ TEST(Ppo, SharedTrunkSolvesTheToy) {
   }
   const double after = collect_toy(ppo.model(), 512, 1000).mean_reward;
   EXPECT_GT(after, before + 0.7) << "before " << before << " after " << after;
+}
+
+// train.micro_batch: each shard's 8 samples in chunks of 3, 3 and 2 give the whole part's
+// gradient up to rounding, the same weights on one and two threads, and a chunk as large as
+// the part is the default's update bit for bit.
+TEST(Ppo, MicroBatchesSumToThePartsGradient) {
+  at::set_num_threads(1);
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  const torch::Tensor w0 = flat_weights(make_actor_critic(spec, 2, 5));
+  PpoStats whole_stats, micro_stats;
+  ActorCritic whole = cnn_updated(2, "fp32", true, 0.0, &whole_stats);
+  ActorCritic micro = cnn_updated(2, "fp32", true, 0.0, &micro_stats, false, 3);
+  const double moved = (flat_weights(whole) - w0).abs().max().item<double>();
+  const double diff = (flat_weights(micro) - flat_weights(whole)).abs().max().item<double>();
+  std::printf("moved %.3g, chunks of 3 vs whole parts %.3g\n", moved, diff);
+  EXPECT_GT(moved, 1e-4);
+  // Adam divides each step by the gradient's running scale, so a weight whose gradient is
+  // near zero moves by lr whatever its rounding: 1 % of the largest move (measured: 0.12 %).
+  EXPECT_LT(diff, 1e-2 * moved);
+  EXPECT_GT(diff, 0.0) << "the chunks were not used: their sums round differently";
+  EXPECT_NEAR(micro_stats.policy_loss, whole_stats.policy_loss, 1e-5);
+  EXPECT_NEAR(micro_stats.vf_loss, whole_stats.vf_loss, 1e-5);
+  EXPECT_NEAR(micro_stats.kl, whole_stats.kl, 1e-6);
+  ActorCritic micro_one_thread = cnn_updated(1, "fp32", true, 0.0, nullptr, false, 3);
+  EXPECT_EQ(weights_digest(micro), weights_digest(micro_one_thread));
+  ActorCritic one_chunk = cnn_updated(2, "fp32", true, 0.0, nullptr, false, 8);
+  EXPECT_EQ(weights_digest(whole), weights_digest(one_chunk));
 }
 
 // The fused optimizer step (rl/shard_adam.h) is libtorch's Adam up to rounding: after four

@@ -8,3 +8,7 @@ train:
   # block the zippers and it is slow to stop drawing them. Precise, seed 0, 40 iterations:
   # -1.8 / -1.4 % vs all-HV at 2300 / 2500 veh/h without this, +0.4 / -0.6 % with it.
   reward_scale: 0.01
+  # Not a learning deviation: the fast profile's 512-sample minibatches of 15-channel frames
+  # run forward and backward in chunks of 64 per shard, the same gradient up to rounding,
+  # 1.5x the samples per second (bench case ppo_update/sharded_fp32_mb512_micro64/c15).
+  micro_batch: 64

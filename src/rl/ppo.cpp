@@ -127,8 +127,20 @@ Ppo::ShardSums Ppo::shard_grad(const SampleBatch& b, const int64_t* idx, int64_t
                                int64_t minibatch, size_t r) {
   // The replica holds the master weights: broadcast at the start of update(), then written
   // by every optimizer step.
+  for (auto& p : replicas_[r]->parameters()) p.mutable_grad() = torch::Tensor();
+  // train.micro_batch: the part in chunks, each backward adding to .grad(); one chunk (the
+  // default) is the whole part at once.
+  const int64_t chunk = cfg_.micro_batch > 0 ? std::min<int64_t>(cfg_.micro_batch, n) : n;
+  ShardSums out;
+  for (int64_t at = 0; at < n; at += chunk) {
+    out += chunk_grad(b, idx + at, std::min(chunk, n - at), minibatch, r);
+  }
+  return out;
+}
+
+Ppo::ShardSums Ppo::chunk_grad(const SampleBatch& b, const int64_t* idx, int64_t n,
+                               int64_t minibatch, size_t r) {
   ActorCritic& net = replicas_[r];
-  for (auto& p : net->parameters()) p.mutable_grad() = torch::Tensor();
   const int64_t a_dim = b.action_dim;
   const double clip = cfg_.clip, vf_clip = cfg_.vf_clip;
   const bool bf16 = cfg_.precision == "bf16";

@@ -73,9 +73,17 @@ class Ppo {
     double total = 0, policy = 0, vf = 0, kl = 0, entropy = 0;
     void to(float* dst) const;  // as 10 floats' bytes (an exchange buffer's slot)
     void from(const float* src);
+    ShardSums& operator+=(const ShardSums& o) {
+      total += o.total, policy += o.policy, vf += o.vf, kl += o.kl, entropy += o.entropy;
+      return *this;
+    }
   };
-  // Loss and gradient of samples idx[0..n) on replica r, scaled by 1 / minibatch.
+  // Loss and gradient of samples idx[0..n) on replica r, scaled by 1 / minibatch, in chunks
+  // of train.micro_batch.
   ShardSums shard_grad(const SampleBatch& b, const int64_t* idx, int64_t n, int64_t minibatch,
+                       size_t r);
+  // One chunk's loss sums; its gradient is added to replica r's .grad().
+  ShardSums chunk_grad(const SampleBatch& b, const int64_t* idx, int64_t n, int64_t minibatch,
                        size_t r);
 
   // train.fused_adam false: sum the gradients into the master's .grad(), libtorch's Adam

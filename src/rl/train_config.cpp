@@ -122,6 +122,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("sgd_shards", T::kInt, &t.sgd_shards, 0, 1024,
       "minibatch gradient in this many parts, run in parallel (0: 2 for cnn, 1 for mlp); "
       "results depend on it, not on --threads");
+  add("micro_batch", T::kInt, &t.micro_batch, 0, 1e7,
+      "each shard's part of a minibatch in forward/backward chunks of at most this many samples, "
+      "gradients summed (0: at once); faster for large CNN minibatches, changes rounding");
   add("rollout_blocks", T::kInt, &t.rollout_blocks, 1, 4096,
       "rollout forward passes over this many fixed blocks of envs (1: one pass over all); "
       "results depend on it; N processes need a multiple of N");

@@ -64,6 +64,12 @@ struct TrainConfig {
   // Each minibatch's gradient as this many fixed parts (see ppo.h); 0 = auto: 2 for the CNN
   // (two cores' worth of work), 1 for the MLP (too small to split).
   int sgd_shards = 0;
+  // Each shard's part of a minibatch runs forward and backward in chunks of at most this many
+  // samples, their gradients summed (0: the whole part at once). The same gradient with a
+  // different rounding; smaller chunks keep the CNN's activations in cache (bench case
+  // ppo_update/*_mb512: at minibatch 512 a sample costs 1.7x what it does at 128 with 15
+  // channels). Results depend on it, not on --threads.
+  int micro_batch = 0;
   // The rollouts' policy forward passes run over this many fixed blocks of the envs (1: all
   // envs in one pass). libtorch's result for a row can depend on how many rows a pass has,
   // so a run split over N processes (docs/distributed.md) needs a multiple of N here, and
