@@ -662,7 +662,9 @@ TEST(Rollout, HorizonCutsBootstrapOnlyWhenAskedTo) {
         const bool horizon = t % 20 == 19;
         EXPECT_EQ(b.done[s], horizon && !on) << s;
         EXPECT_EQ(b.cut[s], horizon && on) << s;
-        if (horizon && on) EXPECT_EQ(b.next_values[s], b.values[s]) << s;
+        if (horizon && on) {
+          EXPECT_EQ(b.next_values[s], b.values[s]) << s;
+        }
       }
     }
   }
