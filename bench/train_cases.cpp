@@ -45,8 +45,8 @@ bool strip_suffix(std::string& s, const std::string& suffix) {
 // libtorch's Adam (what the fused step saves); "sharded_fp32_shared_trunk" = mtc's fp32 update
 // with the value head on the policy's trunk (train.shared_trunk: one CNN instead of two).
 // A "_mb512" suffix runs the variant with the fast profile's minibatch of 512 instead of the
-// reference's 128: a minibatch's activations grow with it (the bottleneck's 15 channels at
-// 512 are about 0.4 GB in conv1's backward), so the per-sample cost may too. "_micro64" then
+// reference's 128: a minibatch's activations grow with it (with 15 channels, a shard's 256
+// padded input frames alone are 119 MB), so the per-sample cost may too. "_micro64" then
 // computes each shard's part in chunks of 64 (train.micro_batch: the same gradient).
 void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   constexpr int64_t kBatch = 1024;

@@ -451,6 +451,26 @@ TEST(Networks, SmallCnnPolicyHeadStartsNearZeroMeanAndUnitStd) {
   EXPECT_GT(torch::cat({m0, ls0}).abs().max().item<float>(), 0.05f);
 }
 
+// train.policy_mean_init: with the small head the mean starts at the given value in every
+// state, for both the state-dependent and the free log-std, and the log-std is untouched.
+TEST(Networks, PolicyMeanInitSetsTheInitialMeanEverywhere) {
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  spec.small_policy_head = true;
+  spec.mean_init = 0.6;
+  auto x = torch::rand({3, 2, kPaddedSide, kPaddedSide});
+  for (bool free_log_std : {false, true}) {
+    spec.free_log_std = free_log_std;
+    auto [mean, log_std] = make_actor_critic(spec, 15, 1)->policy(x);
+    EXPECT_LT((mean - 0.6).abs().max().item<float>(), 0.05f) << free_log_std;
+    EXPECT_LT(log_std.abs().max().item<float>(), 0.05f) << free_log_std;
+  }
+  RunConfig r;
+  r.train.policy_mean_init = 0.6;
+  EXPECT_DOUBLE_EQ(net_spec(r, 0, 4).mean_init, 0.6);
+}
+
 // A one-input MLP policy with a log-std floor of -1.5 whose output biases (means and
 // log-stds) are all `bias`, so that its outputs sit far from the usual ~0.
 ActorCritic policy_with_head_bias(float bias) {

@@ -57,6 +57,11 @@ void NetImpl::init_head_normc(double std) {
   head_->bias.zero_();
 }
 
+void NetImpl::init_head_bias(int64_t n, double value) {
+  torch::NoGradGuard no_grad;
+  head_->bias.narrow(0, 0, n).fill_(value);
+}
+
 torch::Tensor NetImpl::features(const torch::Tensor& x) {
   if (spec_.model == "cnn") {
     const auto layout =
@@ -88,6 +93,8 @@ ActorCriticImpl::ActorCriticImpl(const NetSpec& spec, int64_t action_dim)
     vf_ = register_module("vf", Net(spec, 1, 0.01));
   }
   if (spec.model == "cnn" && spec.small_policy_head) pi_->init_head_normc(0.01);
+  // The mean outputs come first in the head (split_policy).
+  if (spec.mean_init != 0.0) pi_->init_head_bias(action_dim, spec.mean_init);
   // Initial std exp(log_std_init) in the normalised action units (0: std 1, CleanRL's).
   if (spec.free_log_std) {
     log_std_ = register_parameter("log_std", torch::full({action_dim}, spec.log_std_init));
@@ -142,6 +149,7 @@ NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim) {
   spec.log_std_min = r.train.log_std_min;
   spec.log_std_init = r.train.log_std_init;
   spec.small_policy_head = r.train.policy_head_init == "small";
+  spec.mean_init = r.train.policy_mean_init;
   spec.shared_trunk = r.train.shared_trunk;
   return spec;
 }

@@ -33,6 +33,7 @@ struct NetSpec {
   // std 0.01: every state starts with mean ~0 and log-std ~0) instead of Xavier-uniform
   // (the reference's VisionNet), whose random initial means and stds differ per seed.
   bool small_policy_head = false;
+  double mean_init = 0.0;  // the policy head's initial mean bias (train.policy_mean_init)
   // A floor under the log-std (train.log_std_min; <= kNoLogStdFloor: none). Bounds how
   // sharply the policy can peak, and so the KL a small change of the mean can cause.
   double log_std_min = -20.0;
@@ -56,6 +57,8 @@ class NetImpl : public torch::nn::Module {
   int64_t feature_dim() const { return head_->options.in_features(); }
   // Re-initialises the output layer: normc weights of row norm `std`, zero bias.
   void init_head_normc(double std);
+  // The head's first n biases set to `value` (the policy's mean outputs).
+  void init_head_bias(int64_t n, double value);
 
  private:
   NetSpec spec_;

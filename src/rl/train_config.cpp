@@ -97,6 +97,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "the reference)");
   add("log_std_init", T::kDouble, &t.log_std_init, -20, 2,
       "initial value of the free log-std (normalised action units; 0: std 1)");
+  add("policy_mean_init", T::kDouble, &t.policy_mean_init, -1, 1,
+      "the policy's initial mean in normalised action units, as its output bias (0: the "
+      "reference); with policy_head_init small the same in every state");
   add("policy_head_init", T::kChoice, &t.policy_head_init, 0, 0,
       "CNN policy output layer: xavier (reference) or small (normc 0.01: mean ~0, std ~1)",
       {"xavier", "small"});

@@ -44,6 +44,11 @@ struct TrainConfig {
   // The CNN policy's output layer: xavier (the reference) or small (normc 0.01, as RLlib's
   // fully connected nets: initial mean ~0 and std ~1 in every state, for every seed).
   std::string policy_head_init = "xavier";
+  // The policy's initial mean in the normalised action units ([-1, 1] maps onto the action
+  // range), as the output layer's bias (0: the reference's zero bias). With the small head
+  // init the mean starts there in every state: the bottleneck's image policy can then start
+  // at a speed cap that does not block the zippers (issue 13).
+  double policy_mean_init = 0.0;
   double log_std_min = -20.0;  // floor under the log-std (-20: none)
   // The value function a linear head on the policy network's trunk (RLlib's vf_share_layers
   // True) instead of a separate network (the reference: False). Halves the update's work.
@@ -66,9 +71,10 @@ struct TrainConfig {
   int sgd_shards = 0;
   // Each shard's part of a minibatch runs forward and backward in chunks of at most this many
   // samples, their gradients summed (0: the whole part at once). The same gradient with a
-  // different rounding; smaller chunks keep the CNN's activations in cache (bench case
-  // ppo_update/*_mb512: at minibatch 512 a sample costs 1.7x what it does at 128 with 15
-  // channels). Results depend on it, not on --threads.
+  // different rounding. Smaller chunks keep the CNN's activations small (bench cases
+  // ppo_update/*_mb512*: at minibatch 512 a sample costs 1.4-1.5x what it does in chunks of
+  // 64; whether through the caches or rl/allocator.h's 32 MiB threshold was not measured).
+  // Results depend on it, not on --threads.
   int micro_batch = 0;
   // The rollouts' policy forward passes run over this many fixed blocks of the envs (1: all
   // envs in one pass). libtorch's result for a row can depend on how many rows a pass has,
