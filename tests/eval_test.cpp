@@ -433,13 +433,22 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(c.env.history_frames, obs == "image" ? 2 : 1) << obs;
     EXPECT_EQ(c.train.episodes_per_batch, obs == "image" ? 10 : 30) << obs;
   }
-  // Bottleneck, both observations: only the reward scale.
+  // Bottleneck, both observations: the reward scale; pixels also with every state's initial
+  // mean at a cap of 18.4 m/s and the minibatches in chunks of 64 (results/bottleneck).
   for (const std::string obs : {"image", "precise"}) {
     rl::RunConfig c = fast_config("bottleneck", obs);
     const std::vector<std::string> keys =
         eval::apply_recipe(c, eval::recipe_path("bottleneck", obs, recipes_in_tree()));
-    EXPECT_EQ(keys, (std::vector<std::string>{"env", "train.reward_scale"})) << obs;
+    const std::vector<std::string> image_keys = {"env",
+                                                 "train.reward_scale",
+                                                 "train.policy_head_init",
+                                                 "train.policy_mean_init",
+                                                 "train.micro_batch"};
+    const std::vector<std::string> precise_keys = {"env", "train.reward_scale"};
+    EXPECT_EQ(keys, obs == "image" ? image_keys : precise_keys) << obs;
     EXPECT_DOUBLE_EQ(c.train.reward_scale, 0.01) << obs;
+    EXPECT_DOUBLE_EQ(c.train.policy_mean_init, obs == "image" ? 0.6 : 0.0) << obs;
+    EXPECT_EQ(c.train.micro_batch, obs == "image" ? 64 : 0) << obs;
   }
 }
 
