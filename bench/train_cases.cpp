@@ -83,10 +83,10 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
 
 void register_train_cases() {
   for (int64_t c : {1, 5, 15}) {
-    for (const char* v : {"libtorch_fp32", "sharded_fp32", "sharded_fp32_shared_trunk",
-                          "sharded_bf16", "sharded_bf16_torch_adam", "sharded_fp32_mb512",
-                          "sharded_fp32_mb512_micro64", "sharded_fp32_shared_trunk_mb512",
-                          "sharded_fp32_shared_trunk_mb512_micro64"}) {
+    for (const char* v :
+         {"libtorch_fp32", "sharded_fp32", "sharded_fp32_shared_trunk", "sharded_bf16",
+          "sharded_bf16_torch_adam", "sharded_fp32_mb512", "sharded_fp32_mb512_micro64",
+          "sharded_fp32_shared_trunk_mb512", "sharded_fp32_shared_trunk_mb512_micro64"}) {
       benchmark::RegisterBenchmark(
           ("ppo_update/" + std::string(v) + "/c" + std::to_string(c)).c_str(),
           [c, v](benchmark::State& s) { ppo_update(s, c, v); })

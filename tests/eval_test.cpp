@@ -439,10 +439,8 @@ TEST(EvalRecipes, TodaysDeviations) {
     rl::RunConfig c = fast_config("bottleneck", obs);
     const std::vector<std::string> keys =
         eval::apply_recipe(c, eval::recipe_path("bottleneck", obs, recipes_in_tree()));
-    const std::vector<std::string> image_keys = {"env",
-                                                 "train.reward_scale",
-                                                 "train.policy_head_init",
-                                                 "train.policy_mean_init",
+    const std::vector<std::string> image_keys = {"env", "train.reward_scale",
+                                                 "train.policy_head_init", "train.policy_mean_init",
                                                  "train.micro_batch"};
     const std::vector<std::string> precise_keys = {"env", "train.reward_scale"};
     EXPECT_EQ(keys, obs == "image" ? image_keys : precise_keys) << obs;

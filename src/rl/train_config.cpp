@@ -60,6 +60,27 @@ void add_evaluation_fields(const TrainFields& add, TrainConfig& t) {
       "keep each evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt");
 }
 
+// How the SGD passes compute (the results depend on these, not on --threads).
+void add_arithmetic_fields(const TrainFields& add, TrainConfig& t) {
+  add("precision", T::kChoice, &t.precision, 0, 0,
+      "fp32, or bf16 for the SGD passes (fp32 master weights and Adam; see docs/training.md)",
+      {"fp32", "bf16"});
+  add("sgd_shards", T::kInt, &t.sgd_shards, 0, 1024,
+      "minibatch gradient in this many parts, run in parallel (0: 2 for cnn, 1 for mlp); "
+      "results depend on it, not on --threads");
+  add("micro_batch", T::kInt, &t.micro_batch, 0, 1e7,
+      "each shard's part of a minibatch in forward/backward chunks of at most this many samples, "
+      "gradients summed (0: at once); faster for large CNN minibatches, changes rounding");
+  add("rollout_blocks", T::kInt, &t.rollout_blocks, 1, 4096,
+      "rollout forward passes over this many fixed blocks of envs (1: one pass over all); "
+      "results depend on it; N processes need a multiple of N");
+  add("channels_last", T::kBool, &t.channels_last, 0, 0,
+      "fp32 SGD passes: convolutions in channels-last layout (faster here; changes rounding)");
+  add("fused_adam", T::kBool, &t.fused_adam, 0, 0,
+      "one fused, threaded pass for gradient sum + Adam + replica copies (false: libtorch's "
+      "Adam; same formula, different rounding)");
+}
+
 }  // namespace
 
 std::vector<io::ConfigField> train_schema(TrainConfig& t) {
@@ -119,23 +140,7 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "start)");
   add("sgd_iters", T::kInt, &t.sgd_iters, 1, 1e6, "SGD passes over the batch per iteration");
   add("minibatch", T::kInt, &t.minibatch, 1, 1e7, "SGD minibatch size");
-  add("precision", T::kChoice, &t.precision, 0, 0,
-      "fp32, or bf16 for the SGD passes (fp32 master weights and Adam; see docs/training.md)",
-      {"fp32", "bf16"});
-  add("sgd_shards", T::kInt, &t.sgd_shards, 0, 1024,
-      "minibatch gradient in this many parts, run in parallel (0: 2 for cnn, 1 for mlp); "
-      "results depend on it, not on --threads");
-  add("micro_batch", T::kInt, &t.micro_batch, 0, 1e7,
-      "each shard's part of a minibatch in forward/backward chunks of at most this many samples, "
-      "gradients summed (0: at once); faster for large CNN minibatches, changes rounding");
-  add("rollout_blocks", T::kInt, &t.rollout_blocks, 1, 4096,
-      "rollout forward passes over this many fixed blocks of envs (1: one pass over all); "
-      "results depend on it; N processes need a multiple of N");
-  add("channels_last", T::kBool, &t.channels_last, 0, 0,
-      "fp32 SGD passes: convolutions in channels-last layout (faster here; changes rounding)");
-  add("fused_adam", T::kBool, &t.fused_adam, 0, 0,
-      "one fused, threaded pass for gradient sum + Adam + replica copies (false: libtorch's "
-      "Adam; same formula, different rounding)");
+  add_arithmetic_fields(add, t);
   add("engine", T::kChoice, &t.engine, 0, 0,
       "the rollouts' simulator: native, or sumo (one env, no evaluations during training)",
       {"native", "sumo"});

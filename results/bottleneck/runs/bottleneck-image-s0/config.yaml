@@ -47,7 +47,8 @@ train:
   reward_scale: 0.01  # rewards times this before GAE: value targets of order 1 (1: the reference; reported rewards stay unscaled)
   free_log_std: false  # policy log-std: a learned vector, the same in every state (false: a network output, the reference)
   log_std_init: 0  # initial value of the free log-std (normalised action units; 0: std 1)
-  policy_head_init: xavier  # CNN policy output layer: xavier (reference) or small (normc 0.01: mean ~0, std ~1)
+  policy_mean_init: 0.6  # the policy's initial mean in normalised action units, as its output bias (0: the reference); with policy_head_init small the same in every state
+  policy_head_init: small  # CNN policy output layer: xavier (reference) or small (normc 0.01: mean ~0, std ~1)
   shared_trunk: false  # the value function a linear head on the policy network's trunk, one trunk pass for both (false: a separate value network, the reference's vf_share_layers False)
   log_std_min: -20  # floor under the policy's log-std in normalised action units (-20: none)
   std_ceiling_final: 0  # ceiling on the policy's std, falling log-linearly from 1 at the first iteration to this at the last (normalised action units; 0: none, the reference)
