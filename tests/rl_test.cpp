@@ -275,6 +275,14 @@ torch::Tensor flat_weights(ActorCritic net) {
   return torch::cat(parts);
 }
 
+// The weights cnn_updated() starts from, flat.
+torch::Tensor cnn_initial_weights() {
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  return flat_weights(make_actor_critic(spec, 2, 5));
+}
+
 // The CNN's SGD passes (channels-last fp32 and bf16 replicas) give the same weights on one
 // and on two threads.
 TEST(Ppo, CnnUpdateIsThreadCountInvariantInFp32AndBf16) {
@@ -327,10 +335,7 @@ TEST(Ppo, SharedTrunkSolvesTheToy) {
 // the part is the default's update bit for bit.
 TEST(Ppo, MicroBatchesSumToThePartsGradient) {
   at::set_num_threads(1);
-  NetSpec spec;
-  spec.model = "cnn";
-  spec.channels = 2;
-  const torch::Tensor w0 = flat_weights(make_actor_critic(spec, 2, 5));
+  const torch::Tensor w0 = cnn_initial_weights();
   PpoStats whole_stats, micro_stats;
   ActorCritic whole = cnn_updated(2, "fp32", true, 0.0, &whole_stats);
   ActorCritic micro = cnn_updated(2, "fp32", true, 0.0, &micro_stats, false, 3);
@@ -355,10 +360,7 @@ TEST(Ppo, MicroBatchesSumToThePartsGradient) {
 // steps of lr 5e-5 each weight moved by up to ~2e-4, and the two paths differ by far less.
 TEST(Ppo, FusedAdamStepMatchesLibtorchAdam) {
   at::set_num_threads(1);
-  NetSpec spec;
-  spec.model = "cnn";
-  spec.channels = 2;
-  const torch::Tensor w0 = flat_weights(make_actor_critic(spec, 2, 5));
+  const torch::Tensor w0 = cnn_initial_weights();
   for (const char* precision : {"fp32", "bf16"}) {
     const torch::Tensor fused = flat_weights(cnn_updated(2, precision, true));
     const torch::Tensor torch_adam = flat_weights(cnn_updated(2, precision, false));
