@@ -323,6 +323,9 @@ if SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" "${R[@]}" "${TR[@]}" >"$TMP/re
       || { echo "FAIL: --report-only did not say the all-HV evaluation is missing"; fails=$((fails+1)); }
     ! grep -qE "\] (train|evaluate) " "$TMP/report-only.log" \
       || { echo "FAIL: --report-only ran a training or evaluation stage"; fails=$((fails+1)); }
+    # A run folder trained under another config is refused, not skipped or resumed.
+    expect_error "runs/ring-image-s0 was trained with train.lr = 0.0002, but the budget and recipe now give 0.001" \
+      "${R[@]}" --set train.lr=0.001
     echo "ok: reproduce --seeds 2 wrote REPORT.md (per seed, CI, learning curve); --stochastic re-evaluated without retraining"
   else
     echo "FAIL: reproduce --stochastic"; fails=$((fails+1))

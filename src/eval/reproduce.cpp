@@ -16,8 +16,10 @@
 #include "eval/recipes.h"
 #include "eval/report.h"
 #include "eval/seeds.h"
+#include "io/config.h"
 #include "io/machine.h"
 #include "io/output_dir.h"
+#include "rl/train_config.h"
 #include "rl/trainer.h"
 #include "rl/work_queue.h"
 #include "scenarios/registry.h"
@@ -177,9 +179,26 @@ struct Job {
   fs::path dir;
 };
 
+// A run folder begun under another config (an older recipe or budget) is not this run:
+// skipping or resuming it would report the old config's policy under the new one's name.
+void refuse_other_config(const Job& j, const rl::RunConfig& cfg) {
+  const fs::path file = j.dir / "config.yaml";
+  if (!fs::exists(file)) return;
+  rl::RunConfig as_saved = cfg;
+  as_saved.train.sgd_shards = rl::resolved_shards(cfg);  // the trainer saves it resolved
+  const io::YamlDifference d = io::first_yaml_difference(
+      rl::to_yaml(rl::load_run_config(file.string())), rl::to_yaml(as_saved), {"train.iterations"});
+  if (d.key.empty()) return;
+  throw std::invalid_argument(fmt::format(
+      "reproduce: {} was trained with {} = {}, but the budget and recipe now give {}; move the "
+      "run folder away to train it again",
+      j.dir.string(), d.key, d.a, d.b));
+}
+
 // Trains (or continues, or skips) one training seed of (env, obs): its summary.
 std::optional<TrainSummary> train_run(Pipeline& p, const Job& j) {
   const rl::RunConfig cfg = reproduce_run_config(p.o, j.env, j.obs, j.seed);
+  refuse_other_config(j, cfg);
   const auto before = read_train_summary(j.dir);
   const bool trained = before && before->iterations >= cfg.train.iterations;
   p.st.say(fmt::format("train {} {} seed {} ({} iterations, {} profile){}", j.env, j.obs, j.seed,
