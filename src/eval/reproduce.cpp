@@ -184,10 +184,9 @@ struct Job {
 void refuse_other_config(const Job& j, const rl::RunConfig& cfg) {
   const fs::path file = j.dir / "config.yaml";
   if (!fs::exists(file)) return;
-  rl::RunConfig as_saved = cfg;
-  as_saved.train.sgd_shards = rl::resolved_shards(cfg);  // the trainer saves it resolved
-  const io::YamlDifference d = io::first_yaml_difference(
-      rl::to_yaml(rl::load_run_config(file.string())), rl::to_yaml(as_saved), {"train.iterations"});
+  const io::YamlDifference d =
+      io::first_yaml_difference(rl::to_yaml(rl::load_run_config(file.string())),
+                                rl::to_yaml(rl::saved_config(cfg)), {"train.iterations"});
   if (d.key.empty()) return;
   throw std::invalid_argument(fmt::format(
       "reproduce: {} was trained with {} = {}, but the budget and recipe now give {}; move the "

@@ -292,6 +292,11 @@ RunConfig shared_config(ProcessGroup& g, const RunConfig& mine) {
 
 }  // namespace
 
+RunConfig saved_config(RunConfig cfg) {
+  cfg.train.sgd_shards = resolved_shards(cfg);
+  return cfg;
+}
+
 TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
   if (opt.out.empty()) throw std::invalid_argument("train needs an output folder (--out)");
   ProcessGroup* const group = opt.group;
@@ -307,8 +312,7 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
     check_engine(cfg, opt);
     if (group) check_world(cfg, group->world());
     git_rev = io::git_revision();  // of the code that starts the run
-    cfg.train.sgd_shards =
-        resolved_shards(cfg);  // saved resolved: the run does not depend on "auto"
+    cfg = saved_config(cfg);
   }
   if (group) cfg = shared_config(*group, cfg);
 

@@ -52,4 +52,8 @@ struct TrainResult {
 // first write, so a refused run changes nothing on disk. Throws one line naming the file.
 TrainResult train(RunConfig cfg, const TrainOptions& opt);
 
+// cfg as train() writes it into the run folder's config.yaml: "auto" choices resolved, so
+// that the run does not depend on them.
+RunConfig saved_config(RunConfig cfg);
+
 }  // namespace mtc::rl
