@@ -326,6 +326,14 @@ if SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" "${R[@]}" "${TR[@]}" >"$TMP/re
     # A run folder trained under another config is refused, not skipped or resumed.
     expect_error "runs/ring-image-s0 was trained with train.lr = 0.0002, but the budget and recipe now give 0.001" \
       "${R[@]}" --set train.lr=0.001
+    # ... and refused before any other run trains or evaluates, when it is the last folder.
+    cfg1=$TMP/repro/runs/ring-precise-s1/config.yaml
+    cp "$cfg1" "$TMP/cfg1.yaml"
+    sed -i 's/^  clip: .*/  clip: 0.25/' "$cfg1"
+    ! "$MTC" "${R[@]}" >"$TMP/stale.log" 2>&1 && grep -q "ring-precise-s1 was trained with train.clip = 0.25" "$TMP/stale.log" \
+      && ! grep -qE "\] (train|evaluate) " "$TMP/stale.log" \
+      || { echo "FAIL: reproduce did not refuse the stale last folder before the other runs"; cat "$TMP/stale.log"; fails=$((fails+1)); }
+    cp "$TMP/cfg1.yaml" "$cfg1"
     echo "ok: reproduce --seeds 2 wrote REPORT.md (per seed, CI, learning curve); --stochastic re-evaluated without retraining"
   else
     echo "FAIL: reproduce --stochastic"; fails=$((fails+1))

@@ -533,6 +533,12 @@ void reproduce(const ReproduceOptions& o) {
   io::ensure_writable_dir(p.figs.string());
   io::ensure_writable_dir(p.runs.string());
   std::vector<Job> jobs = all_jobs(p, envs);
+  // Every folder checked before any run starts, on every rank: a stale folder found after
+  // hours of the other runs' training, or by one rank while the others wait for it, would
+  // waste them. (train_run checks again, for a legacy seed-0 folder run_dir renames.)
+  for (const Job& j : jobs) {
+    if (!o.report_only) refuse_other_config(j, reproduce_run_config(o, j.env, j.obs, j.seed));
+  }
   std::vector<std::optional<RunOutcome>> done(jobs.size());
   const int per_job = sumo ? 3 : 2;
   rl::WorkQueue queue(o.group, "reproduce-runs");
