@@ -382,6 +382,51 @@ TEST(Env, SpeedometerShowsTheRvSpeedInTheMaskedCorner) {
   EXPECT_THROW(env::check(precise), std::invalid_argument);
 }
 
+// observation.speedometer_area: mask paints the speed's gray into every pixel the circle mask
+// blackens (tested here at pixel centres, as the renderer's mask is defined), and nothing else.
+TEST(Env, SpeedometerMaskAreaFillsEveryMaskedPixel) {
+  env::EnvConfig c = env::default_config("ring");
+  c.warmup_steps = 50;
+  c.horizon_steps = 40;
+  env::EnvConfig m = c;
+  m.speedometer_mps = 4.0;
+  m.speedometer_area = "mask";
+  env::check(m);
+  env::Env plain(c, 5), meter(m, 5);
+  const int n = 84;
+  std::vector<uint8_t> p(n * n), o(n * n);
+  plain.reset(p.data(), nullptr);
+  meter.reset(o.data(), nullptr);
+  int outside = 0, lit = 0;
+  for (int t = 0; t < 10; ++t) {
+    const float a[1] = {1.0f};
+    plain.step(a, p.data(), nullptr);
+    meter.step(a, o.data(), nullptr);
+    const double v = meter.state().speed_mps[meter.slots().vehicle(0)];
+    const long want = std::lround(255.0 * std::min(v / 4.0, 1.0));
+    lit += want > 0;
+    outside = 0;
+    for (int r = 0; r < n; ++r) {
+      for (int col = 0; col < n; ++col) {
+        const size_t i = static_cast<size_t>(r) * n + col;
+        const double dx = col + 0.5 - 42.0, dy = r + 0.5 - 42.0;
+        if (dx * dx + dy * dy > 42.0 * 42.0) {
+          ++outside;
+          ASSERT_EQ(p[i], 0) << "the mask blackens " << r << "," << col;
+          ASSERT_EQ(o[i], want) << "step " << t << " pixel " << r << "," << col;
+        } else {
+          ASSERT_EQ(o[i], p[i]) << "step " << t << " pixel " << r << "," << col;
+        }
+      }
+    }
+  }
+  EXPECT_GT(outside, 1000);  // about a fifth of the 7056 pixels, not the corner's 64
+  EXPECT_GT(lit, 0);
+  env::EnvConfig off = c;
+  off.speedometer_area = "mask";  // without a speedometer there is nothing to draw
+  EXPECT_THROW(env::check(off), std::invalid_argument);
+}
+
 // standstill_start_share (the trainer's train.standstill_start_share): that share of the
 // episodes start the RL period with the RV braked to a stop during the warm-up's last
 // standstill_start_s; the others are the paper's. Which episodes is a function of the seed.

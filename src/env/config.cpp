@@ -105,6 +105,10 @@ void observation_keys(Schema& s, EnvConfig& c, const EnvironmentSpec& spec) {
   s.add("observation.speedometer_mps", T::kDouble, &c.speedometer_mps, 0, 1000,
         "the RV's speed as the gray level of its view's top-left 8x8 corner, white at this "
         "speed (0: off, paper)");
+  s.add("observation.speedometer_area", T::kChoice, &c.speedometer_area, 0, 0,
+        "where the speedometer's gray is drawn: corner (the top-left 8x8) or mask (every pixel "
+        "the circle mask leaves black)",
+        {"corner", "mask"});
   if (spec.precise_layout_choice) {
     s.add("observation.precise_layout", T::kChoice, &c.precise_layout, 0, 0,
           "precise observation: paper (every vehicle's speed and lap position) or ego (the RV's "
@@ -208,6 +212,10 @@ void check(const EnvConfig& c) {
     throw std::invalid_argument(
         "observation.speedometer_mps needs an image observation centred on the RV with the "
         "circle mask (it draws into the corner the mask leaves black)");
+  }
+  if (c.speedometer_area != "corner" && c.speedometer_mps <= 0.0) {
+    throw std::invalid_argument(
+        "observation.speedometer_area applies with observation.speedometer_mps > 0");
   }
   if (c.ring_length_range_m[0] * 1.0 / 22 <= 5.0) {
     throw std::invalid_argument("ring length range too short for 22 vehicles");

@@ -55,6 +55,10 @@ struct EnvConfig {
   // paper). Without it a stopped RV with nothing in view sees what a moving one sees, and
   // its mean action can hold it still for good (results/selection/README.md; issue 13).
   double speedometer_mps = 0.0;
+  // Where the speedometer's gray goes: "corner" (those 8 x 8 pixels) or "mask" (every pixel
+  // the circle mask blackens, about a fifth of the view: a signal the CNN cannot miss, where
+  // the corner is one window of its first layer; results/ring_seeds/README.md).
+  std::string speedometer_area = "corner";
 
   // Training only, set by the trainer from train.standstill_start_share / _s (not a config
   // key, so evaluations never have it): the share of episodes whose RVs brake at 1 m/s^2 and

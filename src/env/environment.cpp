@@ -213,6 +213,13 @@ void Env::draw_speedometer(double speed_mps, uint8_t* out) const {
   constexpr int kPatch = 8;
   const double level = std::clamp(speed_mps / cfg_.speedometer_mps, 0.0, 1.0);
   const auto gray = static_cast<uint8_t>(std::lround(255.0 * level));
+  if (cfg_.speedometer_area == "mask") {
+    const std::vector<uint8_t>& keep = renderer_->mask();
+    for (size_t i = 0; i < keep.size(); ++i) {
+      if (!keep[i]) out[i] = gray;
+    }
+    return;
+  }
   for (int r = 0; r < kPatch; ++r) std::fill_n(out + r * kImageSize, kPatch, gray);
 }
 

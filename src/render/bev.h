@@ -43,6 +43,8 @@ class BevRenderer {
 
   const Camera& camera() const { return cam_; }
   const RoadLayer& road_layer() const { return layer_; }
+  // (size, size): 0xFF where render() keeps the pixel, 0 where the circle mask blackens it.
+  const std::vector<uint8_t>& mask() const { return mask_; }
 
  private:
   Camera cam_;
