@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "env/environment.h"
@@ -334,20 +336,34 @@ TEST(Env, FrameHistoryHoldsTheLastFramesNewestFirst) {
   EXPECT_THROW(env::check(bad), std::invalid_argument);
 }
 
+// A short ring episode twice from the same seed: plain (c) and with a speedometer white at
+// 4 m/s drawn into `area` (m), both reset, their first views in p and o.
+struct SpeedometerPair {
+  env::EnvConfig c = env::default_config("ring"), m;
+  std::unique_ptr<env::Env> plain_env, meter_env;
+  std::vector<uint8_t> p = std::vector<uint8_t>(84 * 84), o = std::vector<uint8_t>(84 * 84);
+  explicit SpeedometerPair(const std::string& area) {
+    c.warmup_steps = 50;
+    c.horizon_steps = 40;
+    m = c;
+    m.speedometer_mps = 4.0;
+    m.speedometer_area = area;
+    env::check(m);
+    plain_env = std::make_unique<env::Env>(c, 5);
+    meter_env = std::make_unique<env::Env>(m, 5);
+    plain_env->reset(p.data(), nullptr);
+    meter_env->reset(o.data(), nullptr);
+  }
+};
+
 // observation.speedometer_mps: the view is the paper's but for its top-left 8 x 8 corner (black
 // under the mask), which shows the RV's own speed as a gray level, white at the given speed.
 TEST(Env, SpeedometerShowsTheRvSpeedInTheMaskedCorner) {
-  env::EnvConfig c = env::default_config("ring");
-  c.warmup_steps = 50;
-  c.horizon_steps = 40;
-  env::EnvConfig m = c;
-  m.speedometer_mps = 4.0;
-  env::check(m);
-  env::Env plain(c, 5), meter(m, 5);
+  SpeedometerPair pair("corner");
+  env::Env &plain = *pair.plain_env, &meter = *pair.meter_env;
+  std::vector<uint8_t>&p = pair.p, &o = pair.o;
+  const env::EnvConfig& m = pair.m;
   const int n = 84;
-  std::vector<uint8_t> p(n * n), o(n * n);
-  plain.reset(p.data(), nullptr);
-  meter.reset(o.data(), nullptr);
   int saturated = 0, partial = 0;
   for (int t = 0; t < 30; ++t) {
     const float a[1] = {t < 15 ? 1.0f : -1.0f};  // speed up past 4 m/s, then brake
@@ -385,18 +401,11 @@ TEST(Env, SpeedometerShowsTheRvSpeedInTheMaskedCorner) {
 // observation.speedometer_area: mask paints the speed's gray into every pixel the circle mask
 // blackens (tested here at pixel centres, as the renderer's mask is defined), and nothing else.
 TEST(Env, SpeedometerMaskAreaFillsEveryMaskedPixel) {
-  env::EnvConfig c = env::default_config("ring");
-  c.warmup_steps = 50;
-  c.horizon_steps = 40;
-  env::EnvConfig m = c;
-  m.speedometer_mps = 4.0;
-  m.speedometer_area = "mask";
-  env::check(m);
-  env::Env plain(c, 5), meter(m, 5);
+  SpeedometerPair pair("mask");
+  env::Env &plain = *pair.plain_env, &meter = *pair.meter_env;
+  std::vector<uint8_t>&p = pair.p, &o = pair.o;
+  const env::EnvConfig& c = pair.c;
   const int n = 84;
-  std::vector<uint8_t> p(n * n), o(n * n);
-  plain.reset(p.data(), nullptr);
-  meter.reset(o.data(), nullptr);
   int outside = 0, lit = 0;
   for (int t = 0; t < 10; ++t) {
     const float a[1] = {1.0f};
