@@ -3,10 +3,13 @@
 of its pick by reproduce's rule on a fresh seed base (TAG_it<NNNN>.csv, results/ring_seeds/run.sh): the pick's
 iteration, its mean over the 7 lengths, rollouts stalled (< 0.5 m/s), lengths above all-HV,
 and each length's mean speed as % of the IDM uniform-flow speed, with the seeds' mean.
-Usage: [TAG=fresh99] python3 results/ring_seeds/table.py LABEL=RUNS_DIR...
+Usage: [TAG=fresh99] [PICK=best] python3 results/ring_seeds/table.py LABEL=RUNS_DIR...
+PICK=best reads TAG_best.csv instead, the sweep of the trainer's own best.pt (its iteration
+from best.json).
 """
 import csv
 import glob
+import json
 import os
 import sys
 
@@ -18,6 +21,12 @@ TAG = os.environ.get("TAG", "fresh99")
 
 def runs(root):
     for d in sorted(glob.glob(os.path.join(root, "s*")), key=lambda d: int(d.rsplit("s", 1)[1])):
+        if os.environ.get("PICK") == "best":
+            f = os.path.join(d, f"{TAG}_best.csv")
+            if os.path.exists(f):
+                it = json.load(open(os.path.join(d, "best.json")))["iteration"]
+                yield int(os.path.basename(d)[1:]), it, list(csv.DictReader(open(f)))
+            continue
         found = sorted(glob.glob(os.path.join(d, f"{TAG}_it*.csv")))
         if len(found) == 1:  # run.sh sweeps one pick per folder and tag
             it = int(found[0][-8:-4])
