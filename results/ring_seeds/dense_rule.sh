@@ -21,16 +21,7 @@ for seed in "$@"; do
       --set network.length_m=220 --threads 1 --json > "$f.tmp"
     mv "$f.tmp" "$f"
   done
-  name=$(python3 - "$dir" <<'PY'
-import glob, json, os, sys
-best = None
-for f in sorted(glob.glob(os.path.join(sys.argv[1], "dense_rule_it*.json"))):
-    v = json.load(open(f))["metric_mean"]
-    if best is None or v > best[0]:
-        best = (v, os.path.basename(f)[len("dense_rule_"):-len(".json")])
-print(best[1])
-PY
-)
+  name=$(python3 "$(dirname "$0")/../selection/old_rule_pick.py" "$dir" dense_rule)
   if [[ ! -s $dir/${tag}_dense_$name.json ]]; then
     $mtc sweep "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 10 --seed "$base" \
       --threads 1 > /dev/null
