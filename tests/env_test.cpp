@@ -356,6 +356,35 @@ struct SpeedometerPair {
   }
 };
 
+// An image env given a vec also writes its precise state there (a precise critic's input,
+// train.critic_obs): the floats a precise env of the same config and seed observes, at
+// reset and at every step, while the frames stay those of an image env given none.
+TEST(Env, ImageEnvWritesThePreciseStateWhereAsked) {
+  env::EnvConfig img = env::default_config("ring");
+  img.warmup_steps = 50;
+  img.horizon_steps = 40;
+  env::EnvConfig pre = img;
+  pre.observation = "precise";
+  env::Env both(img, 9), frames_only(img, 9), precise(pre, 9);
+  ASSERT_EQ(both.vector_dim(), 3);
+  std::vector<uint8_t> a(84 * 84), b(84 * 84);
+  std::vector<float> va(3, -7.0f), vp(3, 7.0f);
+  both.reset(a.data(), va.data());
+  frames_only.reset(b.data(), nullptr);
+  precise.reset(nullptr, vp.data());
+  int moving = 0;
+  for (int t = 0; t < 20; ++t) {
+    ASSERT_EQ(va, vp) << "step " << t;
+    ASSERT_EQ(a, b) << "step " << t;
+    moving += vp[0] > 0.0f;
+    const float act[1] = {t < 10 ? 1.0f : -0.5f};
+    both.step(act, a.data(), va.data());
+    frames_only.step(act, b.data(), nullptr);
+    precise.step(act, nullptr, vp.data());
+  }
+  EXPECT_GT(moving, 0);  // the floats are a state, not untouched zeros
+}
+
 // observation.speedometer_mps: the view is the paper's but for its top-left 8 x 8 corner (black
 // under the mask), which shows the RV's own speed as a gray level, white at the given speed.
 TEST(Env, SpeedometerShowsTheRvSpeedInTheMaskedCorner) {

@@ -652,6 +652,49 @@ TEST(EvalEndToEnd, SharedTrunkRunTrainsAndEvaluates) {
   fs::remove_all(d);
 }
 
+// train.critic_obs: precise end to end: a pixel run whose value network sees the precise
+// state trains (the same weights on one and two threads, other weights than the CNN
+// critic's), stores the switch, and its checkpoint loads for evaluation into the same model
+// only; the switch is refused where it cannot apply.
+TEST(EvalEndToEnd, PreciseCriticRunTrainsAndEvaluates) {
+  rl::RunConfig c = tiny_config("ring", "image");
+  c.train.critic_obs = "precise";
+  c.train.envs = 2;
+  rl::check(c);
+  const std::string stem = "mtc_precise_critic_" + std::to_string(::getpid());
+  auto train = [&](const rl::RunConfig& r, int threads, const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / (stem + name);
+    fs::remove_all(d);
+    rl::TrainOptions t;
+    t.out = d.string();
+    t.progress = false;
+    t.threads = threads;
+    return std::pair{d, rl::train(r, t).weights_digest};
+  };
+  const auto [d, one] = train(c, 1, "a");
+  EXPECT_EQ(one, train(c, 2, "b").second);
+  rl::RunConfig cnn_critic = c;
+  cnn_critic.train.critic_obs = "same";
+  EXPECT_NE(one, train(cnn_critic, 1, "c").second);
+  const rl::RunConfig stored = eval::load_run(d.string());
+  EXPECT_EQ(stored.train.critic_obs, "precise");
+  const auto policy = eval::load_policy(d.string(), stored);
+  env::EnvConfig at = stored.env;
+  at.randomize_network = false;
+  eval::EvalOptions o;
+  o.rollouts = 1;
+  EXPECT_GT(eval::evaluate(stored, at, policy.get(), o).metric.mean, 0.0);
+  EXPECT_THROW(eval::load_policy(d.string(), cnn_critic), std::runtime_error);
+  for (const char* name : {"a", "b", "c"})
+    fs::remove_all(fs::temp_directory_path() / (stem + name));
+  rl::RunConfig precise_obs = c;
+  precise_obs.env.observation = "precise";
+  EXPECT_THROW(rl::check(precise_obs), std::invalid_argument);
+  rl::RunConfig shared = c;
+  shared.train.shared_trunk = true;
+  EXPECT_THROW(rl::check(shared), std::invalid_argument);
+}
+
 // The bottleneck's bars start at 1000 veh/h unless one would be hidden below it.
 TEST(EvalFigures, BottleneckAxisStartsAtZeroWhenABarIsBelow1000) {
   const fs::path dir = fs::temp_directory_path() / ("mtc_bn_fig_" + std::to_string(getpid()));

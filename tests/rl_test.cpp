@@ -121,6 +121,32 @@ TEST(Networks, SharedTrunkIsOneNetworkWithTwoHeads) {
   EXPECT_TRUE(torch::equal(v2, separate->value(x)));
 }
 
+// train.critic_obs: precise: the value network is an MLP over the precise state, the policy
+// the CNN over frames; the value's gradient stays out of the policy network.
+TEST(Networks, PreciseCriticIsAnMlpOverThePreciseState) {
+  NetSpec spec;
+  spec.model = "cnn";
+  spec.channels = 2;
+  spec.hidden = 32;
+  spec.critic_input_dim = 3;
+  ActorCritic ac = make_actor_critic(spec, 1, 0);
+  ASSERT_TRUE(ac->precise_critic());
+  auto params = ac->named_parameters();
+  EXPECT_EQ(params["vf.fc.weight"].sizes(), (std::vector<int64_t>{32, 3}));
+  EXPECT_EQ(params.find("vf.conv1.weight"), nullptr);
+  auto x = torch::rand({4, 2, kPaddedSide, kPaddedSide});
+  auto state = torch::rand({4, 3});
+  auto [mean, log_std, v] = ac->policy_and_value(x, state);
+  auto [mean1, log_std1] = ac->policy(x);
+  EXPECT_TRUE(torch::equal(mean, mean1));
+  EXPECT_TRUE(torch::equal(log_std, log_std1));
+  EXPECT_TRUE(torch::equal(v, ac->value(state)));
+  EXPECT_EQ(v.sizes(), (std::vector<int64_t>{4}));
+  ac->value(state).sum().backward();
+  EXPECT_FALSE(params["pi.conv1.weight"].grad().defined());
+  EXPECT_GT(params["vf.fc.weight"].grad().abs().sum().item<double>(), 0.0);
+}
+
 // A one-step continuous control toy: observe x ~ U(-1, 1), act a, reward -(a - x)^2.
 // The optimal policy's mean is a = x; a fresh policy (mean ~ 0, std 1) earns about -1.33.
 struct Toy {

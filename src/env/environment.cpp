@@ -252,13 +252,13 @@ void Env::observe(uint8_t* image, float* vec) {
   if (image_observation()) {
     if (cfg_.history_frames > 1) {
       observe_history(image);
-      return;
+    } else if (image) {
+      const int32_t frame = kImageSize * kImageSize;
+      for (int32_t k = 0; k < views(); ++k) render_view(k, image + k * frame);
     }
-    if (!image) return;
-    const int32_t frame = kImageSize * kImageSize;
-    for (int32_t k = 0; k < views(); ++k) render_view(k, image + k * frame);
-    return;
   }
+  // An image env writes the precise state too where asked (a value network on the precise
+  // state, train.critic_obs): the same floats a precise env of this config observes.
   if (vec) {
     precise_observation(precise_kind_, cfg_, *sc_, s_, *slots_,
                         outflow_vph(cfg_.precise_outflow_window_s), scratch_, vec);

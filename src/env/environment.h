@@ -46,7 +46,8 @@ class Env {
 
   // Starts the next episode (its network size and seed are drawn from the env's seed and
   // the episode counter), runs the warm-up and writes the first observation into whichever
-  // of image / vec the observation kind uses (the other may be null).
+  // of image / vec the observation kind uses (the other may be null). An image env given a
+  // vec writes its precise state there as well (vector_dim() floats).
   void reset(uint8_t* image, float* vec);
   // actions: num_slots values in the action's units; slots without an RV ignore theirs.
   StepResult step(const float* actions, uint8_t* image, float* vec);

@@ -93,6 +93,9 @@ CheckpointHeader run_identity(const RunConfig& cfg, const NetSpec& spec, int64_t
                 : fmt::format("{} inputs, {}-{} tanh, {} slot(s)", spec.input_dim, spec.hidden,
                               spec.hidden, slots);
   if (spec.shared_trunk) h.shape += ", value head on the policy's trunk";
+  if (spec.critic_input_dim > 0) {
+    h.shape += fmt::format(", value net over {} precise inputs", spec.critic_input_dim);
+  }
   h.shape_digest = shape_digest(model);
   h.config = to_yaml(cfg);
   return h;

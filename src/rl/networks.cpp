@@ -89,6 +89,12 @@ ActorCriticImpl::ActorCriticImpl(const NetSpec& spec, int64_t action_dim)
       normc_(vf_head_->weight, 0.01);
     }
     torch::nn::init::zeros_(vf_head_->bias);
+  } else if (spec.critic_input_dim > 0) {
+    NetSpec critic;
+    critic.model = "mlp";
+    critic.input_dim = spec.critic_input_dim;
+    critic.hidden = spec.hidden;
+    vf_ = register_module("vf", Net(critic, 1, 0.01));
   } else {
     vf_ = register_module("vf", Net(spec, 1, 0.01));
   }
@@ -136,6 +142,13 @@ std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> ActorCriticImpl::policy_
   return {mean, log_std, vf_head_->forward(h).squeeze(1)};
 }
 
+std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> ActorCriticImpl::policy_and_value(
+    const torch::Tensor& x, const torch::Tensor& critic_x) {
+  if (!precise_critic()) return policy_and_value(x);
+  auto [mean, log_std] = policy(x);
+  return {mean, log_std, value(critic_x)};
+}
+
 NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim) {
   NetSpec spec;
   spec.model = resolved_model(r);
@@ -151,6 +164,7 @@ NetSpec net_spec(const RunConfig& r, int64_t image_bytes, int64_t vector_dim) {
   spec.small_policy_head = r.train.policy_head_init == "small";
   spec.mean_init = r.train.policy_mean_init;
   spec.shared_trunk = r.train.shared_trunk;
+  if (image_bytes > 0 && r.train.critic_obs == "precise") spec.critic_input_dim = vector_dim;
   return spec;
 }
 

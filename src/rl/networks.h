@@ -5,7 +5,8 @@
 // -> the output layer (the reference's 1x1 conv). Those last two are the paper's "two fully
 // connected layers". Precise and position observations: MLP 256-256 tanh. The value
 // function is a separate network of the same shape (vf_share_layers False), or, with
-// NetSpec::shared_trunk, one more linear output on the policy's trunk.
+// NetSpec::shared_trunk, one more linear output on the policy's trunk, or, with
+// NetSpec::critic_input_dim, an MLP over the precise state (an image policy's critic).
 #include <torch/torch.h>
 
 #include <limits>
@@ -41,6 +42,9 @@ struct NetSpec {
   // vf_share_layers True, CleanRL's Atari PPO) instead of a second network: one trunk's
   // forward and backward per sample instead of two (train.shared_trunk).
   bool shared_trunk = false;
+  // > 0: the value network is an MLP (hidden-hidden tanh) over this many precise-state floats
+  // instead of a copy of the policy network over its observation (train.critic_obs: precise).
+  int64_t critic_input_dim = 0;
 };
 inline constexpr double kNoLogStdFloor = -20.0;
 
@@ -74,9 +78,15 @@ class ActorCriticImpl : public torch::nn::Module {
   ActorCriticImpl(const NetSpec& spec, int64_t action_dim);
   // Returns {mean [N, A], log_std [N, A]}.
   std::pair<torch::Tensor, torch::Tensor> policy(const torch::Tensor& x);
-  torch::Tensor value(const torch::Tensor& x);  // [N]
+  // [N]; x is the critic's input: the policy's observation, or with a precise critic the
+  // precise state [N, critic_input_dim].
+  torch::Tensor value(const torch::Tensor& x);
   // Both at once, {mean, log_std, value}: with a shared trunk, one trunk pass for the two.
   std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> policy_and_value(const torch::Tensor& x);
+  // The same where the critic has its own input (critic_x: the precise state).
+  std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> policy_and_value(
+      const torch::Tensor& x, const torch::Tensor& critic_x);
+  bool precise_critic() const { return spec_.critic_input_dim > 0; }
   int64_t action_dim() const { return action_dim_; }
   const NetSpec& spec() const { return spec_; }
   // A ceiling on the log-std from now on (train.std_ceiling_final's schedule; +inf: none).

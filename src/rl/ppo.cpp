@@ -158,7 +158,14 @@ Ppo::ShardSums Ppo::chunk_grad(const SampleBatch& b, const int64_t* idx, int64_t
   auto adv = gather_rows(b.advantages, 1, idx, n).squeeze(1);
   auto vtarg = gather_rows(b.value_targets, 1, idx, n).squeeze(1);
 
-  auto [mean_raw, log_std_raw, v_raw] = net->policy_and_value(obs);
+  // A precise critic reads the precise state stored beside the frames.
+  torch::Tensor critic_obs;
+  if (net->precise_critic()) {
+    critic_obs = gather_rows(b.vectors, b.vector_dim, idx, n);
+    if (bf16) critic_obs = critic_obs.to(torch::kBFloat16);
+  }
+  auto [mean_raw, log_std_raw, v_raw] =
+      critic_obs.defined() ? net->policy_and_value(obs, critic_obs) : net->policy_and_value(obs);
   auto mean = mean_raw.to(torch::kFloat32), log_std = log_std_raw.to(torch::kFloat32);
   auto logp = gaussian_logp(mean, log_std, actions);
   auto ratio = torch::exp(logp - logp_old);

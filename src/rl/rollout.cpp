@@ -22,9 +22,9 @@ Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double 
   if (vec.image_observation()) {
     images_.resize(n * vec.image_bytes());
     input_.resize(n * frame_channels(vec.image_bytes()) * kPaddedSide * kPaddedSide);
-  } else {
-    vectors_.resize(n * vec.vector_dim());
   }
+  // A precise critic's input: the envs write their precise state beside the frames.
+  if (!vec.image_observation() || model_->precise_critic()) vectors_.resize(n * vec.vector_dim());
   rewards_.resize(n), terminated_.resize(n), truncated_.resize(n);
   env_actions_.resize(n * a_dim_), raw_.resize(n * a_dim_), dist_.resize(n * 2 * a_dim_);
   logp_.resize(n), values_.resize(n);
@@ -91,6 +91,11 @@ torch::Tensor Rollout::input() {
   return torch::from_blob(vectors_.data(), {n_, vec_.vector_dim()}, torch::kFloat32);
 }
 
+torch::Tensor Rollout::critic_input() {
+  if (!model_->precise_critic()) return input();
+  return torch::from_blob(vectors_.data(), {n_, vec_.vector_dim()}, torch::kFloat32);
+}
+
 void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, float* raw,
                   float* dist, float* logp, float* values) {
   torch::InferenceMode guard;
@@ -130,7 +135,8 @@ void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, fl
     if (logp) logp[i] = static_cast<float>(lp);
   }
   if (values) {
-    auto v = (value_t.defined() ? value_t : value(x)).contiguous();
+    auto v = (value_t.defined() ? value_t : value(model_->precise_critic() ? critic_input() : x))
+                 .contiguous();
     std::copy_n(v.data_ptr<float>(), n_, values);
   }
 }
@@ -138,7 +144,7 @@ void Rollout::act(uint64_t noise_key, bool deterministic, float* env_actions, fl
 void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, bool deterministic,
                       SampleBatch& out, RolloutStats& stats) {
   out.resize(n_, steps, vec_.image_observation() ? vec_.image_bytes() : 0,
-             vec_.image_observation() ? 0 : vec_.vector_dim(), a_dim_);
+             vectors_.empty() ? 0 : vec_.vector_dim(), a_dim_);
   vec_.set_next_episode(first_episode);
   vec_.reset(batch_);
   stats.episodes.clear();
@@ -150,7 +156,9 @@ void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, 
       if (out.image_bytes > 0) {
         std::copy_n(images_.data() + i * out.image_bytes, out.image_bytes,
                     out.images.data() + s * out.image_bytes);
-      } else {
+      }
+      // The precise observation, or a precise critic's input beside the frames.
+      if (out.vector_dim > 0) {
         std::copy_n(vectors_.data() + i * out.vector_dim, out.vector_dim,
                     out.vectors.data() + s * out.vector_dim);
       }
@@ -182,7 +190,7 @@ void Rollout::collect(int64_t steps, uint64_t iteration, int64_t first_episode, 
   // The segment ends mid-episode wherever the last step did not end one: bootstrap there.
   {
     torch::InferenceMode guard;
-    auto v = value(input()).contiguous();
+    auto v = value(critic_input()).contiguous();
     for (int64_t i = 0; i < n_; ++i) {
       const int64_t s = i * steps + steps - 1;
       if (!out.done[s] && !out.cut[s]) {

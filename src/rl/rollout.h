@@ -54,7 +54,8 @@ class Rollout {
   void set_bootstrap_horizon(bool on) { bootstrap_horizon_ = on; }
 
  private:
-  torch::Tensor input();  // the current observations as the network's input
+  torch::Tensor input();         // the current observations as the network's input
+  torch::Tensor critic_input();  // the value network's: input(), or the precise state
   // The policy's (mean, log-std) and the value of x's rows, block by block.
   std::pair<torch::Tensor, torch::Tensor> policy(const torch::Tensor& x);
   torch::Tensor value(const torch::Tensor& x);

@@ -127,6 +127,10 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("shared_trunk", T::kBool, &t.shared_trunk, 0, 0,
       "the value function a linear head on the policy network's trunk, one trunk pass for "
       "both (false: a separate value network, the reference's vf_share_layers False)");
+  add("critic_obs", T::kChoice, &t.critic_obs, 0, 0,
+      "what the value network sees: same (the policy's observation, the reference) or precise "
+      "(image runs: the precise state through an MLP; the policy still sees only pixels)",
+      {"same", "precise"});
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
   add("std_ceiling_final", T::kDouble, &t.std_ceiling_final, 0, 1,
@@ -176,6 +180,13 @@ void check(const RunConfig& r) {
   if (r.train.standstill_start_share > 0.0 &&
       env::environment_spec(r.env.env).id != scenarios::EnvId::kRing) {
     throw std::invalid_argument("train.standstill_start_share is for the ring only");
+  }
+  if (r.train.critic_obs == "precise" && r.env.observation != "image") {
+    throw std::invalid_argument("train.critic_obs: precise is for image observations");
+  }
+  if (r.train.critic_obs == "precise" && r.train.shared_trunk) {
+    throw std::invalid_argument(
+        "train.critic_obs: precise needs a separate value network (train.shared_trunk: false)");
   }
   if (r.train.minibatch > steps_per_env(r) * r.train.envs) {
     throw std::invalid_argument("train.minibatch is larger than the train batch");

@@ -53,6 +53,12 @@ struct TrainConfig {
   // The value function a linear head on the policy network's trunk (RLlib's vf_share_layers
   // True) instead of a separate network (the reference: False). Halves the update's work.
   bool shared_trunk = false;
+  // What the value network sees: "same" (the policy's observation, the reference) or
+  // "precise" (image runs: the environment's precise state, an MLP; asymmetric actor-critic,
+  // Pinto et al. 2018). The value function exists only in training, so the policy still acts
+  // from pixels alone; the critic's regression no longer has to be learnt from pixels, and
+  // its CNN's forward and backward passes are gone (issue 13).
+  std::string critic_obs = "same";
   // > 0: a ceiling on the policy's std (normalised action units) that falls log-linearly
   // from 1 at the first iteration to this at the last, so that the late rollouts act about
   // as the mean action will in evaluation (0: none, the reference).
