@@ -12,11 +12,12 @@ namespace {
 
 // A batch of random frames and plausible PPO inputs: the update's cost does not depend on
 // the values, only on the shapes.
-rl::SampleBatch random_batch(int64_t channels, int64_t action_dim, int64_t n) {
+rl::SampleBatch random_batch(int64_t channels, int64_t action_dim, int64_t n, int64_t vector_dim) {
   rl::SampleBatch b;
-  b.resize(1, n, channels * rl::kFramePixels, 0, action_dim);
+  b.resize(1, n, channels * rl::kFramePixels, vector_dim, action_dim);
   uint32_t x = 12345;
   for (auto& p : b.images) p = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+  for (auto& v : b.vectors) v = static_cast<float>((x = x * 1664525u + 1013904223u) >> 24) / 256;
   for (int64_t i = 0; i < n; ++i) {
     b.logp[i] = -1.0f;
     b.values[i] = 0.0f;
@@ -43,7 +44,9 @@ bool strip_suffix(std::string& s, const std::string& suffix) {
 // baseline); "sharded_fp32" / "sharded_bf16" = two single-threaded shards on 2 threads with
 // the fused optimizer step (mtc's update); "sharded_bf16_torch_adam" = the bf16 shards with
 // libtorch's Adam (what the fused step saves); "sharded_fp32_shared_trunk" = mtc's fp32 update
-// with the value head on the policy's trunk (train.shared_trunk: one CNN instead of two).
+// with the value head on the policy's trunk (train.shared_trunk: one CNN instead of two);
+// "sharded_fp32_precise_critic" = the same with the value network an MLP over the ring's 3
+// precise-state floats (train.critic_obs: precise; registered for one frame, the ring).
 // A "_mb512" suffix runs the variant with the fast profile's minibatch of 512 instead of the
 // reference's 128: a minibatch's activations grow with it (with 15 channels, a shard's 256
 // padded input frames alone are 119 MB), so the per-sample cost may too. "_micro64" then
@@ -65,8 +68,10 @@ void ppo_update(benchmark::State& bs, int64_t channels, std::string variant) {
   spec.model = "cnn";
   spec.channels = channels;
   spec.shared_trunk = variant == "sharded_fp32_shared_trunk";
+  constexpr int64_t kRingPreciseDim = 3;  // the ring's headway observation
+  if (variant == "sharded_fp32_precise_critic") spec.critic_input_dim = kRingPreciseDim;
   rl::Ppo ppo(rl::make_actor_critic(spec, action_dim, 1), cfg, baseline ? 1 : 2);
-  const rl::SampleBatch b = random_batch(channels, action_dim, kBatch);
+  const rl::SampleBatch b = random_batch(channels, action_dim, kBatch, spec.critic_input_dim);
   // The baseline's shard runs on this thread; let libtorch use both cores inside it. The
   // sharded variants pin libtorch to one thread per shard themselves.
   if (baseline) at::set_num_threads(2);
@@ -94,6 +99,11 @@ void register_train_cases() {
           ->UseRealTime();
     }
   }
+  benchmark::RegisterBenchmark(
+      "ppo_update/sharded_fp32_precise_critic/c1",
+      [](benchmark::State& s) { ppo_update(s, 1, "sharded_fp32_precise_critic"); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
 }
 
 }  // namespace mtc::bench
