@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "env/config.h"
 #include "env/vec_env.h"
@@ -693,6 +694,90 @@ TEST(EvalEndToEnd, PreciseCriticRunTrainsAndEvaluates) {
   rl::RunConfig shared = c;
   shared.train.shared_trunk = true;
   EXPECT_THROW(rl::check(shared), std::invalid_argument);
+}
+
+// train.teacher_run is a text key: any one-line path, through --set and config.yaml alike;
+// an empty value is PPO's empty default; a list is not a text.
+TEST(TrainConfig, TeacherRunIsAOneLineText) {
+  rl::RunConfig r = tiny_config("ring", "image");
+  rl::apply_run_overrides(r, {"train.teacher_run=runs/teacher s0"});
+  EXPECT_EQ(r.train.teacher_run, "runs/teacher s0");
+  r.train.teacher_run = "runs/a: b #c";  // YAML's own characters, quoted by config.yaml
+  const fs::path f = fs::temp_directory_path() / ("mtc_teacher_" + std::to_string(::getpid()));
+  std::ofstream(f) << rl::to_yaml(r);
+  EXPECT_EQ(rl::load_run_config(f.string(), "ring").train.teacher_run, r.train.teacher_run);
+  rl::apply_run_overrides(r, {"train.teacher_run="});
+  EXPECT_EQ(r.train.teacher_run, "");
+  std::ofstream(f) << rl::to_yaml(r);
+  EXPECT_EQ(rl::load_run_config(f.string(), "ring").train.teacher_run, "");
+  fs::remove(f);
+  EXPECT_THROW(rl::apply_run_overrides(r, {"train.teacher_run=[a, b]"}), io::ConfigError);
+}
+
+// train.teacher_run end to end: a pixel policy distilled from a precise run trains the same
+// weights on one and two threads, its distillation loss (progress.csv's policy_loss, a sum
+// of squares) falls from the first iteration to the second, the run stores its teacher, and
+// a folder that is not a precise run of the environment is refused with its name.
+TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
+  const std::string stem = "mtc_distill_" + std::to_string(::getpid());
+  auto train = [&](const rl::RunConfig& r, int threads, const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / (stem + name);
+    fs::remove_all(d);
+    rl::TrainOptions t;
+    t.out = d.string();
+    t.progress = false;
+    t.threads = threads;
+    return std::pair{d, rl::train(r, t).weights_digest};
+  };
+  rl::RunConfig teacher = tiny_config("ring", "precise");
+  teacher.train.iterations = 2;
+  const fs::path tdir = train(teacher, 1, "t").first;
+  rl::RunConfig c = tiny_config("ring", "image");
+  c.train.teacher_run = tdir.string();
+  c.train.iterations = 2;
+  c.train.envs = 2;
+  c.train.episodes_per_batch = 2;
+  c.train.minibatch = 128;
+  c.train.eval_every = 0;
+  // Every initial mean at 0.6, where the barely trained teacher's are near 0: a loss to lose.
+  c.train.policy_head_init = "small";
+  c.train.policy_mean_init = 0.6;
+  rl::check(c);
+  const auto [d, one] = train(c, 1, "a");
+  EXPECT_EQ(one, train(c, 2, "b").second);
+  auto split_csv = [](const std::string& row) {
+    std::vector<std::string> cells;
+    std::stringstream in(row);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  std::ifstream progress(d / "progress.csv");
+  std::string line;
+  std::getline(progress, line);
+  const auto header = split_csv(line);
+  const auto col = std::find(header.begin(), header.end(), "policy_loss") - header.begin();
+  std::vector<double> loss;
+  while (std::getline(progress, line)) loss.push_back(std::stod(split_csv(line).at(col)));
+  ASSERT_EQ(loss.size(), 2u);
+  EXPECT_GT(loss[0], 0.0);
+  EXPECT_LT(loss[1], loss[0]);
+  EXPECT_EQ(eval::load_run(d.string()).train.teacher_run, tdir.string());
+  rl::RunConfig image_teacher = c;
+  image_teacher.train.teacher_run = d.string();  // an image run
+  EXPECT_THROW(train(image_teacher, 1, "c"), std::invalid_argument);
+  rl::RunConfig no_run = c;
+  no_run.train.teacher_run = (fs::temp_directory_path() / (stem + "none")).string();
+  try {
+    train(no_run, 1, "c");
+    ADD_FAILURE() << "a missing teacher was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(stem + "none"), std::string::npos) << e.what();
+  }
+  rl::RunConfig precise_student = teacher;
+  precise_student.train.teacher_run = tdir.string();
+  EXPECT_THROW(rl::check(precise_student), std::invalid_argument);
+  for (const char* name : {"t", "a", "b", "c"})
+    fs::remove_all(fs::temp_directory_path() / (stem + name));
 }
 
 // The bottleneck's bars start at 1000 veh/h unless one would be hidden below it.

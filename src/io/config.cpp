@@ -46,6 +46,8 @@ const char* type_name(ConfigField::Type t) {
       return "a pair [low, high] of numbers";
     case ConfigField::Type::kIntRange:
       return "a pair [low, high] of integers";
+    case ConfigField::Type::kText:
+      return "a text";
   }
   return "?";
 }
@@ -98,6 +100,21 @@ void assign(const YAML::Node& n, const std::string& name, const ConfigField& f) 
         throw ConfigError(
             fmt::format("{}: '{}' must be one of {}, not '{}'", where(name, n), f.key, all,
                         escape_control(v)));  // a folded YAML scalar can hold line breaks
+      }
+      *static_cast<std::string*>(f.target) = v;
+      return;
+    }
+    case T::kText: {
+      // A null value (`key:`) is the empty text; a mapping or a list is not a text.
+      if (!n.IsNull() && !n.IsScalar()) {
+        throw ConfigError(fmt::format("{}: '{}' must be a text", where(name, n), f.key));
+      }
+      const std::string v = n.IsNull() ? "" : n.Scalar();
+      for (const char c : v) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+          throw ConfigError(fmt::format("{}: '{}' must be one line, not '{}'", where(name, n),
+                                        f.key, escape_control(v)));
+        }
       }
       *static_cast<std::string*>(f.target) = v;
       return;
@@ -165,6 +182,7 @@ std::vector<std::string> value_texts(const ConfigField& f) {
     case T::kBool:
       return {*static_cast<const bool*>(f.target) ? "true" : "false"};
     case T::kChoice:
+    case T::kText:
       return {*static_cast<const std::string*>(f.target)};
     case T::kDoubleRange: {
       const auto* p = static_cast<const double*>(f.target);

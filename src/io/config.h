@@ -14,10 +14,12 @@ class ConfigError : public std::runtime_error {
 };
 
 struct ConfigField {
-  enum class Type { kDouble, kInt, kBool, kChoice, kDoubleRange, kIntRange };
+  // kText: any one-line string (a path); empty by default.
+  enum class Type { kDouble, kInt, kBool, kChoice, kDoubleRange, kIntRange, kText };
   std::string key;  // dotted path, e.g. "network.length_m"
   Type type = Type::kDouble;
-  void* target = nullptr;  // double*, int*, bool*, std::string*; ranges: two-element arrays
+  void* target =
+      nullptr;  // double*, int*, bool*, std::string* (choice, text); ranges: two-element arrays
   double min = -1e300, max = 1e300;
   std::vector<std::string> choices;  // kChoice
   std::string help;

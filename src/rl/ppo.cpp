@@ -177,15 +177,26 @@ Ppo::ShardSums Ppo::chunk_grad(const SampleBatch& b, const int64_t* idx, int64_t
   auto vf1 = (v - vtarg).pow(2);
   auto v_clipped = vpred_old + torch::clamp(v - vpred_old, -vf_clip, vf_clip);
   auto vf_loss = torch::max(vf1, (v_clipped - vtarg).pow(2));
-  auto per_sample =
-      -surrogate + kl_.coeff() * kl + cfg_.vf_coeff * vf_loss - cfg_.entropy_coeff * entropy;
+  // Distillation (train.teacher_run): the policy's outputs regressed onto the teacher's in
+  // place of the surrogate, KL and entropy terms; the value network trains as in PPO.
+  torch::Tensor distill;
+  if (!b.teacher_dist.empty()) {
+    auto target = gather_rows(b.teacher_dist, 2 * a_dim, idx, n);
+    distill = ((mean - target.narrow(1, 0, a_dim)).pow(2) +
+               (log_std - target.narrow(1, a_dim, a_dim)).pow(2))
+                  .sum(1);
+  }
+  auto per_sample = distill.defined() ? distill + cfg_.vf_coeff * vf_loss
+                                      : -surrogate + kl_.coeff() * kl + cfg_.vf_coeff * vf_loss -
+                                            cfg_.entropy_coeff * entropy;
   // Summed over the shard and divided by the minibatch: the shards' gradients add up to the
   // gradient of the minibatch mean.
   auto loss = per_sample.sum() / static_cast<double>(minibatch);
   loss.backward();
   ShardSums out;
   out.total = per_sample.sum().item<double>();
-  out.policy = (-surrogate).sum().item<double>();
+  // progress.csv's policy_loss: the distillation loss when distilling.
+  out.policy = (distill.defined() ? distill : -surrogate).sum().item<double>();
   out.vf = vf_loss.sum().item<double>();
   out.kl = kl.sum().item<double>();
   out.entropy = entropy.sum().item<double>();

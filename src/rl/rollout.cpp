@@ -9,7 +9,8 @@
 namespace mtc::rl {
 
 Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double action_high,
-                 uint64_t seed, int64_t first_env, int64_t total_envs, int blocks)
+                 uint64_t seed, int64_t first_env, int64_t total_envs, int blocks,
+                 bool precise_state)
     : vec_(vec),
       model_(std::move(model)),
       low_(action_low),
@@ -23,8 +24,11 @@ Rollout::Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double 
     images_.resize(n * vec.image_bytes());
     input_.resize(n * frame_channels(vec.image_bytes()) * kPaddedSide * kPaddedSide);
   }
-  // A precise critic's input: the envs write their precise state beside the frames.
-  if (!vec.image_observation() || model_->precise_critic()) vectors_.resize(n * vec.vector_dim());
+  // A precise critic's input or a teacher's: the envs write their precise state beside the
+  // frames.
+  if (!vec.image_observation() || model_->precise_critic() || precise_state) {
+    vectors_.resize(n * vec.vector_dim());
+  }
   rewards_.resize(n), terminated_.resize(n), truncated_.resize(n);
   env_actions_.resize(n * a_dim_), raw_.resize(n * a_dim_), dist_.resize(n * 2 * a_dim_);
   logp_.resize(n), values_.resize(n);

@@ -29,8 +29,11 @@ class Rollout {
   // of them, docs/distributed.md), so that its action noise is that env's. blocks
   // (train.rollout_blocks): the forward passes run over blocks [b E / blocks, (b + 1) E /
   // blocks) of the E = total_envs envs, one pass each; vec's envs must be whole blocks.
+  // precise_state: image envs also write their precise state into the batch's vectors (a
+  // precise critic's input does that anyway; distillation's teacher reads it).
   Rollout(env::VecEnv& vec, ActorCritic model, double action_low, double action_high, uint64_t seed,
-          int64_t first_env = 0, int64_t total_envs = 0, int blocks = 1);
+          int64_t first_env = 0, int64_t total_envs = 0, int blocks = 1,
+          bool precise_state = false);
 
   // Resets every env into episode `first_episode` of its own seed stream (so an
   // iteration's data depends only on the iteration, not on what ran before), then runs

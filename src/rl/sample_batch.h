@@ -25,6 +25,9 @@ struct SampleBatch {
   std::vector<float> next_values;    // [size] V(s_{t+1}) where cut
   std::vector<float> advantages;     // [size]
   std::vector<float> value_targets;  // [size]
+  // [size, 2A] distillation's targets, the teacher's means then log-stds (rl/teacher.h);
+  // empty: PPO's update.
+  std::vector<float> teacher_dist;
 
   int64_t size() const { return envs * steps; }
   void resize(int64_t n_envs, int64_t n_steps, int64_t img_bytes, int64_t vec_dim,

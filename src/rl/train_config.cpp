@@ -131,6 +131,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "what the value network sees: same (the policy's observation, the reference) or precise "
       "(image runs: the precise state through an MLP; the policy still sees only pixels)",
       {"same", "precise"});
+  add("teacher_run", T::kText, &t.teacher_run, 0, 0,
+      "a precise run's folder: distil its policy into this image policy on the states this one "
+      "visits (DAgger) instead of PPO (empty: PPO)");
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
   add("std_ceiling_final", T::kDouble, &t.std_ceiling_final, 0, 1,
@@ -183,6 +186,9 @@ void check(const RunConfig& r) {
   }
   if (r.train.critic_obs == "precise" && r.env.observation != "image") {
     throw std::invalid_argument("train.critic_obs: precise is for image observations");
+  }
+  if (!r.train.teacher_run.empty() && r.env.observation != "image") {
+    throw std::invalid_argument("train.teacher_run: distillation is into image policies");
   }
   if (r.train.critic_obs == "precise" && r.train.shared_trunk) {
     throw std::invalid_argument(

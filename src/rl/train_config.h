@@ -59,6 +59,12 @@ struct TrainConfig {
   // from pixels alone; the critic's regression no longer has to be learnt from pixels, and
   // its CNN's forward and backward passes are gone (issue 13).
   std::string critic_obs = "same";
+  // Non-empty: distillation instead of PPO (issue 13). The folder of a precise run of the
+  // same environment (its best.pt, else checkpoint.pt) is the teacher; each iteration rolls
+  // out this run's image policy (DAgger: the states the student visits), labels every state
+  // with the teacher's mean and log-std from the precise state, and regresses the policy's
+  // outputs onto them (squared error) instead of PPO's surrogate; the value net still trains.
+  std::string teacher_run;
   // > 0: a ceiling on the policy's std (normalised action units) that falls log-linearly
   // from 1 at the first iteration to this at the last, so that the late rollouts act about
   // as the mean action will in evaluation (0: none, the reference).

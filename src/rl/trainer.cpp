@@ -25,6 +25,7 @@
 #include "rl/ppo.h"
 #include "rl/rollout.h"
 #include "rl/run_folder.h"
+#include "rl/teacher.h"
 #include "rl/train_log.h"
 
 namespace mtc::rl {
@@ -91,6 +92,7 @@ struct Session {
   std::string select;  // what the evaluations and best.pt rank by
   CheckpointMeta meta;
   ProcessGroup* group = nullptr;  // null: one process
+  Teacher* teacher = nullptr;     // distillation's (train.teacher_run); null: PPO
   SampleBatch mine;               // with a group: this rank's slice of the rollout
   bool lead() const { return !group || group->rank() == 0; }
 };
@@ -116,6 +118,7 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
     gather_batch(*s.group, s.cfg.train.envs, s.mine, batch);
     episodes = gather_episodes(*s.group, episodes);
   }
+  if (s.teacher) s.teacher->label(batch);
   const auto t1 = std::chrono::steady_clock::now();
   s.ppo.compute_advantages(batch);
   const double lr = scheduled_lr(s.cfg.train, it);
@@ -249,6 +252,10 @@ void check_world(const RunConfig& cfg, int world) {
     throw std::invalid_argument("training on the " + cfg.train.engine +
                                 " engine runs in one process (no --nproc)");
   }
+  if (!cfg.train.teacher_run.empty()) {
+    throw std::invalid_argument(
+        "distillation (train.teacher_run) runs in one process (no --nproc)");
+  }
   if (cfg.train.envs < world) {
     throw std::invalid_argument(
         fmt::format("{} processes need at least {} rollout envs (have train.envs {})", world, world,
@@ -332,9 +339,14 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
   Ppo ppo(make_actor_critic(spec, vec.num_slots(), static_cast<uint64_t>(cfg.train.seed)),
           cfg.train, opt.threads);
   if (group) ppo.set_group(group);
+  std::unique_ptr<Teacher> teacher;
+  if (!cfg.train.teacher_run.empty()) {
+    teacher =
+        std::make_unique<Teacher>(cfg.train.teacher_run, cfg, vec.vector_dim(), vec.num_slots());
+  }
   Rollout rollout(vec, ppo.model(), cfg.env.action_range[0], cfg.env.action_range[1],
                   static_cast<uint64_t>(cfg.train.seed), slice.first, cfg.train.envs,
-                  cfg.train.rollout_blocks);
+                  cfg.train.rollout_blocks, teacher != nullptr);
   rollout.set_bootstrap_horizon(cfg.train.bootstrap_horizon);
   Evaluation eval(cfg, ppo.model(), opt.threads, lead);
   const CheckpointHeader identity = run_identity(cfg, spec, vec.num_slots(), ppo.model());
@@ -352,7 +364,8 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
         lead ? checkpoint_bytes(ppo, st.meta, identity) : std::string(), "start state broadcast");
     if (!lead) st.meta = load_checkpoint_bytes(state, "rank 0's start state", ppo);
   }
-  Session s{cfg, opt, files, vec, ppo, rollout, eval, identity, metric, select, st.meta, group, {}};
+  Session s{cfg,      opt,    files,  vec,     ppo,   rollout,       eval,
+            identity, metric, select, st.meta, group, teacher.get(), {}};
   return run_session(s, git_rev, spec.model);
 }
 

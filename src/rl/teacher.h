@@ -1,0 +1,34 @@
+#pragma once
+// Distillation's teacher (train.teacher_run, issue 13): a trained precise-state policy that
+// labels the states an image policy visits with its own action distribution. From precise
+// state PPO converges to the ring's wave-damping behaviour on almost every seed, from
+// pixels it does not (results/ring_seeds/README.md); regressing the pixel policy onto the
+// precise one asks whether the CNN can represent that behaviour when it is told what to do.
+#include <string>
+
+#include "rl/networks.h"
+#include "rl/sample_batch.h"
+#include "rl/train_config.h"
+
+namespace mtc::rl {
+
+class Teacher {
+ public:
+  // run_dir: a precise run of the student's environment; its best.pt (the selected policy),
+  // else its checkpoint.pt. vector_dim and action_dim: the student's envs' precise state and
+  // slots, which the teacher's network must fit. Throws one line naming the folder.
+  Teacher(const std::string& run_dir, const RunConfig& student, int64_t vector_dim,
+          int64_t action_dim);
+
+  // Fills b.teacher_dist [size, 2A] with the teacher's means and log-stds on b.vectors.
+  void label(SampleBatch& b);
+
+  const std::string& checkpoint() const { return checkpoint_; }
+  ActorCritic& model() { return model_; }
+
+ private:
+  ActorCritic model_{nullptr};
+  std::string checkpoint_;
+};
+
+}  // namespace mtc::rl
