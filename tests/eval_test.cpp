@@ -451,6 +451,26 @@ TEST(EvalRecipes, TodaysDeviations) {
   }
 }
 
+// A recipe's train.teacher_obs: precise becomes, in each seed's image run, teacher_run = the
+// precise run of that seed in reproduce's folder; the precise runs stay PPO, and a precise
+// recipe cannot name a teacher.
+TEST(EvalReproduce, TeacherObsNamesThePreciseRunOfTheSameSeed) {
+  const fs::path d = fs::temp_directory_path() / ("mtc_teacher_obs_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "ring-image.yaml") << "env: ring\ntrain:\n  teacher_obs: precise\n";
+  eval::ReproduceOptions o;
+  o.recipes = d.string();
+  o.out = (d / "out").string();
+  const rl::RunConfig c = eval::reproduce_run_config(o, "ring", "image", 2);
+  EXPECT_EQ(c.train.teacher_obs, "precise");
+  EXPECT_EQ(fs::path(c.train.teacher_run), d / "out" / "runs" / "ring-precise-s2");
+  EXPECT_EQ(eval::teacher_dir(o, "ring", 2), d / "out" / "runs" / "ring-precise-s2");
+  EXPECT_TRUE(eval::reproduce_run_config(o, "ring", "precise", 2).train.teacher_run.empty());
+  std::ofstream(d / "ring-precise.yaml") << "env: ring\ntrain:\n  teacher_obs: precise\n";
+  EXPECT_THROW(eval::reproduce_run_config(o, "ring", "precise", 2), std::invalid_argument);
+  fs::remove_all(d);
+}
+
 TEST(EvalRecipes, BadKeysFailWithFileAndLine) {
   const fs::path d = fs::temp_directory_path() / ("mtc_recipes_" + std::to_string(::getpid()));
   fs::create_directories(d);
@@ -776,6 +796,15 @@ TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
   rl::RunConfig precise_student = teacher;
   precise_student.train.teacher_run = tdir.string();
   EXPECT_THROW(rl::check(precise_student), std::invalid_argument);
+  rl::RunConfig unresolved = c;  // a recipe's teacher_obs, which only reproduce resolves
+  unresolved.train.teacher_run.clear();
+  unresolved.train.teacher_obs = "precise";
+  try {
+    train(unresolved, 1, "c");
+    ADD_FAILURE() << "train.teacher_obs without train.teacher_run was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("train.teacher_run"), std::string::npos) << e.what();
+  }
   for (const char* name : {"t", "a", "b", "c"})
     fs::remove_all(fs::temp_directory_path() / (stem + name));
 }

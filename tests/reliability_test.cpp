@@ -297,6 +297,19 @@ TEST(RunFlags, ResumeRefusesContradictionsAndAppliesIterations) {
   refused(g, "--profile paper contradicts the run");
   g.profile = "", g.set = {"train.lr=1"};
   refused(g, "--set train.lr=1 contradicts the run: train.lr is 0.0002 in the run, 1 asked");
+  // A run made with --config and other flags resumes with the same command line; the file
+  // alone (image observations, no profile) is not what the run was made with.
+  const fs::path file = fs::temp_directory_path() / ("mtc_resume_cfg_" + std::to_string(getpid()));
+  std::ofstream(file) << "env: ring\nreward:\n  speed_weight: 0.5\n";
+  rl::RunFlags with_file = make;
+  with_file.config = file.string();
+  const rl::RunConfig from_file = rl::new_run_config(with_file);
+  with_file.iterations = 9;
+  EXPECT_EQ(rl::resumed_run_config(from_file, with_file).train.iterations, 9);
+  std::ofstream(file) << "env: ring\nreward:\n  speed_weight: 0.7\n";  // the file edited since
+  const std::string e = error_of([&] { rl::resumed_run_config(from_file, with_file); });
+  EXPECT_NE(e.find("reward.speed_weight is 0.5 in the run, 0.7 asked"), std::string::npos) << e;
+  fs::remove(file);
 }
 
 TEST(CsvMerge, AFilteredRunReplacesOnlyItsRows) {

@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include "env/config.h"
 #include "env/env_spec.h"
@@ -89,7 +92,14 @@ rl::RunConfig reproduce_run_config(const ReproduceOptions& o, const std::string&
   cfg.train.iterations = o.iterations > 0 ? o.iterations : budget_iterations(o.budget, env, obs);
   cfg.train.seed = seed;
   rl::apply_run_overrides(cfg, o.set);
+  if (cfg.train.teacher_obs != "none" && cfg.train.teacher_run.empty()) {
+    cfg.train.teacher_run = teacher_dir(o, env, seed).string();
+  }
   return cfg;
+}
+
+fs::path teacher_dir(const ReproduceOptions& o, const std::string& env, int seed) {
+  return fs::path(o.out) / "runs" / seed_run_name(env, "precise", seed);
 }
 
 std::string policy_checkpoint(const fs::path& run_dir) {
@@ -116,6 +126,7 @@ struct Pipeline {
   int seeds = 1;
   bool transfer = false;
   Stage st;
+  int world = 1;  // ranks sharing the runs (--nproc / --group)
 };
 
 EvalOptions eval_options(const ReproduceOptions& o) {
@@ -186,12 +197,33 @@ void refuse_other_config(const Job& j, const rl::RunConfig& cfg) {
   if (!fs::exists(file)) return;
   const io::YamlDifference d =
       io::first_yaml_difference(rl::to_yaml(rl::load_run_config(file.string())),
-                                rl::to_yaml(rl::saved_config(cfg)), {"train.iterations"});
+                                rl::to_yaml(rl::saved_config(cfg)),
+                                {"train.iterations", "train.teacher_run"});
   if (d.key.empty()) return;
   throw std::invalid_argument(fmt::format(
       "reproduce: {} was trained with {} = {}, but the budget and recipe now give {}; move the "
       "run folder away to train it again",
       j.dir.string(), d.key, d.a, d.b));
+}
+
+// A distilled run's teacher is the precise job of its seed, which comes before it in the job
+// list (all_jobs): done by now in one process; with several ranks another rank may still be
+// training it, so this one waits (the teacher's job never waits on anything).
+void await_teacher(Pipeline& p, const Job& j, const std::string& teacher) {
+  const int need = reproduce_run_config(p.o, j.env, "precise", j.seed).train.iterations;
+  const auto ready = [&] {
+    const auto s = read_train_summary(teacher);
+    return s && s->iterations >= need;
+  };
+  if (ready()) return;
+  if (p.world <= 1) {
+    throw std::runtime_error(fmt::format(
+        "reproduce: {} distils from {}, which has not finished its {} iterations", j.dir.string(),
+        teacher, need));
+  }
+  fmt::print(stderr, "reproduce {}waiting for the teacher {} (another rank trains it)\n", p.st.who,
+             teacher);
+  while (!ready()) std::this_thread::sleep_for(std::chrono::seconds(5));
 }
 
 // Trains (or continues, or skips) one training seed of (env, obs): its summary.
@@ -203,6 +235,7 @@ std::optional<TrainSummary> train_run(Pipeline& p, const Job& j) {
   p.st.say(fmt::format("train {} {} seed {} ({} iterations, {} profile){}", j.env, j.obs, j.seed,
                        cfg.train.iterations, cfg.train.profile, trained ? ": done, skipped" : ""));
   if (trained) return before;
+  if (cfg.train.teacher_obs != "none") await_teacher(p, j, cfg.train.teacher_run);
   rl::TrainOptions t;
   t.out = j.dir.string();
   t.resume = fs::exists(j.dir / "config.yaml");
@@ -481,11 +514,18 @@ std::vector<std::string> chosen_envs(const ReproduceOptions& o) {
   return envs;
 }
 
-// Every (env, obs, seed) run of the chosen environments, in report order.
+// Every (env, obs, seed) run of the chosen environments, in report order, except that an
+// environment whose image runs distil from its precise runs (train.teacher_obs) has those
+// first: the teachers.
 std::vector<Job> all_jobs(const Pipeline& p, const std::vector<std::string>& envs) {
   std::vector<Job> jobs;
   for (const std::string& e : envs) {
-    for (const std::string& obs : observations_for(e)) {
+    std::vector<std::string> order = observations_for(e);
+    if (reproduce_run_config(p.o, e, "image", 0).train.teacher_obs == "precise") {
+      std::stable_partition(order.begin(), order.end(),
+                            [](const std::string& obs) { return obs == "precise"; });
+    }
+    for (const std::string& obs : order) {
       for (int s = 0; s < p.seeds; ++s)
         jobs.push_back({e, obs, s, p.runs / seed_run_name(e, obs, s)});
     }
@@ -542,6 +582,7 @@ void reproduce(const ReproduceOptions& o) {
   std::vector<std::optional<RunOutcome>> done(jobs.size());
   const int per_job = sumo ? 3 : 2;
   rl::WorkQueue queue(o.group, "reproduce-runs");
+  p.world = queue.world();
   if (queue.world() > 1) p.st.who = fmt::format("rank {}: ", queue.rank());
   p.st.n = static_cast<int>(jobs.size()) * per_job + static_cast<int>(envs.size());
   for (int64_t k; !o.report_only && (k = queue.claim(static_cast<int64_t>(jobs.size()))) >= 0;) {

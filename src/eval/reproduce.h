@@ -65,9 +65,12 @@ bool budget_transfer(const std::string& budget);
 // Observation kinds reproduce trains for env (ring: image, precise, position).
 std::vector<std::string> observations_for(const std::string& env);
 // The run config reproduce trains (env, obs) with for training seed `seed`: the env's
-// config, the budget's profile, its iterations, the recipe file, --iterations, --set.
+// config, the budget's profile, its iterations, the recipe file, --iterations, --set; a
+// recipe's train.teacher_obs: precise resolved into teacher_run = teacher_dir(o, env, seed).
 rl::RunConfig reproduce_run_config(const ReproduceOptions& o, const std::string& env,
                                    const std::string& obs, int seed);
+// <out>/runs/<env>-precise-s<seed>: a distilled image run's teacher.
+std::filesystem::path teacher_dir(const ReproduceOptions& o, const std::string& env, int seed);
 // The checkpoint file of a run folder that reproduce evaluates: best.pt if present.
 std::string policy_checkpoint(const std::filesystem::path& run_dir);
 

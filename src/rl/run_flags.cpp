@@ -116,12 +116,6 @@ RunConfig resumed_run_config(const RunConfig& stored, const RunFlags& f) {
   refuse_set_against_flags(f);
   const std::string profile = profile_of(f);
   const std::string how = "; a resumed run keeps its config (only --iterations may change)";
-  if (!f.config.empty()) {
-    RunFlags only_config;
-    only_config.env = stored.env.env, only_config.config = f.config;
-    const std::string d = differs(stored, new_run_config(only_config));
-    if (!d.empty()) throw std::invalid_argument("--config " + f.config + ": " + d + how);
-  }
   RunConfig c = stored;
   for (const auto& [flag, apply] : steps_of(f, profile)) {
     RunConfig alone = stored;  // each flag against the run, so the message names the flag
@@ -129,6 +123,14 @@ RunConfig resumed_run_config(const RunConfig& stored, const RunFlags& f) {
     const std::string d = differs(stored, alone);
     if (!d.empty()) throw std::invalid_argument(flag + " contradicts the run: " + d + how);
     apply(c);
+  }
+  if (!f.config.empty()) {
+    // The file as the command line applies it: repeating the command that made the run
+    // (--obs, --profile, --set with --config) is no contradiction.
+    RunFlags as_new = f;
+    as_new.env = stored.env.env;
+    const std::string d = differs(stored, new_run_config(as_new));
+    if (!d.empty()) throw std::invalid_argument("--config " + f.config + ": " + d + how);
   }
   check(c);
   if (c.train.iterations != stored.train.iterations && stored.train.lr_schedule == "linear") {

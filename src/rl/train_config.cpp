@@ -134,6 +134,10 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
   add("teacher_run", T::kText, &t.teacher_run, 0, 0,
       "a precise run's folder: distil its policy into this image policy on the states this one "
       "visits (DAgger) instead of PPO (empty: PPO)");
+  add("teacher_obs", T::kChoice, &t.teacher_obs, 0, 0,
+      "precise: `mtc reproduce` distils from the precise run of the same environment and seed, "
+      "which it trains first (sets teacher_run); none: teacher_run alone decides",
+      {"none", "precise"});
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
   add("std_ceiling_final", T::kDouble, &t.std_ceiling_final, 0, 1,
@@ -187,7 +191,8 @@ void check(const RunConfig& r) {
   if (r.train.critic_obs == "precise" && r.env.observation != "image") {
     throw std::invalid_argument("train.critic_obs: precise is for image observations");
   }
-  if (!r.train.teacher_run.empty() && r.env.observation != "image") {
+  if ((!r.train.teacher_run.empty() || r.train.teacher_obs != "none") &&
+      r.env.observation != "image") {
     throw std::invalid_argument("train.teacher_run: distillation is into image policies");
   }
   if (r.train.critic_obs == "precise" && r.train.shared_trunk) {

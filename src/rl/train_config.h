@@ -65,6 +65,10 @@ struct TrainConfig {
   // with the teacher's mean and log-std from the precise state, and regresses the policy's
   // outputs onto them (squared error) instead of PPO's surrogate; the value net still trains.
   std::string teacher_run;
+  // "precise": `mtc reproduce` trains the precise run of the same environment and training
+  // seed first and sets teacher_run to its folder (a recipe cannot know that path); "none":
+  // teacher_run alone decides. `mtc train` needs teacher_run given with it.
+  std::string teacher_obs = "none";
   // > 0: a ceiling on the policy's std (normalised action units) that falls log-linearly
   // from 1 at the first iteration to this at the last, so that the late rollouts act about
   // as the mean action will in evaluation (0: none, the reference).

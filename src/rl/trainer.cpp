@@ -246,6 +246,16 @@ TrainResult run_session(Session& s, const std::string& git_rev, const std::strin
 
 namespace {
 
+// A recipe's teacher_obs names the teacher that `mtc reproduce` resolves; a run cannot.
+void check_teacher(const RunConfig& cfg) {
+  if (cfg.train.teacher_obs != "none" && cfg.train.teacher_run.empty()) {
+    throw std::invalid_argument(
+        "train.teacher_obs: precise distils from the precise run that `mtc reproduce` trains "
+        "first; with `mtc train`, train a precise run and give its folder as "
+        "train.teacher_run (--set train.teacher_run=DIR)");
+  }
+}
+
 // What a distributed run needs beyond a one-process run's checks.
 void check_world(const RunConfig& cfg, int world) {
   if (cfg.train.engine != "native") {
@@ -316,6 +326,7 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
     lock = lock_folder(opt, files);
     cfg = resolve_config(cfg_in, opt, files);
     check(cfg);
+    check_teacher(cfg);
     check_engine(cfg, opt);
     if (group) check_world(cfg, group->world());
     git_rev = io::git_revision();  // of the code that starts the run
