@@ -737,7 +737,8 @@ TEST(TrainConfig, TeacherRunIsAOneLineText) {
 // train.teacher_run end to end: a pixel policy distilled from a precise run trains the same
 // weights on one and two threads, its distillation loss (progress.csv's policy_loss, a sum
 // of squares) falls from the first iteration to the second, the run stores its teacher, and
-// a folder that is not a precise run of the environment is refused with its name.
+// a folder that is not a precise run of the environment is refused with its name; without
+// best.pt (train.keep_best: false) the same weights and evaluations, the last checkpoint selected.
 TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
   const std::string stem = "mtc_distill_" + std::to_string(::getpid());
   auto train = [&](const rl::RunConfig& r, int threads, const std::string& name) {
@@ -796,6 +797,27 @@ TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
   rl::RunConfig precise_student = teacher;
   precise_student.train.teacher_run = tdir.string();
   EXPECT_THROW(rl::check(precise_student), std::invalid_argument);
+  // train.keep_best: false trains the same weights with the same evaluations logged, and
+  // leaves no best.pt, so the run's selected policy is its last checkpoint.
+  rl::RunConfig evaluated = c;
+  evaluated.train.eval_every = 1;
+  evaluated.train.eval_envs = 1;
+  const auto [with_best, best_digest] = train(evaluated, 1, "e");
+  evaluated.train.keep_best = false;
+  const auto [without_best, last_digest] = train(evaluated, 1, "f");
+  EXPECT_EQ(best_digest, last_digest);
+  EXPECT_TRUE(fs::exists(with_best / "best.pt"));
+  EXPECT_FALSE(fs::exists(without_best / "best.pt"));
+  EXPECT_EQ(eval::policy_checkpoint(without_best), "checkpoint.pt");
+  std::ifstream a(with_best / "progress.csv"), b(without_best / "progress.csv");
+  std::string ra, rb;
+  std::getline(a, ra), std::getline(b, rb);
+  while (std::getline(a, ra) && std::getline(b, rb)) {
+    const auto ca = split_csv(ra), cb = split_csv(rb);
+    const auto e = std::find(header.begin(), header.end(), "eval_metric_mean") - header.begin();
+    EXPECT_FALSE(ca.at(e).empty());
+    EXPECT_EQ(ca.at(e), cb.at(e));
+  }
   rl::RunConfig unresolved = c;  // a recipe's teacher_obs, which only reproduce resolves
   unresolved.train.teacher_run.clear();
   unresolved.train.teacher_obs = "precise";
@@ -805,7 +827,7 @@ TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("train.teacher_run"), std::string::npos) << e.what();
   }
-  for (const char* name : {"t", "a", "b", "c"})
+  for (const char* name : {"t", "a", "b", "c", "e", "f"})
     fs::remove_all(fs::temp_directory_path() / (stem + name));
 }
 

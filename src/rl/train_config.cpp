@@ -58,6 +58,9 @@ void add_evaluation_fields(const TrainFields& add, TrainConfig& t) {
       "evaluation setting");
   add("keep_eval_checkpoints", T::kBool, &t.keep_eval_checkpoints, 0, 0,
       "keep each evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt");
+  add("keep_best", T::kBool, &t.keep_best, 0, 0,
+      "write best.pt, the checkpoint of the highest evaluation (false: none, so the selected "
+      "policy is the last checkpoint; the evaluations are still logged)");
 }
 
 // How the SGD passes compute (the results depend on these, not on --threads).

@@ -124,6 +124,10 @@ struct TrainConfig {
   // Keep every evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt (for studies of
   // the selection rule: each can be evaluated afterwards with mtc eval --checkpoint).
   bool keep_eval_checkpoints = false;
+  // false: no best.pt, so the run's selected policy (reproduce's, scripts/run.sh's) is its
+  // last checkpoint; the evaluations still run and are logged. For distillation, whose
+  // checkpoints all score about the same at the one evaluation length (issue 13).
+  bool keep_best = true;
   int seed = 0;
 };
 
