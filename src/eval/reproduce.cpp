@@ -3,14 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <stdexcept>
-#include <thread>
 
 #include "env/config.h"
 #include "env/env_spec.h"
@@ -126,7 +124,7 @@ struct Pipeline {
   int seeds = 1;
   bool transfer = false;
   Stage st;
-  int world = 1;  // ranks sharing the runs (--nproc / --group)
+  rl::WorkQueue* queue = nullptr;  // the ranks sharing the runs (--nproc / --group)
 };
 
 EvalOptions eval_options(const ReproduceOptions& o) {
@@ -208,7 +206,8 @@ void refuse_other_config(const Job& j, const rl::RunConfig& cfg) {
 
 // A distilled run's teacher is the precise job of its seed, which comes before it in the job
 // list (all_jobs): done by now in one process; with several ranks another rank may still be
-// training it, so this one waits (the teacher's job never waits on anything).
+// training it, so this one waits (the teacher's job never waits on anything), and fails
+// naming a rank that dies meanwhile.
 void await_teacher(Pipeline& p, const Job& j, const std::string& teacher) {
   const int need = reproduce_run_config(p.o, j.env, "precise", j.seed).train.iterations;
   const auto ready = [&] {
@@ -216,14 +215,14 @@ void await_teacher(Pipeline& p, const Job& j, const std::string& teacher) {
     return s && s->iterations >= need;
   };
   if (ready()) return;
-  if (p.world <= 1) {
+  if (p.queue->world() <= 1) {
     throw std::runtime_error(fmt::format(
         "reproduce: {} distils from {}, which has not finished its {} iterations", j.dir.string(),
         teacher, need));
   }
   fmt::print(stderr, "reproduce {}waiting for the teacher {} (another rank trains it)\n", p.st.who,
              teacher);
-  while (!ready()) std::this_thread::sleep_for(std::chrono::seconds(5));
+  p.queue->wait_until(ready, "the teacher " + teacher);
 }
 
 // Trains (or continues, or skips) one training seed of (env, obs): its summary.
@@ -582,7 +581,7 @@ void reproduce(const ReproduceOptions& o) {
   std::vector<std::optional<RunOutcome>> done(jobs.size());
   const int per_job = sumo ? 3 : 2;
   rl::WorkQueue queue(o.group, "reproduce-runs");
-  p.world = queue.world();
+  p.queue = &queue;
   if (queue.world() > 1) p.st.who = fmt::format("rank {}: ", queue.rank());
   p.st.n = static_cast<int>(jobs.size()) * per_job + static_cast<int>(envs.size());
   for (int64_t k; !o.report_only && (k = queue.claim(static_cast<int64_t>(jobs.size()))) >= 0;) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <functional>
 #include <stdexcept>
 
 namespace mtc::rl {
@@ -62,28 +63,73 @@ void WorkQueue::put(int64_t k, const std::string& result) {
   group_->store_set(key("result", k), result);
 }
 
+namespace {
+
+// Each rank's heartbeat as last seen while waiting: a rank whose beat has not changed for
+// the job's timeout is dead or hung.
+class BeatWatch {
+ public:
+  BeatWatch(ProcessGroup& g, std::function<std::string(int)> alive_key)
+      : g_(g), key_(std::move(alive_key)), beat_(static_cast<size_t>(g.world())),
+        seen_(static_cast<size_t>(g.world()), Clock::now()) {}
+  // Throws `message(r)` once rank r's heartbeat has been still for the timeout.
+  void check(int r, const std::function<std::string(int)>& message) {
+    const std::string b = g_.store_get(key_(r)).value_or("");
+    if (b != beat_[static_cast<size_t>(r)]) {
+      beat_[static_cast<size_t>(r)] = b;
+      seen_[static_cast<size_t>(r)] = Clock::now();
+    } else if (seconds_since(seen_[static_cast<size_t>(r)]) > g_.timeout_s()) {
+      throw std::runtime_error(message(r));
+    }
+  }
+
+ private:
+  ProcessGroup& g_;
+  std::function<std::string(int)> key_;
+  std::vector<std::string> beat_;
+  std::vector<Clock::time_point> seen_;
+};
+
+}  // namespace
+
 void WorkQueue::wait_for(const std::string& what) {
   const int world = group_->world();
-  std::vector<std::string> beat(static_cast<size_t>(world));
-  std::vector<Clock::time_point> seen(static_cast<size_t>(world), Clock::now());
+  BeatWatch watch(*group_, [this](int r) { return key("alive", r); });
+  const auto message = [&](int r) {
+    return fmt::format(
+        "rank {} of {}: rank {} stopped its heartbeat for {:.0f} s before finishing its share "
+        "of {}: died or hung",
+        group_->rank(), world, r, group_->timeout_s(), name_);
+  };
   for (;;) {
     bool all = true;
     for (int r = 0; r < world; ++r) {
       if (group_->store_get(key(what, r))) continue;
       all = false;
-      const std::string b = group_->store_get(key("alive", r)).value_or("");
-      if (b != beat[static_cast<size_t>(r)]) {
-        beat[static_cast<size_t>(r)] = b;
-        seen[static_cast<size_t>(r)] = Clock::now();
-      } else if (seconds_since(seen[static_cast<size_t>(r)]) > group_->timeout_s()) {
-        throw std::runtime_error(fmt::format(
-            "rank {} of {}: rank {} stopped its heartbeat for {:.0f} s before finishing its share "
-            "of {}: died or hung",
-            group_->rank(), world, r, group_->timeout_s(), name_));
-      }
+      watch.check(r, message);
     }
     if (all) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+}
+
+void WorkQueue::wait_until(const std::function<bool()>& ready, const std::string& what) {
+  if (!group_) {
+    if (!ready()) throw std::logic_error("wait_until in one process: " + what + " never comes");
+    return;
+  }
+  const int world = group_->world();
+  BeatWatch watch(*group_, [this](int r) { return key("alive", r); });
+  const auto message = [&](int r) {
+    return fmt::format("rank {} of {}: rank {} stopped its heartbeat for {:.0f} s while this rank "
+                       "waited for {}: died or hung",
+                       group_->rank(), world, r, group_->timeout_s(), what);
+  };
+  while (!ready()) {
+    for (int r = 0; r < world; ++r) {
+      if (r != group_->rank()) watch.check(r, message);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
 }
 

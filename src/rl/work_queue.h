@@ -11,6 +11,7 @@
 // dead or hung. (mtc's own --nproc launcher notices a dead rank at once and ends the job.)
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -41,6 +42,10 @@ class WorkQueue {
   // strings for jobs without one), in job order; other ranks an empty vector. Throws one
   // line naming a rank whose heartbeat stopped.
   std::vector<std::string> finish(int64_t n);
+  // Polls ready() until it holds (e.g. a file that another rank's job writes), throwing one
+  // line naming a rank whose heartbeat stopped meanwhile: it may be the one that would have
+  // made it hold. `what` names the wait in that line. One process: ready() must hold.
+  void wait_until(const std::function<bool()>& ready, const std::string& what);
 
  private:
   std::string key(const std::string& what, int64_t i) const;
