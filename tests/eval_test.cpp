@@ -22,6 +22,7 @@
 #include "eval/run_outcome.h"
 #include "eval/seeds.h"
 #include "io/config.h"
+#include "rl/teacher.h"
 #include "rl/trainer.h"
 #include "sim/state.h"
 
@@ -819,6 +820,31 @@ TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
     const auto e = std::find(header.begin(), header.end(), "eval_metric_mean") - header.begin();
     EXPECT_FALSE(ca.at(e).empty());
     EXPECT_EQ(ca.at(e), cb.at(e));
+  }
+  {  // teacher_clip_means: mean targets at the action's bounds where the teacher's lie beyond
+    env::VecEnv vec(teacher.env, 1, 0, 1);
+    const int64_t dim = vec.vector_dim(), slots = vec.num_slots();
+    rl::SampleBatch b;
+    b.resize(1, 3, 0, dim, slots);
+    std::fill(b.vectors.begin(), b.vectors.end(), 0.5f);
+    std::vector<float> labels[2];
+    for (const bool clip : {false, true}) {
+      rl::RunConfig student = c;
+      student.train.teacher_clip_means = clip;
+      rl::Teacher t(tdir.string(), student, dim, slots);
+      for (auto& p : t.model()->named_parameters()) {
+        torch::NoGradGuard no_grad;
+        if (p.key() == "pi.head.bias") p.value().narrow(0, 0, slots).fill_(5.0);  // the means
+      }
+      t.label(b);
+      labels[clip] = b.teacher_dist;
+    }
+    for (int64_t k = 0; k < 3 * slots; ++k) {
+      const int64_t at = (k / slots) * 2 * slots + k % slots;
+      EXPECT_GT(labels[0][at], 2.0f);
+      EXPECT_EQ(labels[1][at], 1.0f);
+      EXPECT_EQ(labels[0][at + slots], labels[1][at + slots]);  // the log-stds as they are
+    }
   }
   rl::RunConfig unresolved = c;  // a recipe's teacher_obs, which only reproduce resolves
   unresolved.train.teacher_run.clear();

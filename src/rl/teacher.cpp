@@ -55,6 +55,7 @@ Teacher::Teacher(const std::string& run_dir, const RunConfig& student, int64_t v
   model_ = make_actor_critic(net_spec(t, 0, vector_dim), action_dim, 0);
   load_weights(checkpoint_, model_);  // throws where the network does not fit these envs
   model_->eval();
+  clip_means_ = student.train.teacher_clip_means;
 }
 
 void Teacher::label(SampleBatch& b) {
@@ -68,6 +69,7 @@ void Teacher::label(SampleBatch& b) {
     auto x =
         torch::from_blob(b.vectors.data() + at * b.vector_dim, {m, b.vector_dim}, torch::kFloat32);
     auto [mean, log_std] = model_->policy(x);
+    if (clip_means_) mean = torch::clamp(mean, -1.0, 1.0);
     auto both = torch::cat({mean.to(torch::kFloat32), log_std.to(torch::kFloat32)}, 1).contiguous();
     std::copy_n(both.data_ptr<float>(), m * 2 * a, b.teacher_dist.data() + at * 2 * a);
   }

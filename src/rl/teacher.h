@@ -20,7 +20,8 @@ class Teacher {
   Teacher(const std::string& run_dir, const RunConfig& student, int64_t vector_dim,
           int64_t action_dim);
 
-  // Fills b.teacher_dist [size, 2A] with the teacher's means and log-stds on b.vectors.
+  // Fills b.teacher_dist [size, 2A] with the teacher's means and log-stds on b.vectors (the
+  // means clipped to [-1, 1] with the student's train.teacher_clip_means).
   void label(SampleBatch& b);
 
   const std::string& checkpoint() const { return checkpoint_; }
@@ -29,6 +30,7 @@ class Teacher {
  private:
   ActorCritic model_{nullptr};
   std::string checkpoint_;
+  bool clip_means_ = false;
 };
 
 }  // namespace mtc::rl

@@ -141,6 +141,9 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "precise: `mtc reproduce` distils from the precise run of the same environment and seed, "
       "which it trains first (sets teacher_run); none: teacher_run alone decides",
       {"none", "precise"});
+  add("teacher_clip_means", T::kBool, &t.teacher_clip_means, 0, 0,
+      "distillation's mean targets clipped to [-1, 1], the normalised action range, where a "
+      "mean beyond acts as its bound (false: the teacher's means as they are)");
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
   add("std_ceiling_final", T::kDouble, &t.std_ceiling_final, 0, 1,
@@ -194,7 +197,8 @@ void check(const RunConfig& r) {
   if (r.train.critic_obs == "precise" && r.env.observation != "image") {
     throw std::invalid_argument("train.critic_obs: precise is for image observations");
   }
-  if ((!r.train.teacher_run.empty() || r.train.teacher_obs != "none") &&
+  if ((!r.train.teacher_run.empty() || r.train.teacher_obs != "none" ||
+       r.train.teacher_clip_means) &&
       r.env.observation != "image") {
     throw std::invalid_argument("train.teacher_run: distillation is into image policies");
   }

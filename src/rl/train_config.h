@@ -69,6 +69,10 @@ struct TrainConfig {
   // seed first and sets teacher_run to its folder (a recipe cannot know that path); "none":
   // teacher_run alone decides. `mtc train` needs teacher_run given with it.
   std::string teacher_obs = "none";
+  // Distillation's mean targets clipped to [-1, 1], the normalised action range: a mean
+  // beyond it acts as its bound (actions are clipped), so the squared error need not charge
+  // the distance beyond it (issue 13).
+  bool teacher_clip_means = false;
   // > 0: a ceiling on the policy's std (normalised action units) that falls log-linearly
   // from 1 at the first iteration to this at the last, so that the late rollouts act about
   // as the mean action will in evaluation (0: none, the reference).
