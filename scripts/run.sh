@@ -15,30 +15,15 @@ out="${1:-out/ring-image}"
 iterations="${2:-8}"
 threads=$(nproc)
 mtc=build/release/mtc
-# The teacher: a precise-state run of the same seed (configs/recipes/ring-precise.yaml, 25
-# iterations, about a minute), whose policy the pixel policy is distilled from
-# (train.teacher_obs in the image recipe; docs/training.md, "Distillation").
-teacher="${out%/}-teacher"
-if [[ ! -s "$teacher/summary.json" ]]; then
-  if [[ -e "$teacher/checkpoint.pt" ]]; then
-    $mtc train ring --resume --iterations 25 --threads "$threads" --out "$teacher"
-  else
-    rm -rf "$teacher"
-    $mtc train ring --obs precise --profile fast --config configs/recipes/ring-precise.yaml \
-      --iterations 25 --threads "$threads" --out "$teacher"
-  fi
-fi
 if [[ -e "$out/checkpoint.pt" ]]; then
   $mtc train ring --resume --iterations "$iterations" --threads "$threads" --out "$out"
 else
   # The ring/image recipe (configs/recipes/ring-image.yaml: two frames 0.5 s apart, the RV's
   # speed in its view's corner, standstill starts, a small initial policy head, the paper's
-  # reward, a value network over the precise state, the policy distilled from the teacher),
-  # fp32 (bf16 pays only with AVX512-BF16 and is emulated, far slower, without it:
-  # docs/training.md).
+  # reward), fp32 (bf16 pays only with AVX512-BF16 and is
+  # emulated, far slower, without it: docs/training.md).
   $mtc train ring --obs image --profile fast --config configs/recipes/ring-image.yaml \
-    --set train.teacher_run="$teacher" --iterations "$iterations" --threads "$threads" \
-    --out "$out"
+    --iterations "$iterations" --threads "$threads" --out "$out"
 fi
 # The selected policy: best.pt, the best of the deterministic evaluations during training.
 ckpt=checkpoint.pt

@@ -324,8 +324,7 @@ if SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" "${R[@]}" "${TR[@]}" >"$TMP/re
     ! grep -qE "\] (train|evaluate) " "$TMP/report-only.log" \
       || { echo "FAIL: --report-only ran a training or evaluation stage"; fails=$((fails+1)); }
     # A run folder trained under another config is refused, not skipped or resumed.
-    # (The precise runs come first: the image runs distil from them.)
-    expect_error "runs/ring-precise-s0 was trained with train.lr = 0.0002, but the budget and recipe now give 0.001" \
+    expect_error "runs/ring-image-s0 was trained with train.lr = 0.0002, but the budget and recipe now give 0.001" \
       "${R[@]}" --set train.lr=0.001
     # ... and refused before any other run trains or evaluates, when it is the last folder.
     cfg1=$TMP/repro/runs/ring-precise-s1/config.yaml

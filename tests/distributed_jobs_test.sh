@@ -42,9 +42,14 @@ else
   fail "sweep --nproc 2 differs from one process"; diff "$TMP/run/sweep.csv" "$TMP/run2/sweep.csv"
 fi
 
-# reproduce: the ring's three observations x 2 seeds, tiny.
+# reproduce: the ring's three observations x 2 seeds, tiny, with recipes (--recipes) whose
+# image runs distil from the precise run of their seed (train.teacher_obs): the precise jobs
+# come first, and a rank whose teacher another rank still trains waits for it.
+mkdir "$TMP/recipes"
+cp "$(dirname "$0")/../configs/recipes/"ring-{precise,position}.yaml "$TMP/recipes/"
+printf 'env: ring\ntrain:\n  teacher_obs: precise\n  critic_obs: precise\n' >"$TMP/recipes/ring-image.yaml"
 R=(reproduce --envs ring --seeds 2 --iterations 2 --rollouts 1 --threads 1 "${TINY[@]}"
-   --set train.eval_every=1 --set train.eval_envs=1 --no-transfer)
+   --set train.eval_every=1 --set train.eval_envs=1 --no-transfer --recipes "$TMP/recipes")
 "$MTC" "${R[@]}" --out "$TMP/one" >/dev/null 2>&1 || fail "reproduce, one process"
 "$MTC" "${R[@]}" --out "$TMP/two" --nproc 2 >/dev/null 2>"$TMP/two.log" || fail "reproduce --nproc 2"
 if cmp -s <(fingerprint "$TMP/one") <(fingerprint "$TMP/two"); then
@@ -52,7 +57,9 @@ if cmp -s <(fingerprint "$TMP/one") <(fingerprint "$TMP/two"); then
   by_rank1=$(grep -c "rank 1: .* train ring" "$TMP/two.log")
   [[ $trained -eq 6 ]] || fail "reproduce --nproc 2 announced $trained trainings for 6 runs"
   [[ $by_rank1 -ge 1 && $by_rank1 -le 5 ]] || fail "rank 1 trained $by_rank1 of the 6 runs"
-  echo "ok: reproduce --nproc 2 = one process (6 runs, $by_rank1 trained by rank 1)"
+  grep -q "teacher_run: $TMP/two/runs/ring-precise-s1\b" "$TMP/two/runs/ring-image-s1/config.yaml" \
+    || fail "ring-image-s1 does not name ring-precise-s1 as its teacher"
+  echo "ok: reproduce --nproc 2 = one process (6 runs, $by_rank1 trained by rank 1, image distilled)"
 else
   fail "reproduce --nproc 2 differs from one process"
   diff <(fingerprint "$TMP/one") <(fingerprint "$TMP/two") | head -20

@@ -401,8 +401,6 @@ TEST(EvalRecipes, TodaysDeviations) {
   EXPECT_DOUBLE_EQ(img.env.speedometer_mps, 10.0);  // results/speedometer/README.md
   EXPECT_DOUBLE_EQ(img.train.standstill_start_share, 0.5);
   EXPECT_DOUBLE_EQ(img.train.standstill_start_s, 30.0);
-  EXPECT_EQ(img.train.teacher_obs, "precise");  // results/ring_seeds/README.md, "Distillation"
-  EXPECT_EQ(img.train.critic_obs, "precise");
   // Intersection, both observations: a speed cap held for one second, the batch kept at
   // 2400 samples.
   for (const std::string obs : {"image", "precise"}) {

@@ -71,6 +71,10 @@ void add_reproduce_command(CLI::App& app) {
                   "rollouts of each SUMO transfer evaluation")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--out", o->out, "results folder (default results)");
+  cmd->add_option("--recipes", o->recipes,
+                  "the folder of the <env>-<obs>.yaml training recipes (default configs/recipes; "
+                  "a missing file: the paper's config for that run)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--envs", o->envs, "environments, comma separated (default all five)")
       ->delimiter(',');
   cmd->add_option("--threads", o->threads, "threads for envs and libtorch")

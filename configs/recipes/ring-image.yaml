@@ -21,12 +21,3 @@ train:
   standstill_start_s: 30
   policy_head_init: small  # mean ~0 and std ~1 in every state at the start, for every seed (Xavier: the initial std differed per seed)
   log_std_min: -1  # std >= 0.37; kept as trained (it did not prevent the late collapses, best.pt comes before them)
-  # The pixel policy distilled from the precise-state run of the same seed, which `mtc
-  # reproduce` trains first (scripts/run.sh: into OUT-teacher): its means and log-stds regressed
-  # onto the precise policy's on the states the pixel policy visits, instead of PPO's
-  # surrogate. PPO from pixels drifted towards all-HV at the dense rings on 2-3 of 6 seeds;
-  # distilled, 34 of 42 (seed, length) pairs at 95 % of uniform flow against 30, 0 stalled,
-  # 4.23 against 4.10 m/s (results/ring_seeds/README.md, "Distillation"). The value network
-  # (which distillation's policy loss does not use) over the precise state: half the cost.
-  teacher_obs: precise
-  critic_obs: precise
