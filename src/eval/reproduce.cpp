@@ -193,10 +193,9 @@ struct Job {
 void refuse_other_config(const Job& j, const rl::RunConfig& cfg) {
   const fs::path file = j.dir / "config.yaml";
   if (!fs::exists(file)) return;
-  const io::YamlDifference d =
-      io::first_yaml_difference(rl::to_yaml(rl::load_run_config(file.string())),
-                                rl::to_yaml(rl::saved_config(cfg)),
-                                {"train.iterations", "train.teacher_run"});
+  const io::YamlDifference d = io::first_yaml_difference(
+      rl::to_yaml(rl::load_run_config(file.string())), rl::to_yaml(rl::saved_config(cfg)),
+      {"train.iterations", "train.teacher_run"});
   if (d.key.empty()) return;
   throw std::invalid_argument(fmt::format(
       "reproduce: {} was trained with {} = {}, but the budget and recipe now give {}; move the "
@@ -216,9 +215,9 @@ void await_teacher(Pipeline& p, const Job& j, const std::string& teacher) {
   };
   if (ready()) return;
   if (p.queue->world() <= 1) {
-    throw std::runtime_error(fmt::format(
-        "reproduce: {} distils from {}, which has not finished its {} iterations", j.dir.string(),
-        teacher, need));
+    throw std::runtime_error(
+        fmt::format("reproduce: {} distils from {}, which has not finished its {} iterations",
+                    j.dir.string(), teacher, need));
   }
   fmt::print(stderr, "reproduce {}waiting for the teacher {} (another rank trains it)\n", p.st.who,
              teacher);

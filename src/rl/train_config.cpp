@@ -44,6 +44,20 @@ struct TrainFields {
   }
 };
 
+// Distillation into an image policy (issue 13, rl/teacher.h).
+void add_distillation_fields(const TrainFields& add, TrainConfig& t) {
+  add("teacher_run", T::kText, &t.teacher_run, 0, 0,
+      "a precise run's folder: distil its policy into this image policy on the states this one "
+      "visits (DAgger) instead of PPO (empty: PPO)");
+  add("teacher_obs", T::kChoice, &t.teacher_obs, 0, 0,
+      "precise: `mtc reproduce` distils from the precise run of the same environment and seed, "
+      "which it trains first (sets teacher_run); none: teacher_run alone decides",
+      {"none", "precise"});
+  add("teacher_clip_means", T::kBool, &t.teacher_clip_means, 0, 0,
+      "distillation's mean targets clipped to [-1, 1], the normalised action range, where a "
+      "mean beyond acts as its bound (false: the teacher's means as they are)");
+}
+
 // The evaluation during training and what best.pt is chosen by.
 void add_evaluation_fields(const TrainFields& add, TrainConfig& t) {
   add("eval_every", T::kInt, &t.eval_every, 0, 1e9,
@@ -134,16 +148,7 @@ std::vector<io::ConfigField> train_schema(TrainConfig& t) {
       "what the value network sees: same (the policy's observation, the reference) or precise "
       "(image runs: the precise state through an MLP; the policy still sees only pixels)",
       {"same", "precise"});
-  add("teacher_run", T::kText, &t.teacher_run, 0, 0,
-      "a precise run's folder: distil its policy into this image policy on the states this one "
-      "visits (DAgger) instead of PPO (empty: PPO)");
-  add("teacher_obs", T::kChoice, &t.teacher_obs, 0, 0,
-      "precise: `mtc reproduce` distils from the precise run of the same environment and seed, "
-      "which it trains first (sets teacher_run); none: teacher_run alone decides",
-      {"none", "precise"});
-  add("teacher_clip_means", T::kBool, &t.teacher_clip_means, 0, 0,
-      "distillation's mean targets clipped to [-1, 1], the normalised action range, where a "
-      "mean beyond acts as its bound (false: the teacher's means as they are)");
+  add_distillation_fields(add, t);
   add("log_std_min", T::kDouble, &t.log_std_min, -20, 2,
       "floor under the policy's log-std in normalised action units (-20: none)");
   add("std_ceiling_final", T::kDouble, &t.std_ceiling_final, 0, 1,

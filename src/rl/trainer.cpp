@@ -159,8 +159,8 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
 // redoes the iteration on resume (keep_progress_rows drops its row); a kill after it is
 // repaired by reconcile_best, as checkpoint.pt then is the best iteration itself.
 void save_iteration(Session& s, const IterationLog& l, TrainLog& log) {
-  const bool improved = s.cfg.train.keep_best && !std::isnan(l.eval_metric) &&
-                        !(l.eval_metric <= s.meta.best_eval);
+  const bool improved =
+      s.cfg.train.keep_best && !std::isnan(l.eval_metric) && !(l.eval_metric <= s.meta.best_eval);
   if (improved) s.meta.best_eval = l.eval_metric, s.meta.best_iteration = l.iteration;
   log.record(l);
   const std::string bytes = save_checkpoint(s.files.ckpt, s.ppo, s.meta, s.identity);

@@ -70,7 +70,9 @@ namespace {
 class BeatWatch {
  public:
   BeatWatch(ProcessGroup& g, std::function<std::string(int)> alive_key)
-      : g_(g), key_(std::move(alive_key)), beat_(static_cast<size_t>(g.world())),
+      : g_(g),
+        key_(std::move(alive_key)),
+        beat_(static_cast<size_t>(g.world())),
         seen_(static_cast<size_t>(g.world()), Clock::now()) {}
   // Throws `message(r)` once rank r's heartbeat has been still for the timeout.
   void check(int r, const std::function<std::string(int)>& message) {
@@ -121,9 +123,10 @@ void WorkQueue::wait_until(const std::function<bool()>& ready, const std::string
   const int world = group_->world();
   BeatWatch watch(*group_, [this](int r) { return key("alive", r); });
   const auto message = [&](int r) {
-    return fmt::format("rank {} of {}: rank {} stopped its heartbeat for {:.0f} s while this rank "
-                       "waited for {}: died or hung",
-                       group_->rank(), world, r, group_->timeout_s(), what);
+    return fmt::format(
+        "rank {} of {}: rank {} stopped its heartbeat for {:.0f} s while this rank "
+        "waited for {}: died or hung",
+        group_->rank(), world, r, group_->timeout_s(), what);
   };
   while (!ready()) {
     for (int r = 0; r < world; ++r) {
