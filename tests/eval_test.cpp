@@ -674,6 +674,18 @@ TEST(EvalEndToEnd, SharedTrunkRunTrainsAndEvaluates) {
   fs::remove_all(d);
 }
 
+// Trains r on `threads` threads into <temp>/<name>, emptied first: the folder and the
+// weights' digest.
+static auto train_in_temp(const rl::RunConfig& r, int threads, const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / name;
+  fs::remove_all(d);
+  rl::TrainOptions t;
+  t.out = d.string();
+  t.progress = false;
+  t.threads = threads;
+  return std::pair{d, rl::train(r, t).weights_digest};
+}
+
 // train.critic_obs: precise end to end: a pixel run whose value network sees the precise
 // state trains (the same weights on one and two threads, other weights than the CNN
 // critic's), stores the switch, and its checkpoint loads for evaluation into the same model
@@ -685,13 +697,7 @@ TEST(EvalEndToEnd, PreciseCriticRunTrainsAndEvaluates) {
   rl::check(c);
   const std::string stem = "mtc_precise_critic_" + std::to_string(::getpid());
   auto train = [&](const rl::RunConfig& r, int threads, const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / (stem + name);
-    fs::remove_all(d);
-    rl::TrainOptions t;
-    t.out = d.string();
-    t.progress = false;
-    t.threads = threads;
-    return std::pair{d, rl::train(r, t).weights_digest};
+    return train_in_temp(r, threads, stem + name);
   };
   const auto [d, one] = train(c, 1, "a");
   EXPECT_EQ(one, train(c, 2, "b").second);
@@ -743,13 +749,7 @@ TEST(TrainConfig, TeacherRunIsAOneLineText) {
 TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
   const std::string stem = "mtc_distill_" + std::to_string(::getpid());
   auto train = [&](const rl::RunConfig& r, int threads, const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / (stem + name);
-    fs::remove_all(d);
-    rl::TrainOptions t;
-    t.out = d.string();
-    t.progress = false;
-    t.threads = threads;
-    return std::pair{d, rl::train(r, t).weights_digest};
+    return train_in_temp(r, threads, stem + name);
   };
   rl::RunConfig teacher = tiny_config("ring", "precise");
   teacher.train.iterations = 2;

@@ -69,25 +69,30 @@ namespace {
 // the job's timeout is dead or hung.
 class BeatWatch {
  public:
-  BeatWatch(ProcessGroup& g, std::function<std::string(int)> alive_key)
+  // `during`: what the wait is, for the message ("while this rank waited for X").
+  BeatWatch(ProcessGroup& g, std::function<std::string(int)> alive_key, std::string during)
       : g_(g),
         key_(std::move(alive_key)),
+        during_(std::move(during)),
         beat_(static_cast<size_t>(g.world())),
         seen_(static_cast<size_t>(g.world()), Clock::now()) {}
-  // Throws `message(r)` once rank r's heartbeat has been still for the timeout.
-  void check(int r, const std::function<std::string(int)>& message) {
+  // Throws one line once rank r's heartbeat has been still for the timeout.
+  void check(int r) {
     const std::string b = g_.store_get(key_(r)).value_or("");
     if (b != beat_[static_cast<size_t>(r)]) {
       beat_[static_cast<size_t>(r)] = b;
       seen_[static_cast<size_t>(r)] = Clock::now();
     } else if (seconds_since(seen_[static_cast<size_t>(r)]) > g_.timeout_s()) {
-      throw std::runtime_error(message(r));
+      throw std::runtime_error(
+          fmt::format("rank {} of {}: rank {} stopped its heartbeat for {:.0f} s {}: died or hung",
+                      g_.rank(), g_.world(), r, g_.timeout_s(), during_));
     }
   }
 
  private:
   ProcessGroup& g_;
   std::function<std::string(int)> key_;
+  std::string during_;
   std::vector<std::string> beat_;
   std::vector<Clock::time_point> seen_;
 };
@@ -95,20 +100,14 @@ class BeatWatch {
 }  // namespace
 
 void WorkQueue::wait_for(const std::string& what) {
-  const int world = group_->world();
-  BeatWatch watch(*group_, [this](int r) { return key("alive", r); });
-  const auto message = [&](int r) {
-    return fmt::format(
-        "rank {} of {}: rank {} stopped its heartbeat for {:.0f} s before finishing its share "
-        "of {}: died or hung",
-        group_->rank(), world, r, group_->timeout_s(), name_);
-  };
+  BeatWatch watch(
+      *group_, [this](int r) { return key("alive", r); }, "before finishing its share of " + name_);
   for (;;) {
     bool all = true;
-    for (int r = 0; r < world; ++r) {
+    for (int r = 0; r < group_->world(); ++r) {
       if (group_->store_get(key(what, r))) continue;
       all = false;
-      watch.check(r, message);
+      watch.check(r);
     }
     if (all) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -120,17 +119,11 @@ void WorkQueue::wait_until(const std::function<bool()>& ready, const std::string
     if (!ready()) throw std::logic_error("wait_until in one process: " + what + " never comes");
     return;
   }
-  const int world = group_->world();
-  BeatWatch watch(*group_, [this](int r) { return key("alive", r); });
-  const auto message = [&](int r) {
-    return fmt::format(
-        "rank {} of {}: rank {} stopped its heartbeat for {:.0f} s while this rank "
-        "waited for {}: died or hung",
-        group_->rank(), world, r, group_->timeout_s(), what);
-  };
+  BeatWatch watch(
+      *group_, [this](int r) { return key("alive", r); }, "while this rank waited for " + what);
   while (!ready()) {
-    for (int r = 0; r < world; ++r) {
-      if (r != group_->rank()) watch.check(r, message);
+    for (int r = 0; r < group_->world(); ++r) {
+      if (r != group_->rank()) watch.check(r);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
