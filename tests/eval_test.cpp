@@ -648,32 +648,6 @@ TEST(EvalEndToEnd, TrainOneIterationEvaluateAndSweep) {
   }
 }
 
-// train.shared_trunk end to end: a pixel run trains, stores the switch, and its checkpoint
-// loads into the same shared network for evaluation (another shape is refused by name).
-TEST(EvalEndToEnd, SharedTrunkRunTrainsAndEvaluates) {
-  rl::RunConfig c = tiny_config("ring", "image");
-  c.train.shared_trunk = true;
-  c.train.envs = 2;
-  const fs::path d = fs::temp_directory_path() / ("mtc_shared_trunk_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  rl::TrainOptions t;
-  t.out = d.string();
-  t.progress = false;
-  rl::train(c, t);
-  const rl::RunConfig stored = eval::load_run(d.string());
-  EXPECT_TRUE(stored.train.shared_trunk);
-  const auto policy = eval::load_policy(d.string(), stored);
-  env::EnvConfig at = stored.env;
-  at.randomize_network = false;
-  eval::EvalOptions o;
-  o.rollouts = 1;
-  EXPECT_GT(eval::evaluate(stored, at, policy.get(), o).metric.mean, 0.0);
-  rl::RunConfig separate = stored;
-  separate.train.shared_trunk = false;
-  EXPECT_THROW(eval::load_policy(d.string(), separate), std::runtime_error);
-  fs::remove_all(d);
-}
-
 // Trains r on `threads` threads into <temp>/<name>, emptied first: the folder and the
 // weights' digest.
 static auto train_in_temp(const rl::RunConfig& r, int threads, const std::string& name) {
@@ -684,6 +658,32 @@ static auto train_in_temp(const rl::RunConfig& r, int threads, const std::string
   t.progress = false;
   t.threads = threads;
   return std::pair{d, rl::train(r, t).weights_digest};
+}
+
+// One deterministic rollout of a run folder's policy at its config's own setting: the metric.
+static double metric_at_setting(const fs::path& d, const rl::RunConfig& stored) {
+  const auto policy = eval::load_policy(d.string(), stored);
+  env::EnvConfig at = stored.env;
+  at.randomize_network = false;
+  eval::EvalOptions o;
+  o.rollouts = 1;
+  return eval::evaluate(stored, at, policy.get(), o).metric.mean;
+}
+
+// train.shared_trunk end to end: a pixel run trains, stores the switch, and its checkpoint
+// loads into the same shared network for evaluation (another shape is refused by name).
+TEST(EvalEndToEnd, SharedTrunkRunTrainsAndEvaluates) {
+  rl::RunConfig c = tiny_config("ring", "image");
+  c.train.shared_trunk = true;
+  c.train.envs = 2;
+  const fs::path d = train_in_temp(c, 1, "mtc_shared_trunk_" + std::to_string(::getpid())).first;
+  const rl::RunConfig stored = eval::load_run(d.string());
+  EXPECT_TRUE(stored.train.shared_trunk);
+  EXPECT_GT(metric_at_setting(d, stored), 0.0);
+  rl::RunConfig separate = stored;
+  separate.train.shared_trunk = false;
+  EXPECT_THROW(eval::load_policy(d.string(), separate), std::runtime_error);
+  fs::remove_all(d);
 }
 
 // train.critic_obs: precise end to end: a pixel run whose value network sees the precise
@@ -706,12 +706,7 @@ TEST(EvalEndToEnd, PreciseCriticRunTrainsAndEvaluates) {
   EXPECT_NE(one, train(cnn_critic, 1, "c").second);
   const rl::RunConfig stored = eval::load_run(d.string());
   EXPECT_EQ(stored.train.critic_obs, "precise");
-  const auto policy = eval::load_policy(d.string(), stored);
-  env::EnvConfig at = stored.env;
-  at.randomize_network = false;
-  eval::EvalOptions o;
-  o.rollouts = 1;
-  EXPECT_GT(eval::evaluate(stored, at, policy.get(), o).metric.mean, 0.0);
+  EXPECT_GT(metric_at_setting(d, stored), 0.0);
   EXPECT_THROW(eval::load_policy(d.string(), cnn_critic), std::runtime_error);
   for (const char* name : {"a", "b", "c"})
     fs::remove_all(fs::temp_directory_path() / (stem + name));
