@@ -103,7 +103,9 @@ def test_gil_is_released_during_the_cpp_step():
     elapsed = {}
 
     def run():
-        elapsed["s"] = _mtc.time_cpp_steps(vec.core, actions, 400)
+        # Enough steps to outlast the main thread's 50 ticks on any machine; the claim is
+        # the tick count while the worker runs, never a duration.
+        elapsed["s"] = _mtc.time_cpp_steps(vec.core, actions, 3000)
 
     worker = threading.Thread(target=run)
     worker.start()
@@ -116,7 +118,7 @@ def test_gil_is_released_during_the_cpp_step():
             with pytest.raises(RuntimeError, match="another thread"):
                 vec.step(actions)
     worker.join()
-    assert elapsed["s"] > 0.05 and ticks > 1000
+    assert elapsed["s"] > 0 and ticks > 1000
 
 
 def test_render_gives_one_picture_per_env():
