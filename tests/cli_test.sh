@@ -226,6 +226,19 @@ cmp -s "$TMP/ev-rand/checkpoints/it0002.pt" "$TMP/ev-rand/checkpoint.pt" \
   && grep -q '"iteration": 1,' "$TMP/ev-rand/eval.json" \
   || { echo "FAIL: eval --checkpoint checkpoints/it0001.pt"; fails=$((fails+1)); }
 expect_error "is not checkpoint.pt, best.pt or checkpoints/it<NNNN>.pt" eval "$TMP/ev-rand" --checkpoint ../best.pt
+# train.eval_standstill_share: the evaluation's episodes start with the RV held still (the same
+# training, another evaluation); mtc eval --standstill-starts does it after training.
+"$MTC" "${EV[@]}" --set train.eval_standstill_share=1 --set train.standstill_start_s=5 \
+  --out "$TMP/ev-stop" >/dev/null
+[[ $(cut -d, -f1-11 "$TMP/ev-fixed/progress.csv") == $(cut -d, -f1-11 "$TMP/ev-stop/progress.csv") ]] \
+  || { echo "FAIL: eval_standstill_share changed the training"; fails=$((fails+1)); }
+[[ $(cut -d, -f12 "$TMP/ev-fixed/progress.csv") != $(cut -d, -f12 "$TMP/ev-stop/progress.csv") ]] \
+  || { echo "FAIL: eval_standstill_share did not change the evaluation"; fails=$((fails+1)); }
+ss_metric() { "$MTC" eval "$TMP/ev-fixed" --rollouts 2 --seed 5 "$@" --json 2>/dev/null | grep '"metric_mean"'; }
+moving=$(ss_metric); stopped=$(ss_metric --standstill-starts 1)
+[[ -n $moving && -n $stopped && $moving != "$stopped" ]] && grep -q '"standstill_starts": 1.0' "$TMP/ev-fixed/eval.json" \
+  || { echo "FAIL: eval --standstill-starts 1 ($stopped) vs none ($moving)"; fails=$((fails+1)); }
+expect_error "standstill-starts" eval "$TMP/ev-fixed" --standstill-starts 1.5
 
 # Same seed, same result; another seed, another result.
 # simulate, baseline and bench read configs/<env>.yaml (or --config) and --set like train and eval:
@@ -324,7 +337,7 @@ if SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} "$MTC" "${R[@]}" "${TR[@]}" >"$TMP/re
     ! grep -qE "\] (train|evaluate) " "$TMP/report-only.log" \
       || { echo "FAIL: --report-only ran a training or evaluation stage"; fails=$((fails+1)); }
     # A run folder trained under another config is refused, not skipped or resumed.
-    expect_error "runs/ring-image-s0 was trained with train.lr = 0.0002, but the budget and recipe now give 0.001" \
+    expect_error "runs/ring-precise-s0 was trained with train.lr = 0.0002, but the budget and recipe now give 0.001" \
       "${R[@]}" --set train.lr=0.001
     # ... and refused before any other run trains or evaluates, when it is the last folder.
     cfg1=$TMP/repro/runs/ring-precise-s1/config.yaml

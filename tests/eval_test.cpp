@@ -382,10 +382,9 @@ TEST(EvalRecipes, EveryRecipeFileLoads) {
 
 TEST(EvalRecipes, TodaysDeviations) {
   // Ring precise and position: the reference's speed scale. Ring image: the paper's reward,
-  // two frames 0.5 s apart, the small policy head and the log-std floor
-  // (results/learning/README.md), the speedometer and the standstill starts
-  // (results/speedometer/README.md). Precision stays fp32 (bf16 is emulated, and far slower, on
-  // CPUs without AVX512: docs/training.md).
+  // two frames 0.5 s apart, the small policy head (results/learning/README.md), the speedometer and
+  // the standstill starts (results/speedometer/README.md). Precision stays fp32 (bf16 is emulated,
+  // and far slower, on CPUs without AVX512: docs/training.md).
   for (const std::string obs : {"image", "precise", "position"}) {
     rl::RunConfig c = fast_config("ring", obs);
     eval::apply_recipe(c, eval::recipe_path("ring", obs, recipes_in_tree()));
@@ -397,7 +396,14 @@ TEST(EvalRecipes, TodaysDeviations) {
   EXPECT_EQ(img.env.history_frames, 2);
   EXPECT_EQ(img.env.history_stride_steps, 5);
   EXPECT_EQ(img.train.policy_head_init, "small");
-  EXPECT_DOUBLE_EQ(img.train.log_std_min, -1.0);
+  // Distillation from the precise run on near-deterministic rollouts, best.pt by standstill
+  // starts (results/ring_seeds/README.md).
+  EXPECT_EQ(img.train.teacher_obs, "precise");
+  EXPECT_EQ(img.train.critic_obs, "precise");
+  EXPECT_DOUBLE_EQ(img.train.log_std_min, -20.0);
+  EXPECT_DOUBLE_EQ(img.train.std_ceiling_final, 0.1);
+  EXPECT_EQ(img.train.eval_envs, 4);
+  EXPECT_DOUBLE_EQ(img.train.eval_standstill_share, 1.0);
   EXPECT_DOUBLE_EQ(img.env.speedometer_mps, 10.0);  // results/speedometer/README.md
   EXPECT_DOUBLE_EQ(img.train.standstill_start_share, 0.5);
   EXPECT_DOUBLE_EQ(img.train.standstill_start_s, 30.0);

@@ -28,6 +28,7 @@ struct EvalFlags {
   std::vector<std::string> set;
   int32_t rollouts = 10, threads = 1;
   uint64_t seed = 0;
+  double standstill_share = 0.0;
   bool stochastic = false, json = false, all_hv = false, time_space = false, final_frame = false;
 };
 
@@ -44,6 +45,7 @@ void run_eval(const EvalFlags& f) {
   o.rollouts = f.rollouts;
   o.stochastic = f.stochastic;
   o.seed = f.seed;
+  o.standstill_start_share = f.standstill_share;
   o.threads = f.engine == "sumo" ? 1 : f.threads;
   if (f.engine == "sumo") {
     make_engine("sumo").reset();  // fails here, clearly, when SUMO is not built in
@@ -59,8 +61,13 @@ void run_eval(const EvalFlags& f) {
 
   nlohmann::json j = eval::to_json(r);
   j["run"] = f.run;
-  j["protocol"] = {{"rollouts", f.rollouts}, {"stochastic", f.stochastic}, {"engine", f.engine},
-                   {"seed", f.seed},         {"randomize_network", false}, {"set", f.set}};
+  j["protocol"] = {{"rollouts", f.rollouts},
+                   {"stochastic", f.stochastic},
+                   {"engine", f.engine},
+                   {"seed", f.seed},
+                   {"randomize_network", false},
+                   {"set", f.set},
+                   {"standstill_starts", f.standstill_share}};
   j["setting"] = {
       {"ring_length_m", cfg.env.ring_length_m}, {"radius_m", cfg.env.radius_m},
       {"inflow_vph", cfg.env.inflow_vph},       {"ramp_inflow_vph", cfg.env.ramp_inflow_vph},
@@ -130,6 +137,10 @@ void add_eval_command(CLI::App& app) {
       ->check(seed_range());
   cmd->add_option("--threads", f->threads, "env threads (results do not depend on it)")
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--standstill-starts", f->standstill_share,
+                  "share of rollouts whose RV is held still at the warm-up's end (the run's "
+                  "train.standstill_start_s), as training's standstill starts (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--all-hv", f->all_hv,
                 "evaluate the all-HV baseline with the same protocol and seeds (eval_all_hv.json)");
   cmd->add_flag("--time-space", f->time_space,

@@ -20,4 +20,18 @@ train:
   standstill_start_share: 0.5
   standstill_start_s: 30
   policy_head_init: small  # mean ~0 and std ~1 in every state at the start, for every seed (Xavier: the initial std differed per seed)
-  log_std_min: -1  # std >= 0.37; kept as trained (it did not prevent the late collapses, best.pt comes before them)
+  # Distillation instead of PPO: the image policy regresses onto the means and log-stds of the
+  # precise run of the same seed (reproduce and scripts/run.sh train it first) on the states
+  # its own rollouts visit; PPO from pixels missed the dense rings in some seeds, a precise
+  # policy does not (results/ring_seeds/README.md, "Distillation").
+  teacher_obs: precise
+  critic_obs: precise  # the value net over the precise state: nothing to learn from pixels
+  # No log-std floor, and a std ceiling falling from 1 to 0.1: the late rollouts visit the
+  # states the mean action visits in evaluation (6 seeds: 36 of 42 (seed, length) pairs at
+  # 95 % of uniform flow on two fresh evaluation bases, against PPO's 30).
+  std_ceiling_final: 0.1
+  # best.pt ranks 4 episodes that start with the RV held still: a distilled checkpoint that
+  # stalled in evaluation stopped behind a wave and never drove off again, which the moving
+  # starts of the paper's evaluation rarely showed (results/ring_seeds/README.md, "Selection").
+  eval_envs: 4
+  eval_standstill_share: 1

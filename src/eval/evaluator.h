@@ -49,6 +49,10 @@ struct EvalOptions {
   bool record_time_space = false;   // rollout 0: every vehicle along the main route
   bool record_final_frame = false;  // rollout 0: the state at the episode's last step
   double sample_every_s = 0.5;      // time-space sampling period
+  // The share of rollouts (a per-rollout draw) whose RVs are held still for the warm-up's
+  // last run.train.standstill_start_s, as training's standstill starts: does the mean
+  // action drive off again from a stop (mtc eval --standstill-starts)? 0: the paper's.
+  double standstill_start_share = 0.0;
 };
 
 // A rollout whose mean speed over the metric's window is below this stalled: the RV held

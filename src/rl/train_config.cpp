@@ -70,6 +70,9 @@ void add_evaluation_fields(const TrainFields& add, TrainConfig& t) {
   add("eval_randomize", T::kBool, &t.eval_randomize, 0, 0,
       "evaluation networks drawn as in training (same episodes every time) instead of the "
       "evaluation setting");
+  add("eval_standstill_share", T::kDouble, &t.eval_standstill_share, 0, 1,
+      "share of the evaluation's episodes whose RV is held still at the warm-up's end "
+      "(train.standstill_start_s), as training's standstill starts");
   add("keep_eval_checkpoints", T::kBool, &t.keep_eval_checkpoints, 0, 0,
       "keep each evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt");
   add("keep_best", T::kBool, &t.keep_best, 0, 0,
@@ -198,6 +201,10 @@ void check(const RunConfig& r) {
   if (r.train.standstill_start_share > 0.0 &&
       env::environment_spec(r.env.env).id != scenarios::EnvId::kRing) {
     throw std::invalid_argument("train.standstill_start_share is for the ring only");
+  }
+  if (r.train.eval_standstill_share > 0.0 &&
+      env::environment_spec(r.env.env).id != scenarios::EnvId::kRing) {
+    throw std::invalid_argument("train.eval_standstill_share is for the ring only");
   }
   if (r.train.critic_obs == "precise" && r.env.observation != "image") {
     throw std::invalid_argument("train.critic_obs: precise is for image observations");

@@ -125,6 +125,12 @@ struct TrainConfig {
   // episodes at every evaluation. best.pt chosen at one setting can be a policy that stalls
   // at others (results/learning/README.md, "Selecting best.pt").
   bool eval_randomize = false;
+  // The share of those episodes (by a per-episode draw, the same ones every evaluation)
+  // whose RV is held still for the warm-up's last train.standstill_start_s, as training's
+  // standstill starts: best.pt then also ranks by whether the mean action drives off again
+  // from a stop. A distilled ring student that stalled in some rollouts stopped behind a
+  // wave and never restarted; two episodes from a moving start rarely met it (issue 13).
+  double eval_standstill_share = 0.0;
   // Keep every evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt (for studies of
   // the selection rule: each can be evaluated afterwards with mtc eval --checkpoint).
   bool keep_eval_checkpoints = false;

@@ -63,6 +63,8 @@ struct Evaluation {
     if (!enabled || cfg.train.eval_every <= 0) return;
     env::EnvConfig eval_env = cfg.env;
     eval_env.randomize_network = cfg.train.eval_randomize && cfg.env.randomize_network;
+    eval_env.standstill_start_share = cfg.train.eval_standstill_share;
+    eval_env.standstill_start_s = cfg.train.standstill_start_s;
     vec = std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
                                         static_cast<uint64_t>(cfg.train.seed) + 1000003, threads);
     rollout =
