@@ -13,15 +13,7 @@ out=$1
 shift
 for seed in "$@"; do
   dir=$out/s$seed
-  for ck in "$dir"/checkpoints/it*.pt; do
-    name=$(basename "$ck" .pt)
-    f=$dir/dense_rule_$name.json
-    [[ -s $f ]] && continue
-    $mtc eval "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 2 --seed 1000003 \
-      --set network.length_m=220 --threads 1 --json > "$f.tmp"
-    mv "$f.tmp" "$f"
-  done
-  name=$(python3 "$(dirname "$0")/../selection/old_rule_pick.py" "$dir" dense_rule)
+  name=$(bash "$(dirname "$0")/score_checkpoints.sh" "$dir" dense_rule 2 --set network.length_m=220)
   if [[ ! -s $dir/${tag}_dense_$name.json ]]; then
     $mtc sweep "$dir" --checkpoint "checkpoints/$name.pt" --rollouts 10 --seed "$base" \
       --threads 1 > /dev/null
