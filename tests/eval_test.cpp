@@ -73,6 +73,15 @@ TEST(TrainConfig, StandstillStartsChangeOnlyTheTraining) {
   merge.train.standstill_start_share = 0.5;
   merge.train.standstill_start_s = 5.0;
   EXPECT_THROW(rl::check(merge), std::invalid_argument);
+  // The evaluation's standstill starts (train.eval_standstill_share, mtc eval
+  // --standstill-starts): the ring only, too.
+  rl::RunConfig merge_eval = tiny_config("merge", "precise");
+  merge_eval.train.eval_standstill_share = 1.0;
+  EXPECT_THROW(rl::check(merge_eval), std::invalid_argument);
+  eval::EvalOptions o;
+  o.rollouts = 1;
+  o.standstill_start_share = 1.0;
+  EXPECT_THROW(eval::evaluate(merge, merge.env, nullptr, o), std::invalid_argument);
 }
 
 // One tiny trained run shared by the tests (trained once per process).
@@ -404,6 +413,8 @@ TEST(EvalRecipes, TodaysDeviations) {
   EXPECT_DOUBLE_EQ(img.train.std_ceiling_final, 0.1);
   EXPECT_EQ(img.train.eval_envs, 4);
   EXPECT_DOUBLE_EQ(img.train.eval_standstill_share, 1.0);
+  EXPECT_EQ(img.env.ring_length_range_m[0], 210);  // the student trains on the whole grid
+  EXPECT_EQ(img.env.ring_length_range_m[1], 290);
   EXPECT_DOUBLE_EQ(img.env.speedometer_mps, 10.0);  // results/speedometer/README.md
   EXPECT_DOUBLE_EQ(img.train.standstill_start_share, 0.5);
   EXPECT_DOUBLE_EQ(img.train.standstill_start_s, 30.0);

@@ -3,6 +3,12 @@
 # budget's training profile, before --set; docs/evaluation.md). Every key says why it
 # deviates. Measured in results/learning/README.md (3 seeds each).
 env: ring
+# The student trains on rings of the whole evaluation grid, L ~ U{210..290} (the teacher, the
+# ring/precise recipe, on the reference's U{220..270}): through reproduce a pick at L = 260 was
+# at 82 % of uniform flow at L = 210, outside 220..270; 6 seeds, two fresh evaluation bases:
+# 38 and 37 of 42 (seed, length) pairs at 95 % against 36 (results/ring_seeds/README.md, "Wide").
+network:
+  length_range_m: [210, 290]
 # reward.speed_weight stays the paper's 1: with the reference's 0.2 the noisy pixel policy
 # fell into a standstill in 2 of 3 seeds (its acceleration penalty on the exploration noise
 # outweighs the speed term), with 1 it did not.
