@@ -2,7 +2,7 @@
 env: ring  # environment name
 network:
   length_m: 260  # circumference when not randomised
-  length_range_m: [220, 270]  # L ~ U{low..high} per reset
+  length_range_m: [210, 290]  # L ~ U{low..high} per reset
   randomize: true  # draw the network size per reset
   all_hv: false  # replace RVs by HVs (baselines)
 sim:
@@ -54,7 +54,7 @@ train:
   policy_head_init: small  # CNN policy output layer: xavier (reference) or small (normc 0.01: mean ~0, std ~1)
   shared_trunk: false  # the value function a linear head on the policy network's trunk, one trunk pass for both (false: a separate value network, the reference's vf_share_layers False)
   critic_obs: precise  # what the value network sees: same (the policy's observation, the reference) or precise (image runs: the precise state through an MLP; the policy still sees only pixels)
-  teacher_run: /work/exp/rep3/runs/ring-precise-s2  # a precise run's folder: distil its policy into this image policy on the states this one visits (DAgger) instead of PPO (empty: PPO)
+  teacher_run: /work/exp/rep4/runs/ring-precise-s2  # a precise run's folder: distil its policy into this image policy on the states this one visits (DAgger) instead of PPO (empty: PPO)
   teacher_obs: precise  # precise: `mtc reproduce` distils from the precise run of the same environment and seed, which it trains first (sets teacher_run); none: teacher_run alone decides
   teacher_clip_means: false  # distillation's mean targets clipped to [-1, 1], the normalised action range, where a mean beyond acts as its bound (false: the teacher's means as they are)
   log_std_min: -20  # floor under the policy's log-std in normalised action units (-20: none)
