@@ -32,6 +32,30 @@ struct EvalFlags {
   bool stochastic = false, json = false, all_hv = false, time_space = false, final_frame = false;
 };
 
+// eval.json's protocol, setting and checkpoint: what was evaluated, and how.
+void describe_protocol(nlohmann::json& j, const EvalFlags& f, const rl::RunConfig& cfg,
+                       const eval::Policy* policy) {
+  j["protocol"] = {{"rollouts", f.rollouts},
+                   {"stochastic", f.stochastic},
+                   {"engine", f.engine},
+                   {"seed", f.seed},
+                   {"randomize_network", false},
+                   {"set", f.set},
+                   {"standstill_starts", f.standstill_share}};
+  j["setting"] = {
+      {"ring_length_m", cfg.env.ring_length_m}, {"radius_m", cfg.env.radius_m},
+      {"inflow_vph", cfg.env.inflow_vph},       {"ramp_inflow_vph", cfg.env.ramp_inflow_vph},
+      {"warmup_steps", cfg.env.warmup_steps},   {"horizon_steps", cfg.env.horizon_steps}};
+  if (policy) {
+    const eval::PolicyInfo info = eval::policy_info(*policy);
+    j["checkpoint"] = {{"file", f.checkpoint},
+                       {"iteration", info.iteration},
+                       {"env_steps", info.env_steps},
+                       {"model", info.model},
+                       {"weights_digest", info.weights_digest}};
+  }
+}
+
 void run_eval(const EvalFlags& f) {
   const rl::RunConfig run = eval::load_run(f.run);
   rl::RunConfig cfg = run;
@@ -61,25 +85,7 @@ void run_eval(const EvalFlags& f) {
 
   nlohmann::json j = eval::to_json(r);
   j["run"] = f.run;
-  j["protocol"] = {{"rollouts", f.rollouts},
-                   {"stochastic", f.stochastic},
-                   {"engine", f.engine},
-                   {"seed", f.seed},
-                   {"randomize_network", false},
-                   {"set", f.set},
-                   {"standstill_starts", f.standstill_share}};
-  j["setting"] = {
-      {"ring_length_m", cfg.env.ring_length_m}, {"radius_m", cfg.env.radius_m},
-      {"inflow_vph", cfg.env.inflow_vph},       {"ramp_inflow_vph", cfg.env.ramp_inflow_vph},
-      {"warmup_steps", cfg.env.warmup_steps},   {"horizon_steps", cfg.env.horizon_steps}};
-  if (policy) {
-    const eval::PolicyInfo info = eval::policy_info(*policy);
-    j["checkpoint"] = {{"file", f.checkpoint},
-                       {"iteration", info.iteration},
-                       {"env_steps", info.env_steps},
-                       {"model", info.model},
-                       {"weights_digest", info.weights_digest}};
-  }
+  describe_protocol(j, f, cfg, policy.get());
   j["git_rev"] = io::git_revision();
   const std::string suffix = f.all_hv ? "_all_hv" : "";
   const std::string json_path =
