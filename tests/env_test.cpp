@@ -613,7 +613,9 @@ TEST(VecEnv, NextStepAutoresetKeepsTheFinalObservationThenResets) {
   for (int t = 1; t <= 20; ++t) {
     same.step(actions.data(), a);
     next.step(actions.data(), b);
-    if (t < 20) EXPECT_EQ(va, vb) << t;
+    if (t < 20) {
+      EXPECT_EQ(va, vb) << t;
+    }
   }
   ASSERT_TRUE(ua[0] && ub[0]);
   EXPECT_EQ(ra, rb);

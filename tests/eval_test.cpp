@@ -834,9 +834,9 @@ TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
   {  // teacher_clip_means: mean targets at the action's bounds where the teacher's lie beyond
     env::VecEnv vec(teacher.env, 1, 0, 1);
     const int64_t dim = vec.vector_dim(), slots = vec.num_slots();
-    rl::SampleBatch b;
-    b.resize(1, 3, 0, dim, slots);
-    std::fill(b.vectors.begin(), b.vectors.end(), 0.5f);
+    rl::SampleBatch batch;
+    batch.resize(1, 3, 0, dim, slots);
+    std::fill(batch.vectors.begin(), batch.vectors.end(), 0.5f);
     std::vector<float> labels[2];
     for (const bool clip : {false, true}) {
       rl::RunConfig student = c;
@@ -846,8 +846,8 @@ TEST(EvalEndToEnd, DistillationFromAPreciseTeacherTrains) {
         torch::NoGradGuard no_grad;
         if (p.key() == "pi.head.bias") p.value().narrow(0, 0, slots).fill_(5.0);  // the means
       }
-      t.label(b);
-      labels[clip] = b.teacher_dist;
+      t.label(batch);
+      labels[clip] = batch.teacher_dist;
     }
     for (int64_t k = 0; k < 3 * slots; ++k) {
       const int64_t at = (k / slots) * 2 * slots + k % slots;

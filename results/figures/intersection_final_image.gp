@@ -1,7 +1,7 @@
 # Network picture written by mtc; re-render with: gnuplot intersection_final_image.gp
 set terminal pngcairo size 1400,1000 font 'Sans,11'
 set output 'intersection_final_image.png'
-set title 'Intersection, image policy, end of the episode (E/W vehicles stopped: 12)' noenhanced
+set title 'Intersection, image policy, end of the episode (E/W vehicles stopped: 0)' noenhanced
 set size ratio -1
 set key off
 set xlabel 'x (m)'
