@@ -138,28 +138,14 @@ void summarize_rollouts(EvalResult& r) {
   }
 }
 
-// The rollouts' env config: c, all-HV without a policy, with the options' standstill starts
-// (held for the run's train.standstill_start_s).
-env::EnvConfig episode_config(const rl::RunConfig& run, const env::EnvConfig& c,
-                              const Policy* policy, const EvalOptions& o) {
-  if (o.standstill_start_share > 0.0 &&
-      env::environment_spec(c.env).id != scenarios::EnvId::kRing) {
-    throw std::invalid_argument("standstill starts are for the ring only");
-  }
-  env::EnvConfig cfg = c;
-  cfg.standstill_start_share = o.standstill_start_share;
-  cfg.standstill_start_s = run.train.standstill_start_s;
-  if (!policy) cfg.all_hv = true;
-  return cfg;
-}
-
 }  // namespace
 
 EvalResult evaluate(const rl::RunConfig& run, const env::EnvConfig& c, const Policy* policy,
                     const EvalOptions& o) {
   if (o.rollouts < 1) throw std::invalid_argument("evaluation needs at least one rollout");
   at::set_num_threads(1);  // as in training: parallelism comes from the env threads
-  const env::EnvConfig cfg = episode_config(run, c, policy, o);
+  env::EnvConfig cfg = rl::with_standstill_starts(c, run.train, o.standstill_start_share);
+  if (!policy) cfg.all_hv = true;
   EvalResult r;
   r.env = cfg.env;
   r.observation = cfg.observation;

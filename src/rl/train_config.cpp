@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "env/env_spec.h"
 
@@ -198,13 +199,12 @@ void check(const RunConfig& r) {
   if (r.train.log_std_init != 0.0 && !r.train.free_log_std) {
     throw std::invalid_argument("train.log_std_init needs train.free_log_std: true");
   }
-  if (r.train.standstill_start_share > 0.0 &&
-      env::environment_spec(r.env.env).id != scenarios::EnvId::kRing) {
-    throw std::invalid_argument("train.standstill_start_share is for the ring only");
-  }
-  if (r.train.eval_standstill_share > 0.0 &&
-      env::environment_spec(r.env.env).id != scenarios::EnvId::kRing) {
-    throw std::invalid_argument("train.eval_standstill_share is for the ring only");
+  for (const auto& [key, share] :
+       {std::pair{"standstill_start_share", r.train.standstill_start_share},
+        std::pair{"eval_standstill_share", r.train.eval_standstill_share}}) {
+    if (share > 0.0 && env::environment_spec(r.env.env).id != scenarios::EnvId::kRing) {
+      throw std::invalid_argument(std::string("train.") + key + " is for the ring only");
+    }
   }
   if (r.train.critic_obs == "precise" && r.env.observation != "image") {
     throw std::invalid_argument("train.critic_obs: precise is for image observations");
@@ -253,6 +253,15 @@ void apply_run_overrides(RunConfig& r, const std::vector<std::string>& key_value
 
 std::string to_yaml(RunConfig r) {
   return io::dump_yaml(run_schema(r), "# mtc run config (resolved): environment and trainer\n");
+}
+
+env::EnvConfig with_standstill_starts(env::EnvConfig e, const TrainConfig& t, double share) {
+  if (share > 0.0 && env::environment_spec(e.env).id != scenarios::EnvId::kRing) {
+    throw std::invalid_argument("standstill starts are for the ring only");
+  }
+  e.standstill_start_share = share;
+  e.standstill_start_s = t.standstill_start_s;
+  return e;
 }
 
 double scheduled_lr(const TrainConfig& t, int64_t it) {

@@ -164,6 +164,12 @@ void apply_run_overrides(RunConfig& r, const std::vector<std::string>& key_value
 std::string to_yaml(RunConfig r);
 void check(const RunConfig& r);
 
+// `e` with standstill starts (the ring only): `share` of its episodes hold the RVs still for
+// the warm-up's last t.standstill_start_s. The one way the training envs
+// (train.standstill_start_share), the in-training evaluation (train.eval_standstill_share)
+// and `mtc eval --standstill-starts` get them. Throws std::invalid_argument off the ring.
+env::EnvConfig with_standstill_starts(env::EnvConfig e, const TrainConfig& t, double share);
+
 // The learning rate of iteration `it` (0-based) under train.lr_schedule.
 double scheduled_lr(const TrainConfig& t, int64_t it);
 // The log-std ceiling of iteration `it` (0-based; train.std_ceiling_final), +inf when off.

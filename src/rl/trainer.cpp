@@ -61,10 +61,9 @@ struct Evaluation {
 
   Evaluation(const RunConfig& cfg, ActorCritic model, int threads, bool enabled) {
     if (!enabled || cfg.train.eval_every <= 0) return;
-    env::EnvConfig eval_env = cfg.env;
+    env::EnvConfig eval_env =
+        with_standstill_starts(cfg.env, cfg.train, cfg.train.eval_standstill_share);
     eval_env.randomize_network = cfg.train.eval_randomize && cfg.env.randomize_network;
-    eval_env.standstill_start_share = cfg.train.eval_standstill_share;
-    eval_env.standstill_start_s = cfg.train.standstill_start_s;
     vec = std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
                                         static_cast<uint64_t>(cfg.train.seed) + 1000003, threads);
     rollout =
@@ -342,9 +341,9 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
   at::set_num_threads(1);
   const EnvSlice slice = group ? env_slice(cfg.train.envs, group->rank(), group->world())
                                : EnvSlice{0, cfg.train.envs};
-  env::EnvConfig train_env = cfg.env;  // the training envs' own: evaluations never stop the RV
-  train_env.standstill_start_share = cfg.train.standstill_start_share;
-  train_env.standstill_start_s = cfg.train.standstill_start_s;
+  // The training envs' own standstill starts (the evaluation's are train.eval_standstill_share).
+  const env::EnvConfig train_env =
+      with_standstill_starts(cfg.env, cfg.train, cfg.train.standstill_start_share);
   env::VecEnv vec(train_env, slice.count, static_cast<uint64_t>(cfg.train.seed), opt.threads,
                   slice.first);
   if (cfg.train.engine != "native") vec.set_engine(0, opt.engine_factory());  // before any reset
