@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scenarios/bottleneck.h"
+#include "scenarios/bottleneck_bound.h"
 #include "scenarios/build.h"
 #include "scenarios/figure_eight.h"
 #include "scenarios/intersection.h"
@@ -171,6 +172,38 @@ TEST(BottleneckNetwork, MatchesTheReference) {
   EXPECT_NEAR(rv, 250, 1e-9);
   EXPECT_DOUBLE_EQ(sc.params.types[1].length_m, 21.9);
   EXPECT_EQ(sc.initial.num_active, 6);
+}
+
+// The bound stated beside the bottleneck's result (REPORT.md): the last lane's flow with the
+// fleet at equilibrium spacing, and the engine's zippers passing such a platoon untouched.
+TEST(BottleneckBound, LaneFlowIsTheFleetAtEquilibriumSpacing) {
+  EXPECT_DOUBLE_EQ(scenarios::idm_equilibrium_gap_m(0.0, 23.0), 2.5);  // s0
+  // Mean length: 10 % RVs of 5 m, 90 % HVs 70/10/10/5/5 % of 5, 21.9, 1.5, 8, 12.2 m.
+  const double length = 0.1 * 5 + 0.9 * (0.7 * 5 + 0.1 * 21.9 + 0.1 * 1.5 + 0.05 * 8 + 0.05 * 12.2);
+  const double gap = (2.5 + 15.0) / std::sqrt(1 - std::pow(15.0 / 23.0, 4));
+  EXPECT_NEAR(scenarios::bottleneck_lane_flow_vph({}, 15.0), 3600 * 15.0 / (length + gap), 1e-9);
+  const scenarios::LaneCeiling c = scenarios::bottleneck_lane_ceiling({});
+  for (double v = 1; v < 23; v += 0.5) {
+    EXPECT_LE(scenarios::bottleneck_lane_flow_vph({}, v), c.flow_vph + 1e-9) << v;
+  }
+  EXPECT_GT(c.speed_mps, 5.0);
+  EXPECT_LT(c.speed_mps, 23.0);
+  scenarios::BottleneckDef more_rvs;
+  more_rvs.rv_share = 0.5;  // more 5 m cars, fewer long trucks: a higher ceiling
+  EXPECT_GT(scenarios::bottleneck_lane_ceiling(more_rvs).flow_vph, c.flow_vph);
+}
+
+TEST(BottleneckBound, ZippersPassAnIdeallySpacedPlatoonWithoutBraking) {
+  for (const double v : {10.0, 15.0, 20.0}) {
+    for (uint64_t seed : {0u, 1u, 2u}) {
+      const scenarios::IdealPlatoon p = scenarios::bottleneck_ideal_platoon(v, seed);
+      EXPECT_GE(p.measured, 10) << v;
+      EXPECT_GT(p.placed, p.measured) << v;
+      EXPECT_NEAR(p.min_speed_mps, v, 1e-9) << v << " seed " << seed;  // nobody braked
+      EXPECT_EQ(p.collisions, 0);
+      EXPECT_NEAR(p.zipper_flow_vph / p.placed_flow_vph, 1.0, 0.01) << v << " seed " << seed;
+    }
+  }
 }
 
 TEST(Demand, DeparturesAreEquallySpaced) {

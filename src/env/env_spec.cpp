@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "scenarios/bottleneck.h"
+#include "scenarios/bottleneck_bound.h"
 #include "scenarios/figure_eight.h"
 #include "scenarios/intersection.h"
 #include "scenarios/merge.h"
@@ -167,6 +168,11 @@ EnvironmentSpec bottleneck() {
   s.paper = {{"F=2300", {1448.64, 23.40}, {1497.60, 26.94}, {1528.56, 49.26}},
              {"F=2500", {1447.20, 14.04}, {1506.96, 29.17}, {1513.44, 24.90}}};
   s.goal_share_of_precise = 1.0;
+  // All-HV outflow plateaus at the zippers' queue discharge (docs/baselines.md); ideally
+  // spaced platoons would pass the lane ceiling (results/bottleneck/README.md, "Bound").
+  const scenarios::LaneCeiling ceiling = scenarios::bottleneck_lane_ceiling({});
+  s.bound_metric = ceiling.flow_vph;
+  s.bound_speed_mps = ceiling.speed_mps;
   s.quick_iterations = 20;
   s.figure = FigureLayout::kBarsPerSetting;
   // From 1000 veh/h, so that the differences between outflows of 1400-1700 show.

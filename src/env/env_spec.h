@@ -108,6 +108,10 @@ struct EnvironmentSpec {
   bool report_queues;               // E/W queue rows (REPORT.md, validate)
   bool report_waves;                // a closed loop's wave statistics (validate)
   bool report_backlog;              // vehicles waiting to enter (REPORT.md)
+  // The most any control could reach on the paper metric, and the speed at which (REPORT.md
+  // states it beside the result; 0: no bound stated). The bottleneck's: the lane ceiling.
+  double bound_metric = 0.0;
+  double bound_speed_mps = 0.0;
 
   // --- reproduce: budget and figures ---
   int quick_iterations;

@@ -33,6 +33,11 @@ std::string fmt_moments(const env::Moments& m, bool outflow) {
                  : fmt::format("{:.2f} ± {:.2f}", m.mean, m.std);
 }
 
+// a as a share of the bound b ("—" without a value).
+std::string share_of(double a, double b) {
+  return std::isfinite(a) && a > 0.0 ? fmt::format("{:.1f} %", 100.0 * a / b) : "—";
+}
+
 std::string pct_change(double a, double b) {
   if (!(std::abs(b) > 0) || !std::isfinite(a)) return "—";
   return fmt::format("{:+.1f} %", 100.0 * (a / b - 1.0));
@@ -233,6 +238,14 @@ EnvRows beside_paper(const EnvFiles& f) {
                         seeds_mean_cell(f, "image", k, Side::kPolicy, field, decimals),
                         seeds_mean_cell(f, "precise", k, Side::kPolicy, field, decimals));
       }
+    }
+    if (f.spec->bound_metric > 0.0) {
+      out.md += fmt::format(
+          "| {} | {}: the bound, ideally spaced platoons at {:.1f} m/s | {} ({} of it) | {} | {} "
+          "| — | — | — | — | — | — | — |\n",
+          f.env, label, f.spec->bound_speed_mps, num(f.spec->bound_metric, f.outflow),
+          share_of(hv, f.spec->bound_metric), share_of(im.mean, f.spec->bound_metric),
+          share_of(pr.mean, f.spec->bound_metric));
     }
     if (im.values.empty() || pr.values.empty()) continue;
     ++n;

@@ -10,6 +10,7 @@ ProbeResult bottleneck_cap(double inflow_vph, double cap_mps, uint64_t seed) {
   env::EnvConfig c = env::default_config("bottleneck");
   c.observation = "precise";
   c.inflow_vph = inflow_vph;
+  c.all_hv = cap_mps < 0.0;
   env::Env e(c, seed);
   std::vector<float> obs(e.vector_dim());
   e.reset(nullptr, obs.data());
@@ -19,7 +20,7 @@ ProbeResult bottleneck_cap(double inflow_vph, double cap_mps, uint64_t seed) {
     r = e.step(act.data(), nullptr, obs.data());
   } while (!r.terminated && !r.truncated);
   const env::EpisodeMetrics m = e.metrics();
-  return {m.outflow_vph, 0, m.collisions};
+  return {m.outflow_vph, static_cast<int32_t>(m.backlog), m.collisions};
 }
 
 }  // namespace mtc::probes

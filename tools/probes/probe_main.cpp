@@ -6,6 +6,8 @@
 //   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
 //   mtc_probe merge                                   (RVs slowing before the merges)
 //   mtc_probe bottleneck                              (RV speed caps 4..23 m/s)
+//   mtc_probe bottleneck_ideal                        (ideally spaced platoons, 8..22 m/s)
+//   mtc_probe bottleneck_inflow                       (all-HV outflow, F 1500..2100 by 50)
 //   mtc_probe ring                                    (the RV holding its speed or a target)
 // Seeds 1000..1009 (the evaluation protocol's rollouts per setting: 10).
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <string>
 
 #include "probes.h"
+#include "scenarios/bottleneck_bound.h"
 
 namespace {
 
@@ -153,6 +156,49 @@ int probe_bottleneck(int /*argc*/, char** /*argv*/) {
   return 0;
 }
 
+// The zippers' throughput with ideal spacing (an upper bound on what control can gain):
+// platoons at speed v over seeds 1000..1009 (the fleet's draw), beside the analytic flow of
+// one lane at equilibrium spacing.
+int probe_bottleneck_ideal(int /*argc*/, char** /*argv*/) {
+  std::printf(
+      "speed_mps,lane_flow_vph,placed_flow_vph,zipper_flow_vph,zipper_flow_min_vph,"
+      "min_speed_mps,collisions\n");
+  for (double v = 8; v <= 22; v += 1) {
+    double placed = 0, zipper = 0, worst = 1e9, min_speed = v;
+    long coll = 0;
+    for (int s = 0; s < kSeeds; ++s) {
+      const mtc::scenarios::IdealPlatoon p = mtc::scenarios::bottleneck_ideal_platoon(v, 1000 + s);
+      placed += p.placed_flow_vph / kSeeds;
+      zipper += p.zipper_flow_vph / kSeeds;
+      worst = std::min(worst, p.zipper_flow_vph);
+      min_speed = std::min(min_speed, p.min_speed_mps);
+      coll += p.collisions;
+    }
+    std::printf("%.0f,%.1f,%.1f,%.1f,%.1f,%.2f,%ld\n", v,
+                mtc::scenarios::bottleneck_lane_flow_vph({}, v), placed, zipper, worst, min_speed,
+                coll);
+  }
+  return 0;
+}
+
+// All-HV outflow over a fine inflow grid around the zippers' capacity (seeds 1000..1009):
+// the most any metering of the inflow could get out of the merges as the HVs drive them.
+int probe_bottleneck_inflow(int /*argc*/, char** /*argv*/) {
+  std::printf("inflow_vph,outflow_mean_vph,outflow_min_vph,outflow_max_vph,backlog_mean\n");
+  for (double f = 1500; f <= 2100; f += 50) {
+    double mean = 0, lo = 1e9, hi = 0, backlog = 0;
+    for (int s = 0; s < kSeeds; ++s) {
+      const ProbeResult p = bottleneck_cap(f, -1.0, 1000 + s);
+      mean += p.mean_speed_mps / kSeeds;
+      lo = std::min(lo, p.mean_speed_mps);
+      hi = std::max(hi, p.mean_speed_mps);
+      backlog += static_cast<double>(p.ew_stopped) / kSeeds;
+    }
+    std::printf("%.0f,%.1f,%.1f,%.1f,%.1f\n", f, mean, lo, hi, backlog);
+  }
+  return 0;
+}
+
 // The IDM uniform-flow speed of the ring's 22 evenly spaced 5 m vehicles (v0 30 m/s, T 1 s,
 // s0 2 m, delta 4; the network is L + 0.4 m long with its junction lanes): 4.834 m/s at
 // L = 260 (docs/dynamics.md; results/speedometer/fresh_table.py computes the same).
@@ -202,7 +248,9 @@ constexpr Probe kProbes[] = {{"ring", probe_ring},
                              {"figure_eight_reward", probe_figure_eight_reward},
                              {"intersection", probe_intersection},
                              {"merge", probe_merge},
-                             {"bottleneck", probe_bottleneck}};
+                             {"bottleneck", probe_bottleneck},
+                             {"bottleneck_ideal", probe_bottleneck_ideal},
+                             {"bottleneck_inflow", probe_bottleneck_inflow}};
 
 }  // namespace
 

@@ -1,0 +1,47 @@
+#pragma once
+// How much any control could gain at the bottleneck (issue 13, goal 3). All-HV outflow
+// plateaus at the zippers' queue discharge with no capacity drop (docs/baselines.md), so the
+// bound is what the last edge's single lane carries with ideal spacing: every vehicle at
+// one speed and at its IDM equilibrium gap, arriving at the zippers in alternating order.
+// bottleneck_ideal_platoon checks on the engine that the zippers pass such a platoon
+// without braking (results/bottleneck/README.md, "Bound").
+#include <cstdint>
+#include <limits>
+
+#include "scenarios/bottleneck.h"
+
+namespace mtc::scenarios {
+
+// The IDM equilibrium gap (m) of the bottleneck's drivers (SUMO's defaults: s0 2.5 m, T 1 s)
+// at speed v behind a leader at v, for desired speed v0 (> v).
+double idm_equilibrium_gap_m(double v_mps, double v0_mps);
+
+// The flow (veh/h) of one lane carrying the bottleneck's fleet (the HV mix, and the RV share
+// as 5 m cars) with every vehicle at v and at its equilibrium gap behind the one ahead
+// (speed factor 1: v0 = the lane limit).
+double bottleneck_lane_flow_vph(const BottleneckDef& def, double v_mps);
+
+// The lane's ceiling: max over v of bottleneck_lane_flow_vph, and the speed at which.
+struct LaneCeiling {
+  double flow_vph = 0.0;
+  double speed_mps = 0.0;
+};
+LaneCeiling bottleneck_lane_ceiling(const BottleneckDef& def);
+
+struct IdealPlatoon {
+  int32_t placed = 0;            // vehicles in the platoon
+  int32_t measured = 0;          // of which started upstream of both zippers (the measured ones)
+  double placed_flow_vph = 0.0;  // of the measured vehicles: v / their mean spacing as placed
+  double zipper_flow_vph = 0.0;  // of the same, at the middle of edge 5 (after both zippers)
+  double min_speed_mps = std::numeric_limits<double>::infinity();
+  int64_t collisions = 0;
+};
+
+// The all-HV bottleneck (no noise, speed factor 1) with no inflow and the whole route filled
+// by one platoon at speed v: each vehicle at its equilibrium gap behind the one ahead, in an
+// order that alternates at both zippers, fleet types drawn by the seed, every vehicle asking
+// to hold v (the engine's safe speed and zipper caps may still brake it). If the zippers pass
+// it untouched, min_speed_mps == v and zipper_flow_vph == placed_flow_vph.
+IdealPlatoon bottleneck_ideal_platoon(double v_mps, uint64_t seed);
+
+}  // namespace mtc::scenarios
