@@ -9,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include "io/config.h"
+
 namespace mtc {
 namespace {
 
@@ -116,6 +118,23 @@ TEST(Config, OverridesUseTheSameSchema) {
   EXPECT_EQ(c.ring_length_range_m[0], 230);
   EXPECT_THROW(env::apply_overrides(c, {"reward.speed_wieght=1"}), io::ConfigError);
   EXPECT_THROW(env::apply_overrides(c, {"novalue"}), io::ConfigError);
+}
+
+// A text value (a run folder's path) goes in as written, with no YAML quoting on the
+// command line: ": " and " #" would otherwise read as a mapping and a comment.
+TEST(Config, TextOverridesNeedNoYamlQuoting) {
+  std::string path;
+  io::ConfigField field;
+  field.key = "train.teacher_run", field.type = io::ConfigField::Type::kText, field.target = &path;
+  const std::vector<io::ConfigField> schema = {field};
+  io::apply_key_value("train.teacher_run=runs/a: b #1", schema);
+  EXPECT_EQ(path, "runs/a: b #1");
+  io::apply_key_value("train.teacher_run=back\\slash \"q\"", schema);
+  EXPECT_EQ(path, "back\\slash \"q\"");
+  io::apply_key_value("train.teacher_run='quoted: yes'", schema);  // YAML's quoting, as in a file
+  EXPECT_EQ(path, "quoted: yes");
+  io::apply_key_value("train.teacher_run=", schema);
+  EXPECT_EQ(path, "");
 }
 
 }  // namespace

@@ -413,7 +413,19 @@ void apply_key_value(const std::string& kv, const std::vector<ConfigField>& sche
                      const std::string& source) {
   check_key_value(kv, source);
   const auto eq = kv.find('=');
-  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  const std::string key = kv.substr(0, eq);
+  std::string value = kv.substr(eq + 1);
+  // A text value (a path) is taken as written: ": " or " #" in it would otherwise make YAML
+  // read a mapping or a comment. Quoted already, it is YAML's to unquote as in a file.
+  const auto field = std::find_if(schema.begin(), schema.end(),
+                                  [&](const ConfigField& f) { return f.key == key; });
+  if (field != schema.end() && field->type == ConfigField::Type::kText &&
+      (value.empty() || (value[0] != '"' && value[0] != '\''))) {
+    std::string quoted = "\"";
+    for (const char c : value)
+      quoted += c == '"' || c == '\\' ? std::string{'\\', c} : std::string{c};
+    value = quoted + "\"";
+  }
   // Build a nested YAML mapping for the dotted key, so the file loader checks it.
   std::string yaml, indent;
   size_t start = 0;
