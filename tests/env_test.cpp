@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -519,6 +520,30 @@ TEST(Env, RingLengthIsDrawnPerResetFromTheTrainingRange) {
   }
   std::sort(lengths.begin(), lengths.end());
   EXPECT_GT(lengths.back() - lengths.front(), 20);  // it does vary
+}
+
+// network.randomize on the merge: each reset's inflow pair is one of the paper's five
+// (F + 2 M = 1500, 1500, 1700, 1900, 2100 veh/h in all), drawn anew; off, the config's.
+TEST(Env, MergeInflowIsDrawnPerResetFromTheEvaluationGrid) {
+  auto totals = [](bool randomize) {
+    env::EnvConfig c = env::default_config("merge");
+    c.observation = "precise";
+    c.warmup_steps = 0;
+    env::apply_overrides(c, {std::string("network.randomize=") + (randomize ? "true" : "false")});
+    env::Env e(c, 11);
+    std::vector<float> obs(e.vector_dim());
+    std::set<double> seen;
+    for (int k = 0; k < 30; ++k) {
+      e.reset(nullptr, obs.data());
+      double total = 0;
+      for (const sim::Flow& f : e.scenario().params.demand.flows) total += f.vehs_per_hour;
+      seen.insert(std::round(total));
+    }
+    return seen;
+  };
+  EXPECT_EQ(totals(false), (std::set<double>{1900}));  // the config's 1500 + 2 x 200
+  const std::set<double> drawn = totals(true);
+  EXPECT_EQ(drawn, (std::set<double>{1500, 1700, 1900, 2100}));
 }
 
 uint64_t fnv(const void* p, size_t n, uint64_t h) {

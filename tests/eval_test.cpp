@@ -524,9 +524,9 @@ TEST(EvalReproduce, RunConfigOrderProfileRecipeSet) {
   EXPECT_EQ(eval::reproduce_run_config(o, "ring", "precise", 2).train.iterations,
             eval::quick_iterations("ring"));
   EXPECT_GT(eval::quick_iterations("ring"), 12);
-  o.budget = "standard";
+  o.budget = "standard";  // quick's runs, three seeds of them
   EXPECT_EQ(eval::reproduce_run_config(o, "ring", "image", 0).train.iterations,
-            2 * eval::quick_iterations("ring", "image"));
+            eval::quick_iterations("ring", "image"));
   o.budget = "paper";
   c = eval::reproduce_run_config(o, "merge", "image", 0);
   EXPECT_EQ(c.train.profile, "paper");
@@ -749,8 +749,16 @@ TEST(TrainConfig, TeacherRunIsAOneLineText) {
   EXPECT_EQ(r.train.teacher_run, "");
   std::ofstream(f) << rl::to_yaml(r);
   EXPECT_EQ(rl::load_run_config(f.string(), "ring").train.teacher_run, "");
+  // On the command line the text is taken as written (io::apply_key_value): YAML's own
+  // characters need no quoting there, and a flow list is a (strange) folder name, not a list.
+  rl::apply_run_overrides(r, {"train.teacher_run=runs/a: b #c"});
+  EXPECT_EQ(r.train.teacher_run, "runs/a: b #c");
+  rl::apply_run_overrides(r, {"train.teacher_run=[a, b]"});
+  EXPECT_EQ(r.train.teacher_run, "[a, b]");
+  // A file still holds YAML: a list there is no text.
+  std::ofstream(f) << "env: ring\ntrain:\n  teacher_run: [a, b]\n";
+  EXPECT_THROW(rl::load_run_config(f.string(), "ring"), io::ConfigError);
   fs::remove(f);
-  EXPECT_THROW(rl::apply_run_overrides(r, {"train.teacher_run=[a, b]"}), io::ConfigError);
 }
 
 // train.teacher_run end to end: a pixel policy distilled from a precise run trains the same

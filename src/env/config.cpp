@@ -56,6 +56,9 @@ void network_keys(Schema& s, EnvConfig& c, const scenarios::ScenarioParams& p) {
   if (p.length || p.radius) {
     s.add("network.randomize", T::kBool, &c.randomize_network, 0, 0,
           "draw the network size per reset");
+  } else if (p.inflow) {
+    s.add("network.randomize", T::kBool, &c.randomize_network, 0, 0,
+          "draw the inflow per reset from the paper's evaluation grid (not the paper)");
   }
   if (p.inflow) {
     s.add("network.inflow_vph", T::kDouble, &c.inflow_vph, 0, 20000, "main inflow F (veh/h)");

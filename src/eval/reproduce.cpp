@@ -57,8 +57,10 @@ int quick_iterations(const std::string& env, const std::string& obs) {
 }
 
 int standard_iterations(const std::string& env, const std::string& obs) {
-  // Twice quick's for now; the training experiments of issue 13 tune them.
-  return 2 * quick_iterations(env, obs);
+  // Quick's: every recipe was measured at quick's length, and no environment has been shown
+  // to gain from twice as many (the ring's students were not tried at 24). Three seeds of
+  // them fit the 2.5 hours (results/README.md); a longer environment must show its gain.
+  return quick_iterations(env, obs);
 }
 
 int budget_iterations(const std::string& budget, const std::string& env, const std::string& obs) {

@@ -24,26 +24,6 @@ std::vector<std::pair<double, double>> fleet(double rv_share) {
 
 }  // namespace
 
-double idm_equilibrium_gap_m(double v_mps, double v0_mps) {
-  const sim::IdmParams& p = kSumoDefaultIdm;
-  return (p.min_gap_m + v_mps * p.time_headway_s) / std::sqrt(1.0 - std::pow(v_mps / v0_mps, 4));
-}
-
-double bottleneck_lane_flow_vph(const BottleneckDef& def, double v_mps) {
-  double mean_length = 0.0;
-  for (const auto& [length, share] : fleet(def.rv_share)) mean_length += share * length;
-  return 3600.0 * v_mps / (mean_length + idm_equilibrium_gap_m(v_mps, def.speed_limit_mps));
-}
-
-LaneCeiling bottleneck_lane_ceiling(const BottleneckDef& def) {
-  LaneCeiling best;
-  for (int k = 1; 0.1 * k < def.speed_limit_mps; ++k) {  // one peak: a 0.1 m/s grid finds it
-    const double q = bottleneck_lane_flow_vph(def, 0.1 * k);
-    if (q > best.flow_vph) best = {q, 0.1 * k};
-  }
-  return best;
-}
-
 IdealPlatoon bottleneck_ideal_platoon(double v_mps, uint64_t seed) {
   BottleneckDef def;
   def.inflow_vph = 0.0;

@@ -5,28 +5,47 @@
 // one speed and at its IDM equilibrium gap, arriving at the zippers in alternating order.
 // bottleneck_ideal_platoon checks on the engine that the zippers pass such a platoon
 // without braking (results/bottleneck/README.md, "Bound").
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "scenarios/bottleneck.h"
+#include "scenarios/common.h"
 
 namespace mtc::scenarios {
 
 // The IDM equilibrium gap (m) of the bottleneck's drivers (SUMO's defaults: s0 2.5 m, T 1 s)
 // at speed v behind a leader at v, for desired speed v0 (> v).
-double idm_equilibrium_gap_m(double v_mps, double v0_mps);
+inline double idm_equilibrium_gap_m(double v_mps, double v0_mps) {
+  const sim::IdmParams& p = kSumoDefaultIdm;
+  return (p.min_gap_m + v_mps * p.time_headway_s) / std::sqrt(1.0 - std::pow(v_mps / v0_mps, 4));
+}
 
 // The flow (veh/h) of one lane carrying the bottleneck's fleet (the HV mix, and the RV share
 // as 5 m cars) with every vehicle at v and at its equilibrium gap behind the one ahead
 // (speed factor 1: v0 = the lane limit).
-double bottleneck_lane_flow_vph(const BottleneckDef& def, double v_mps);
+inline double bottleneck_lane_flow_vph(const BottleneckDef& def, double v_mps) {
+  double mean_length = def.rv_share * 5.0;
+  for (const HvShare& h : kBottleneckHvMix)
+    mean_length += (1.0 - def.rv_share) * h.share * h.length_m;
+  return 3600.0 * v_mps / (mean_length + idm_equilibrium_gap_m(v_mps, def.speed_limit_mps));
+}
 
-// The lane's ceiling: max over v of bottleneck_lane_flow_vph, and the speed at which.
+// The lane's ceiling: max over v of bottleneck_lane_flow_vph, and the speed at which. Inline,
+// like the two above, so that the environment specs (also built into the parser fuzzers,
+// without the simulator) can state it.
 struct LaneCeiling {
   double flow_vph = 0.0;
   double speed_mps = 0.0;
 };
-LaneCeiling bottleneck_lane_ceiling(const BottleneckDef& def);
+inline LaneCeiling bottleneck_lane_ceiling(const BottleneckDef& def) {
+  LaneCeiling best;
+  for (int k = 1; 0.1 * k < def.speed_limit_mps; ++k) {  // one peak: a 0.1 m/s grid finds it
+    const double q = bottleneck_lane_flow_vph(def, 0.1 * k);
+    if (q > best.flow_vph) best = {q, 0.1 * k};
+  }
+  return best;
+}
 
 struct IdealPlatoon {
   int32_t placed = 0;            // vehicles in the platoon
