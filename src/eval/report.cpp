@@ -241,11 +241,11 @@ EnvRows beside_paper(const EnvFiles& f) {
     }
     if (f.spec->bound_metric > 0.0) {
       out.md += fmt::format(
-          "| {} | {}: the bound, ideally spaced platoons at {:.1f} m/s | {} ({} of it) | {} | {} "
-          "| — | — | — | — | — | — | — |\n",
-          f.env, label, f.spec->bound_speed_mps, num(f.spec->bound_metric, f.outflow),
-          share_of(hv, f.spec->bound_metric), share_of(im.mean, f.spec->bound_metric),
-          share_of(pr.mean, f.spec->bound_metric));
+          "| {} | {}: share of the bound, {} {} at {:.1f} m/s in ideally spaced platoons | {} | {} "
+          "| {} | — | — | — | — | — | — | — |\n",
+          f.env, label, num(f.spec->bound_metric, f.outflow), f.outflow ? "veh/h" : "m/s",
+          f.spec->bound_speed_mps, share_of(hv, f.spec->bound_metric),
+          share_of(im.mean, f.spec->bound_metric), share_of(pr.mean, f.spec->bound_metric));
     }
     if (im.values.empty() || pr.values.empty()) continue;
     ++n;
