@@ -9,5 +9,5 @@ set grid
 set key top right
 set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05
 plot 'figure_eight_grid.csv' every ::1 using 1:2:3 with yerrorlines lw 2 lc rgb '#555555' pt 5 dt 2 title 'all-HV' noenhanced, \
-     'figure_eight_grid.csv' every ::1 using 1:4:5 with yerrorlines lw 2 lc rgb '#d62728' pt 7 title 'image' noenhanced, \
-     'figure_eight_grid.csv' every ::1 using 1:6:7 with yerrorlines lw 2 lc rgb '#1f77b4' pt 9 title 'precise' noenhanced
+     'figure_eight_grid.csv' every ::1 using 1:4:5 with yerrorlines lw 2 lc rgb '#d62728' pt 7 title 'image (3 seeds)' noenhanced, \
+     'figure_eight_grid.csv' every ::1 using 1:6:7 with yerrorlines lw 2 lc rgb '#1f77b4' pt 9 title 'precise (3 seeds)' noenhanced

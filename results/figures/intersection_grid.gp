@@ -13,8 +13,8 @@ set key outside right top
 set yrange [0:*]
 set xtics noenhanced
 plot 'intersection_grid.csv' every ::1 using 2:3:xtic(1) lc rgb '#555555' title 'all-HV' noenhanced, \
-     'intersection_grid.csv' every ::1 using 4:5 lc rgb '#d62728' title 'image' noenhanced, \
-     'intersection_grid.csv' every ::1 using 6:7 lc rgb '#1f77b4' title 'precise' noenhanced, \
+     'intersection_grid.csv' every ::1 using 4:5 lc rgb '#d62728' title 'image (3 seeds)' noenhanced, \
+     'intersection_grid.csv' every ::1 using 6:7 lc rgb '#1f77b4' title 'precise (3 seeds)' noenhanced, \
      'intersection_grid.csv' every ::1 using 8:9 lc rgb '#bbbbbb' title 'paper all-HV' noenhanced, \
      'intersection_grid.csv' every ::1 using 10:11 lc rgb '#f4a6a6' title 'paper image' noenhanced, \
      'intersection_grid.csv' every ::1 using 12:13 lc rgb '#a6c8e8' title 'paper precise' noenhanced

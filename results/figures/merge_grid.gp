@@ -13,5 +13,5 @@ set key outside right top
 set yrange [0:*]
 set xtics noenhanced
 plot 'merge_grid.csv' every ::1 using 2:3:xtic(1) lc rgb '#555555' title 'all-HV' noenhanced, \
-     'merge_grid.csv' every ::1 using 4:5 lc rgb '#d62728' title 'image' noenhanced, \
-     'merge_grid.csv' every ::1 using 6:7 lc rgb '#1f77b4' title 'precise' noenhanced
+     'merge_grid.csv' every ::1 using 4:5 lc rgb '#d62728' title 'image (3 seeds)' noenhanced, \
+     'merge_grid.csv' every ::1 using 6:7 lc rgb '#1f77b4' title 'precise (3 seeds)' noenhanced
