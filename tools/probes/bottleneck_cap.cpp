@@ -20,7 +20,9 @@ ProbeResult bottleneck_cap(double inflow_vph, double cap_mps, uint64_t seed) {
     r = e.step(act.data(), nullptr, obs.data());
   } while (!r.terminated && !r.truncated);
   const env::EpisodeMetrics m = e.metrics();
-  return {m.outflow_vph, static_cast<int32_t>(m.backlog), m.collisions};
+  ProbeResult out{m.outflow_vph, 0, m.collisions};
+  out.backlog = m.backlog;
+  return out;
 }
 
 }  // namespace mtc::probes

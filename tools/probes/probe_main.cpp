@@ -192,7 +192,7 @@ int probe_bottleneck_inflow(int /*argc*/, char** /*argv*/) {
       mean += p.mean_speed_mps / kSeeds;
       lo = std::min(lo, p.mean_speed_mps);
       hi = std::max(hi, p.mean_speed_mps);
-      backlog += static_cast<double>(p.ew_stopped) / kSeeds;
+      backlog += static_cast<double>(p.backlog) / kSeeds;
     }
     std::printf("%.0f,%.1f,%.1f,%.1f,%.1f\n", f, mean, lo, hi, backlog);
   }

@@ -10,6 +10,7 @@ struct ProbeResult {
   int32_t ew_stopped = 0;  // intersection: east/west vehicles stopped at the end
   int64_t collisions = 0;
   double episode_return = 0.0;  // the environment's own (paper) reward, summed
+  int64_t backlog = 0;          // vehicles due by the inflows but still waiting at the end
 };
 
 // Figure eight: the RV drives at full acceleration (the safe speed and crossing leaders cap
@@ -40,8 +41,8 @@ ProbeResult merge_slow(double inflow_vph, double ramp_vph, double zone_m, double
 
 // Bottleneck: every controlled RV capped at one speed for the whole episode (metering the
 // inflow ahead of the zipper merges); the result's mean_speed_mps field holds the outflow
-// over the paper's last 500 s (veh/h) and ew_stopped the inflow backlog at the end. cap_mps
-// = 23: the lane limit, no control; cap_mps < 0: the all-HV baseline.
+// over the paper's last 500 s (veh/h). cap_mps = 23: the lane limit, no control; cap_mps < 0:
+// the all-HV baseline.
 ProbeResult bottleneck_cap(double inflow_vph, double cap_mps, uint64_t seed);
 
 // Ring (precise observation, network length fixed at length_m): the RV steers its speed to
