@@ -275,6 +275,10 @@ if "$MTC" train ring --obs precise --profile fast --iterations 1 --set sim.horiz
   "$MTC" eval "$TMP/tiny" --rollouts 3 --threads 1 >/dev/null 2>&1 && cp "$TMP/tiny/eval.json" "$TMP/e2.json"
   if ! cmp -s "$TMP/e1.json" "$TMP/e2.json"; then echo "FAIL: eval.json differs between runs"; fails=$((fails+1)); fi
   grep -q '"metric_mean"' "$TMP/e1.json" || { echo "FAIL: eval.json lacks metric_mean"; fails=$((fails+1)); }
+  # --out: an evaluation at another setting goes elsewhere and leaves the run's eval.json.
+  "$MTC" eval "$TMP/tiny" --rollouts 1 --set network.length_m=240 --out "$TMP/elsewhere" >/dev/null 2>&1
+  cmp -s "$TMP/tiny/eval.json" "$TMP/e2.json" || { echo "FAIL: eval --out changed the run's eval.json"; fails=$((fails+1)); }
+  grep -Eq '"ring_length_m": 240(\.0)?,' "$TMP/elsewhere/eval.json" || { echo "FAIL: eval --out did not write its eval.json there"; fails=$((fails+1)); }
   if "$MTC" sweep "$TMP/tiny" --rollouts 1 >/dev/null 2>&1; then
     rows=$(($(wc -l <"$TMP/tiny/sweep.csv") - 1))
     [[ $rows -eq 7 ]] || { echo "FAIL: ring sweep has $rows rows"; fails=$((fails+1)); }

@@ -1,6 +1,6 @@
 // `mtc eval RUN`: a trained run's checkpoint evaluated with the paper's protocol (10
 // rollouts, network randomisation off, mean and std across rollouts of the paper's
-// metric, policy mean actions unless --stochastic), written to RUN/eval.json.
+// metric, policy mean actions unless --stochastic), written to RUN/eval.json (or --out DIR).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -25,6 +25,7 @@ namespace {
 
 struct EvalFlags {
   std::string run, engine = "native", checkpoint = "checkpoint.pt";
+  std::string out;  // folder of eval.json and the figures ("": the run folder)
   std::vector<std::string> set;
   int32_t rollouts = 10, threads = 1;
   uint64_t seed = 0;
@@ -78,7 +79,10 @@ void run_eval(const EvalFlags& f) {
   }
   o.record_time_space = f.time_space;
   o.record_final_frame = f.final_frame;
-  io::ensure_writable_dir(f.run);
+  // Elsewhere than the run folder, an evaluation at another setting (--set) leaves the
+  // run's own eval.json, which reproduce's REPORT.md reads, as it was.
+  const std::string out = f.out.empty() ? f.run : f.out;
+  io::ensure_writable_dir(out);
   const auto t0 = std::chrono::steady_clock::now();
   const eval::EvalResult r = eval::evaluate(cfg, cfg.env, policy.get(), o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -88,8 +92,7 @@ void run_eval(const EvalFlags& f) {
   describe_protocol(j, f, cfg, policy.get());
   j["git_rev"] = io::git_revision();
   const std::string suffix = f.all_hv ? "_all_hv" : "";
-  const std::string json_path =
-      (std::filesystem::path(f.run) / ("eval" + suffix + ".json")).string();
+  const std::string json_path = (std::filesystem::path(out) / ("eval" + suffix + ".json")).string();
   io::write_file_atomic(json_path, j.dump(2) + "\n");
 
   std::vector<std::string> written = {json_path};
@@ -99,8 +102,8 @@ void run_eval(const EvalFlags& f) {
         fmt::format("{} {}: time-space diagram of rollout 0 ({:.0f} m loop)", r.env,
                     f.all_hv ? "all-HV" : r.observation + " policy", r.time_space_road_m);
     const std::string png = eval::write_time_space_figure(
-        f.run, "time_space" + suffix, title, r, cfg.env.warmup_steps * cfg.env.dt_s, &warning);
-    written.push_back(png.empty() ? f.run + "/time_space" + suffix + ".csv" : png);
+        out, "time_space" + suffix, title, r, cfg.env.warmup_steps * cfg.env.dt_s, &warning);
+    written.push_back(png.empty() ? out + "/time_space" + suffix + ".csv" : png);
   }
   if (f.final_frame) {
     std::string queue;
@@ -112,7 +115,7 @@ void run_eval(const EvalFlags& f) {
     const std::string title = fmt::format("{} {}: rollout 0 at the end of the episode{}", r.env,
                                           f.all_hv ? "all-HV" : r.observation + " policy", queue);
     const std::string png =
-        eval::write_final_frame_figure(f.run, "final_frame" + suffix, title, r, &warning);
+        eval::write_final_frame_figure(out, "final_frame" + suffix, title, r, &warning);
     if (!png.empty()) written.push_back(png);
   }
   if (!warning.empty()) fmt::print(stderr, "mtc: warning: {}\n", warning);
@@ -154,6 +157,9 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--final-frame", f->final_frame,
                 "also draw rollout 0's network at the episode's end (final_frame.png)");
   cmd->add_flag("--json", f->json, "print eval.json");
+  cmd->add_option("--out", f->out,
+                  "folder for eval.json and the figures (default: the run folder, whose eval.json "
+                  "mtc reproduce reports)");
   cmd->callback([f] { run_eval(*f); });
 }
 
