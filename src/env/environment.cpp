@@ -18,20 +18,21 @@ namespace {
 // Decorrelates (seed, episode) into a scenario seed.
 uint64_t mix(uint64_t x) { return sim::splitmix64(x); }
 
-// The config of one episode's demand: with network.randomize on an inflow environment, the
-// inflow (and ramp inflow) of one point of the paper's evaluation grid, drawn per reset, so
-// a policy trains on every setting it is evaluated at (as the ring trains on every length).
-EnvConfig episode_demand(const EnvConfig& cfg, const sim::CounterRng& rng, int64_t episode) {
+// With network.randomize on an inflow environment, one point of the paper's evaluation grid
+// drawn per reset: the inflow (and ramp inflow) an episode trains at, so that a policy trains
+// on every setting it is evaluated at (as the ring trains on every length). False: the
+// config's own inflow, and `c` is left alone.
+bool draw_inflow(const EnvConfig& cfg, const sim::CounterRng& rng, int64_t episode, EnvConfig& c) {
   const GridSpec& grid = environment_spec(cfg.env).grids.front();
   const bool inflows = grid.axis == GridAxis::kInflow || grid.axis == GridAxis::kInflowPair;
-  if (!cfg.randomize_network || !inflows || grid.points.empty()) return cfg;
+  if (!cfg.randomize_network || !inflows || grid.points.empty()) return false;
   const double u = rng.uniform(sim::Stream::kScenario, static_cast<uint64_t>(episode), 9);
   const size_t n = grid.points.size();
   const auto& [inflow, ramp] = grid.points[std::min(n - 1, static_cast<size_t>(u * n))];
-  EnvConfig c = cfg;
+  c = cfg;
   c.inflow_vph = inflow;
   if (grid.axis == GridAxis::kInflowPair) c.ramp_inflow_vph = ramp;
-  return c;
+  return true;
 }
 
 }  // namespace
@@ -77,8 +78,10 @@ void Env::start_episode(int64_t episode) {
     const int rhi = static_cast<int>(std::lround(cfg_.radius_range_m[1] * 10));
     radius = (rlo + std::min(rhi - rlo, static_cast<int>(u * (rhi - rlo + 1)))) / 10.0;
   }
-  sc_ = std::make_unique<scenarios::Scenario>(
-      episode_scenario(episode_demand(cfg_, rng, episode), length, radius, episode_seed));
+  EnvConfig drawn;  // copied only when the inflow is drawn
+  const EnvConfig& demand = draw_inflow(cfg_, rng, episode, drawn) ? drawn : cfg_;
+  sc_ =
+      std::make_unique<scenarios::Scenario>(episode_scenario(demand, length, radius, episode_seed));
   scenarios::Scenario& sc = *sc_;
   s_ = sc.initial;
   slots_ = std::make_unique<RvSlots>(cfg_.slots, s_.capacity());
