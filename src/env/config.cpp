@@ -53,12 +53,11 @@ void network_keys(Schema& s, EnvConfig& c, const scenarios::ScenarioParams& p) {
     s.add("network.radius_range_m", T::kDoubleRange, c.radius_range_m, 8, 1000,
           "r ~ U on a 0.1 m grid per reset");
   }
-  if (p.length || p.radius) {
+  if (p.length || p.radius || p.inflow) {
     s.add("network.randomize", T::kBool, &c.randomize_network, 0, 0,
-          "draw the network size per reset");
-  } else if (p.inflow) {
-    s.add("network.randomize", T::kBool, &c.randomize_network, 0, 0,
-          "draw the inflow per reset from the paper's evaluation grid (not the paper)");
+          p.length || p.radius
+              ? "draw the network size per reset"
+              : "draw the inflow per reset from the paper's evaluation grid (not the paper)");
   }
   if (p.inflow) {
     s.add("network.inflow_vph", T::kDouble, &c.inflow_vph, 0, 20000, "main inflow F (veh/h)");

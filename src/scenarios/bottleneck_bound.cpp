@@ -1,8 +1,8 @@
 #include "scenarios/bottleneck_bound.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <utility>
 #include <vector>
 
 #include "scenarios/common.h"
@@ -10,19 +10,6 @@
 #include "sim/step.h"
 
 namespace mtc::scenarios {
-
-namespace {
-
-// The fleet of the all-HV bottleneck as (length m, share of all vehicles): the five HV
-// classes of the HV inflow, then the RV flow (driven as passenger cars).
-std::vector<std::pair<double, double>> fleet(double rv_share) {
-  std::vector<std::pair<double, double>> f;
-  for (const HvShare& h : kBottleneckHvMix) f.push_back({h.length_m, (1.0 - rv_share) * h.share});
-  f.push_back({5.0, rv_share});
-  return f;
-}
-
-}  // namespace
 
 IdealPlatoon bottleneck_ideal_platoon(double v_mps, uint64_t seed) {
   BottleneckDef def;
@@ -37,7 +24,7 @@ IdealPlatoon bottleneck_ideal_platoon(double v_mps, uint64_t seed) {
   // The global order alternates at both zippers: routes 0, 2, 1, 3 merge pairwise (0+1,
   // 2+3) into the two lanes of edge 4 and those into edge 5, one vehicle at a time.
   const int32_t lane_order[4] = {0, 2, 1, 3};
-  const auto shares = fleet(def.rv_share);
+  const std::array<FleetClass, 6> fleet = bottleneck_fleet(def);
   const sim::CounterRng rng(seed);
   const int32_t last = net.routes[0].lanes.count - 1;  // edge 5, shared by every route
   const int32_t exit_lane = net.route_lane(0, last);
@@ -47,10 +34,10 @@ IdealPlatoon bottleneck_ideal_platoon(double v_mps, uint64_t seed) {
   double measured_spacing = 0.0, last_spacing = 0.0;
   for (int32_t n = 0; x > 1.0; ++n) {
     const double u = rng.uniform(sim::Stream::kScenario, 0x1dea, static_cast<uint32_t>(n));
-    double cum = shares[0].second;
-    int32_t type = 0;  // the RV share (last entry) drives as passenger cars (type 0)
-    while (type + 1 < 5 && u >= cum) cum += shares[++type].second;
-    if (u >= cum) type = 0;
+    // The class whose share holds u; the RV class (the last) drives as passenger cars (type 0).
+    int32_t type = 0;
+    for (double cum = fleet[0].share; type + 1 < 6 && u >= cum;) cum += fleet[++type].share;
+    if (type == 5) type = 0;
     const int32_t route = lane_order[n % 4];
     int32_t pos = 0;
     while (pos < last && net.route_offset(route, pos + 1) <= x) ++pos;

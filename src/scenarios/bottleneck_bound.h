@@ -5,6 +5,7 @@
 // one speed and at its IDM equilibrium gap, arriving at the zippers in alternating order.
 // bottleneck_ideal_platoon checks on the engine that the zippers pass such a platoon
 // without braking (results/bottleneck/README.md, "Bound").
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -21,18 +22,31 @@ inline double idm_equilibrium_gap_m(double v_mps, double v0_mps) {
   return (p.min_gap_m + v_mps * p.time_headway_s) / std::sqrt(1.0 - std::pow(v_mps / v0_mps, 4));
 }
 
-// The flow (veh/h) of one lane carrying the bottleneck's fleet (the HV mix, and the RV share
-// as 5 m cars) with every vehicle at v and at its equilibrium gap behind the one ahead
-// (speed factor 1: v0 = the lane limit).
+// The all-HV bottleneck's fleet as (length m, share of all vehicles): the five HV classes
+// of the HV inflow (kBottleneckHvMix), then the RV flow, driven as 5 m passenger cars.
+struct FleetClass {
+  double length_m;
+  double share;
+};
+inline std::array<FleetClass, 6> bottleneck_fleet(const BottleneckDef& def) {
+  std::array<FleetClass, 6> f{};
+  for (int k = 0; k < 5; ++k) {
+    f[k] = {kBottleneckHvMix[k].length_m, (1.0 - def.rv_share) * kBottleneckHvMix[k].share};
+  }
+  f[5] = {5.0, def.rv_share};
+  return f;
+}
+
+// The flow (veh/h) of one lane carrying the bottleneck's fleet with every vehicle at v and
+// at its equilibrium gap behind the one ahead (speed factor 1: v0 = the lane limit).
 inline double bottleneck_lane_flow_vph(const BottleneckDef& def, double v_mps) {
-  double mean_length = def.rv_share * 5.0;
-  for (const HvShare& h : kBottleneckHvMix)
-    mean_length += (1.0 - def.rv_share) * h.share * h.length_m;
+  double mean_length = 0.0;
+  for (const FleetClass& c : bottleneck_fleet(def)) mean_length += c.share * c.length_m;
   return 3600.0 * v_mps / (mean_length + idm_equilibrium_gap_m(v_mps, def.speed_limit_mps));
 }
 
 // The lane's ceiling: max over v of bottleneck_lane_flow_vph, and the speed at which. Inline,
-// like the two above, so that the environment specs (also built into the parser fuzzers,
+// like the functions above, so that the environment specs (also built into the parser fuzzers,
 // without the simulator) can state it.
 struct LaneCeiling {
   double flow_vph = 0.0;
