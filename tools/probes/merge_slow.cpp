@@ -41,7 +41,37 @@ ProbeResult merge_slow(double inflow_vph, double ramp_vph, double zone_m, double
     ret += r.reward;
   } while (!r.terminated && !r.truncated);
   const env::EpisodeMetrics m = e.metrics();
-  return {m.mean_speed_mps, 0, m.collisions, ret};
+  return {m.mean_speed_mps, 0, m.collisions, ret, m.backlog, m.mean_speed_with_backlog_mps};
+}
+
+ProbeResult merge_cruise(double inflow_vph, double ramp_vph, double target_mps,
+                         double accel_cap_mps2, uint64_t seed, bool all_hv) {
+  env::EnvConfig c = env::default_config("merge");
+  c.observation = "precise";
+  c.all_hv = all_hv;
+  c.inflow_vph = inflow_vph;
+  c.ramp_inflow_vph = ramp_vph;
+  const bool cap = accel_cap_mps2 <= 0.0;
+  if (cap) c.action_kind = "speed_cap", c.action_range[0] = 0.01, c.action_range[1] = 30.0;
+  env::Env e(c, seed);
+  std::vector<float> obs(e.vector_dim());
+  e.reset(nullptr, obs.data());
+  const double a_min = c.action_range[0], a_max = std::min(c.action_range[1], accel_cap_mps2);
+  std::vector<float> act(e.num_slots());
+  env::StepResult r;
+  double ret = 0.0;
+  do {
+    const sim::State& s = e.state();
+    for (int32_t k = 0; k < e.num_slots(); ++k) {
+      const int32_t id = e.slots().vehicle(k);
+      const double a = id < 0 ? 0.0 : (target_mps - s.speed_mps[id]) / c.dt_s;
+      act[k] = static_cast<float>(cap ? target_mps : std::clamp(a, a_min, a_max));
+    }
+    r = e.step(act.data(), nullptr, obs.data());
+    ret += r.reward;
+  } while (!r.terminated && !r.truncated);
+  const env::EpisodeMetrics m = e.metrics();
+  return {m.mean_speed_mps, 0, m.collisions, ret, m.backlog, m.mean_speed_with_backlog_mps};
 }
 
 }  // namespace mtc::probes

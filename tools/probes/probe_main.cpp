@@ -5,6 +5,7 @@
 //   mtc_probe figure_eight_reward                     (the paper's reward vs its metric, r = 25)
 //   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
 //   mtc_probe merge                                   (RVs slowing before the merges)
+//   mtc_probe merge_cruise                            (RVs steering to one speed everywhere)
 //   mtc_probe bottleneck                              (RV speed caps 4..23 m/s)
 //   mtc_probe bottleneck_ideal                        (ideally spaced platoons, 8..22 m/s)
 //   mtc_probe bottleneck_inflow                       (all-HV outflow, F 1500..2100 by 50)
@@ -138,6 +139,40 @@ int probe_merge(int /*argc*/, char** /*argv*/) {
   return 0;
 }
 
+int probe_merge_cruise(int /*argc*/, char** /*argv*/) {
+  // The paper's five inflow pairs; RVs steering to V m/s everywhere, accelerating by at most
+  // A m/s^2 (A = 0: a speed cap of V, the RV's IDM below it). Against all-HV on the same seeds, by
+  // the in-network speed and counting the vehicles waiting to enter at speed 0.
+  std::printf(
+      "inflow_vph,ramp_vph,target_mps,accel_cap_mps2,mean_speed_mps,base_mps,gain_pct,"
+      "with_backlog_mps,base_with_backlog_mps,with_backlog_gain_pct,backlog,base_backlog,"
+      "collisions\n");
+  const double pairs[5][2] = {{1100, 200}, {1300, 100}, {1300, 200}, {1500, 200}, {1500, 300}};
+  for (const auto& fm : pairs) {
+    double base = 0, base_wb = 0, base_bl = 0;
+    for (int s = 0; s < kSeeds; ++s) {
+      const ProbeResult m = merge_cruise(fm[0], fm[1], 0, 0, 1000 + s, true);
+      base += m.mean_speed_mps, base_wb += m.mean_speed_with_backlog_mps, base_bl += m.backlog;
+    }
+    for (const double target : {10.0, 12.5, 15.0, 17.5, 20.0, 22.5, 25.0, 30.0}) {
+      for (const double cap : {0.0, 0.25, 0.5, 1.5}) {
+        double v = 0, wb = 0, bl = 0;
+        long coll = 0;
+        for (int s = 0; s < kSeeds; ++s) {
+          const ProbeResult p = merge_cruise(fm[0], fm[1], target, cap, 1000 + s);
+          v += p.mean_speed_mps, wb += p.mean_speed_with_backlog_mps, bl += p.backlog;
+          coll += p.collisions;
+        }
+        std::printf("%.0f,%.0f,%.1f,%.2f,%.3f,%.3f,%+.1f,%.3f,%.3f,%+.1f,%.1f,%.1f,%ld\n", fm[0],
+                    fm[1], target, cap, v / kSeeds, base / kSeeds, 100.0 * (v / base - 1.0),
+                    wb / kSeeds, base_wb / kSeeds, 100.0 * (wb / base_wb - 1.0), bl / kSeeds,
+                    base_bl / kSeeds, coll);
+      }
+    }
+  }
+  return 0;
+}
+
 // RV speed caps at the paper's two inflows (the outflow in mean_speed_mps's place).
 int probe_bottleneck(int /*argc*/, char** /*argv*/) {
   std::printf("inflow_vph,rv_cap_mps,outflow_vph,collisions\n");
@@ -248,6 +283,7 @@ constexpr Probe kProbes[] = {{"ring", probe_ring},
                              {"figure_eight_reward", probe_figure_eight_reward},
                              {"intersection", probe_intersection},
                              {"merge", probe_merge},
+                             {"merge_cruise", probe_merge_cruise},
                              {"bottleneck", probe_bottleneck},
                              {"bottleneck_ideal", probe_bottleneck_ideal},
                              {"bottleneck_inflow", probe_bottleneck_inflow}};

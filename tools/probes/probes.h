@@ -11,6 +11,7 @@ struct ProbeResult {
   int64_t collisions = 0;
   double episode_return = 0.0;  // the environment's own (paper) reward, summed
   int64_t backlog = 0;          // vehicles due by the inflows but still waiting at the end
+  double mean_speed_with_backlog_mps = 0.0;  // the waiting vehicles counted at speed 0
 };
 
 // Figure eight: the RV drives at full acceleration (the safe speed and crossing leaders cap
@@ -38,6 +39,15 @@ ProbeResult intersection_hold(double stop_m, double hold_s, uint64_t seed);
 // asks for zero acceleration everywhere (keeps its entry speed unless the safe speed caps it).
 ProbeResult merge_slow(double inflow_vph, double ramp_vph, double zone_m, double target_mps,
                        uint64_t seed);
+
+// Merge: every controlled RV steers its speed to `target_mps` everywhere, accelerating by at
+// most `accel_cap_mps2` (the action range's bound at most; braking as the range allows). A
+// gentle cap spreads the RV's speed-up from its 10 m/s entry over the highway, as the image
+// policies' RVs do (results/learning/README.md, "Merge: what the image policy does").
+// accel_cap_mps2 = 0: action.kind speed_cap instead, the RV's driver model (the HVs' IDM)
+// with its desired speed capped at target_mps. all_hv: the same episode with the RVs HVs.
+ProbeResult merge_cruise(double inflow_vph, double ramp_vph, double target_mps,
+                         double accel_cap_mps2, uint64_t seed, bool all_hv = false);
 
 // Bottleneck: every controlled RV capped at one speed for the whole episode (metering the
 // inflow ahead of the zipper merges); the result's mean_speed_mps field holds the outflow
