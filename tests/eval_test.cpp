@@ -431,13 +431,13 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(env::decisions_per_episode(c.env) * c.train.episodes_per_batch, 2400) << obs;
   }
   // Merge, both observations: the mean-speed reward (backlog counted at 0) at 1/100 scale, best.pt
-  // ranked by the speed with the backlog.
+  // ranked by the worst inflow pair's speed with the backlog over all-HV's.
   for (const std::string obs : {"image", "precise"}) {
     rl::RunConfig c = fast_config("merge", obs);
     eval::apply_recipe(c, eval::recipe_path("merge", obs, recipes_in_tree()));
     EXPECT_EQ(c.env.reward_kind, "mean_speed") << obs;
     EXPECT_DOUBLE_EQ(c.train.reward_scale, 0.01) << obs;
-    EXPECT_EQ(c.train.select_by, "mean_speed_with_backlog") << obs;
+    EXPECT_EQ(c.train.select_by, "grid_min_gain") << obs;
   }
   // Figure eight, both observations: the mean-speed reward, one decision per second, the
   // horizon bootstrap, gamma 0.99, the reward scale; pixels with the ring's history.

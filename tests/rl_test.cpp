@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "env/baseline.h"
+#include "env/env_spec.h"
 #include "rl/checkpoint.h"
+#include "rl/evaluation.h"
 #include "rl/gaussian.h"
 #include "rl/networks.h"
 #include "rl/ppo.h"
@@ -689,6 +693,49 @@ namespace {
 // train.bootstrap_horizon: a step cut by the horizon bootstraps from the value of the state
 // its action was taken in (cut, not done); without it the return ends there (done), as FLOW
 // + RLlib did. A segment's last step keeps that bootstrap too.
+// train.select_by grid_min_gain: the score is the worst evaluation-grid setting's mean (speed
+// with the waiting vehicles at 0) over all-HV's there, each setting evaluated as a
+// one-setting evaluation would be; the same episodes every time it runs.
+TEST(TrainingEvaluation, GridMinGainIsTheWorstSettingsRatioToAllHv) {
+  RunConfig cfg;
+  cfg.env = env::default_config("merge");
+  cfg.env.observation = "precise";
+  cfg.env.horizon_steps = 60;
+  cfg.train.eval_every = 1;
+  cfg.train.eval_envs = 1;
+  cfg.train.seed = 3;
+  cfg.train.select_by = "grid_min_gain";
+  env::VecEnv probe(cfg.env, 1, 1, 1);
+  NetSpec spec;
+  spec.input_dim = probe.vector_dim();
+  const ActorCritic model = make_actor_critic(spec, probe.num_slots(), 4);
+  TrainingEvaluation grid(cfg, model, 1, true);
+  ASSERT_TRUE(grid.enabled());
+  const double score = grid.run(cfg, "grid_min_gain");
+  EXPECT_EQ(grid.run(cfg, "grid_min_gain"), score);
+
+  double worst = INFINITY;
+  const auto settings = env::grid_settings(env::environment_spec("merge").grids.front());
+  ASSERT_EQ(settings.size(), 5u);
+  std::vector<double> ratios;
+  for (const env::BaselineSetting& setting : settings) {
+    RunConfig one = cfg;
+    one.env = env::at_setting(cfg.env, setting);
+    one.train.select_by = "mean_speed_with_backlog";
+    TrainingEvaluation single(one, model, 1, true);
+    env::EnvConfig hv = one.env;
+    hv.all_hv = true;
+    const double ref =
+        env::run_baseline(hv, "eval", setting, 10, 3 + 2000003).mean_speed_with_backlog.mean;
+    ratios.push_back(single.run(one, "mean_speed_with_backlog") / ref);
+    worst = std::min(worst, ratios.back());
+  }
+  EXPECT_EQ(score, worst);
+  // The settings differ, so the minimum is a choice among them, not one setting repeated.
+  EXPECT_NE(*std::max_element(ratios.begin(), ratios.end()), worst);
+  EXPECT_FALSE(TrainingEvaluation(cfg, model, 1, false).enabled());
+}
+
 TEST(Rollout, HorizonCutsBootstrapOnlyWhenAskedTo) {
   env::EnvConfig c = env::default_config("ring");
   c.observation = "precise";

@@ -13,5 +13,7 @@ train:
   reward_scale: 0.01
   # best.pt is the iteration whose evaluation ranks first. By the paper's in-network speed a
   # policy that holds the inflow outside the network ranks first (seeds 0 and 2 of the image
-  # runs kept 49-67 vehicles out); rank by the speed with the waiting vehicles at 0 instead.
-  select_by: mean_speed_with_backlog
+  # runs kept 49-67 vehicles out), so rank by the speed with the waiting vehicles at 0; and
+  # at every inflow pair, by the worst pair's ratio to all-HV: a checkpoint picked at
+  # 1500/200 alone was below all-HV at other pairs (results/merge_long/README.md).
+  select_by: grid_min_gain

@@ -94,7 +94,7 @@ BaselineRow run_baseline(const EnvConfig& base, const std::string& grid,
   row.label = setting.label;
   row.x = setting.x;
   row.seeds = seeds;
-  std::vector<double> metric, speed, outflow, onset, spread, min_speed;
+  std::vector<double> metric, speed, outflow, onset, spread, min_speed, with_backlog;
   std::vector<std::vector<double>> stopped;
   for (int32_t k = 0; k < seeds; ++k) {
     const scenarios::Scenario sc = episode_scenario(c, base_seed + static_cast<uint64_t>(k));
@@ -111,6 +111,7 @@ BaselineRow run_baseline(const EnvConfig& base, const std::string& grid,
     const EpisodeMetrics m = rec.result(s);
     metric.push_back(m.paper_value(sc.paper_metric));
     speed.push_back(m.mean_speed_mps);
+    with_backlog.push_back(m.mean_speed_with_backlog_mps);
     outflow.push_back(m.outflow_vph);
     onset.push_back(m.wave_onset_s);
     spread.push_back(m.speed_std_mps);
@@ -125,6 +126,7 @@ BaselineRow run_baseline(const EnvConfig& base, const std::string& grid,
   }
   row.metric = moments(metric);
   row.mean_speed = moments(speed);
+  row.mean_speed_with_backlog = moments(with_backlog);
   row.outflow = moments(outflow);
   row.wave_onset_s = moments(onset);
   row.speed_spread_mps = moments(spread);

@@ -30,6 +30,8 @@ struct BaselineRow {
   int32_t seeds = 0;
   std::string paper_metric;
   Moments metric, mean_speed, outflow;
+  // The mean speed with the vehicles waiting to enter counted at speed 0.
+  Moments mean_speed_with_backlog;
   Moments wave_onset_s;      // first near-standstill after all vehicles moved (-1: none)
   Moments speed_spread_mps;  // std of all (vehicle, step) speeds in the speed window
   Moments min_speed_mps;     // slowest speed in the speed window

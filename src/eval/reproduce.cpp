@@ -485,7 +485,11 @@ void learning_figure(const Pipeline& p, const std::string& e, const std::optiona
   if (bands.empty()) return;
   std::vector<HLine> lines;
   std::string ylabel = "mean speed (m/s)";
-  if (hv) {
+  if (rl::selects_over_grid(reproduce_run_config(p.o, e, observations_for(e).front(), 0).train)) {
+    // train.select_by grid_min_gain: the evaluation is the worst setting's ratio to all-HV.
+    ylabel = "worst setting's metric / all-HV's";
+    lines.push_back({"all-HV", 1.0, "#555555"});
+  } else if (hv) {
     lines.push_back({"all-HV (evaluation setting)", hv->metric.mean, "#555555"});
     if (hv->paper_metric == "outflow") ylabel = "outflow (veh/h)";
   }

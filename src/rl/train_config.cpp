@@ -65,8 +65,10 @@ void add_evaluation_fields(const TrainFields& add, TrainConfig& t) {
       "deterministic evaluation every N iterations (0: never)");
   add("select_by", T::kChoice, &t.select_by, 0, 0,
       "what the evaluation during training and best.pt rank by: paper (the environment's "
-      "metric) or mean_speed_with_backlog (waiting vehicles at speed 0)",
-      {"paper", "mean_speed_with_backlog"});
+      "metric), mean_speed_with_backlog (waiting vehicles at speed 0), or grid_min_gain "
+      "(eval_envs episodes at every setting of the evaluation grid, the worst setting's "
+      "metric over all-HV's, waiting vehicles at speed 0; 1 = all-HV)",
+      {"paper", "mean_speed_with_backlog", "grid_min_gain"});
   add("eval_envs", T::kInt, &t.eval_envs, 1, 4096, "episodes per evaluation");
   add("eval_randomize", T::kBool, &t.eval_randomize, 0, 0,
       "evaluation networks drawn as in training (same episodes every time) instead of the "

@@ -117,7 +117,11 @@ struct TrainConfig {
   int eval_every = 0;
   // What that evaluation (and so best.pt) ranks by: paper (the environment's reported
   // metric) or mean_speed_with_backlog (vehicles waiting to enter count at speed 0, so a
-  // policy that holds traffic out of the network does not rank first; equal on loops).
+  // policy that holds traffic out of the network does not rank first; equal on loops), or
+  // grid_min_gain (rl/evaluation.h: eval_envs episodes at every setting of the evaluation
+  // grid, ranked by the worst setting's ratio to all-HV; eval_randomize and
+  // eval_standstill_share do not apply). A policy picked at one setting can be below all-HV
+  // at others (merge: results/merge_long/README.md).
   std::string select_by = "paper";
   int eval_envs = 2;  // the reference stopped at 200 training iterations
   // The evaluation's networks: false, the environment's evaluation setting (ring: L = 260);
@@ -147,6 +151,10 @@ void apply_profile(TrainConfig& t, const std::string& profile);
 
 // The keys of the `train:` section, bound to t's fields.
 std::vector<io::ConfigField> train_schema(TrainConfig& t);
+
+// select_by grid_min_gain: the evaluation during training scores the worst setting of the
+// environment's evaluation grid against all-HV (rl/evaluation.h).
+inline bool selects_over_grid(const TrainConfig& t) { return t.select_by == "grid_min_gain"; }
 
 struct RunConfig {
   env::EnvConfig env;

@@ -21,6 +21,7 @@
 #include "io/tfrecord.h"
 #include "rl/batch_gather.h"
 #include "rl/checkpoint.h"
+#include "rl/evaluation.h"
 #include "rl/networks.h"
 #include "rl/ppo.h"
 #include "rl/rollout.h"
@@ -52,33 +53,6 @@ void check_engine(const RunConfig& cfg, const TrainOptions& opt) {
 
 namespace {
 
-// Deterministic evaluation on the environment's evaluation setting, seeds apart from
-// training's.
-struct Evaluation {
-  std::unique_ptr<env::VecEnv> vec;
-  std::unique_ptr<Rollout> rollout;
-  SampleBatch batch;
-
-  Evaluation(const RunConfig& cfg, ActorCritic model, int threads, bool enabled) {
-    if (!enabled || cfg.train.eval_every <= 0) return;
-    env::EnvConfig eval_env =
-        with_standstill_starts(cfg.env, cfg.train, cfg.train.eval_standstill_share);
-    eval_env.randomize_network = cfg.train.eval_randomize && cfg.env.randomize_network;
-    vec = std::make_unique<env::VecEnv>(eval_env, cfg.train.eval_envs,
-                                        static_cast<uint64_t>(cfg.train.seed) + 1000003, threads);
-    rollout =
-        std::make_unique<Rollout>(*vec, model, cfg.env.action_range[0], cfg.env.action_range[1],
-                                  static_cast<uint64_t>(cfg.train.seed));
-  }
-  double run(const RunConfig& cfg, const std::string& metric) {
-    RolloutStats es;
-    rollout->collect(env::decisions_per_episode(cfg.env), 0, 0, true, batch, es);
-    double sum = 0.0;
-    for (const auto& e : es.episodes) sum += e.metrics.value(metric);
-    return es.episodes.empty() ? NAN : sum / static_cast<double>(es.episodes.size());
-  }
-};
-
 // Everything one session of a run holds.
 struct Session {
   const RunConfig& cfg;
@@ -87,7 +61,7 @@ struct Session {
   env::VecEnv& vec;
   Ppo& ppo;
   Rollout& rollout;
-  Evaluation& eval;
+  TrainingEvaluation& eval;
   const CheckpointHeader& identity;
   std::string metric;  // the paper's, for progress.csv
   std::string select;  // what the evaluations and best.pt rank by
@@ -143,7 +117,7 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
   l.kl = ps.kl, l.kl_coeff = ps.kl_coeff, l.entropy = ps.entropy;
   l.policy_loss = ps.policy_loss, l.vf_loss = ps.vf_loss, l.total_loss = ps.total_loss;
   l.sgd_steps = ps.steps, l.lr = lr, l.grad_norm = ps.grad_norm_max;
-  if (s.eval.rollout && (it + 1) % s.cfg.train.eval_every == 0) {
+  if (s.eval.enabled() && (it + 1) % s.cfg.train.eval_every == 0) {
     l.eval_metric = s.eval.run(s.cfg, s.select);
   }
   l.rollout_s = std::chrono::duration<double>(t1 - t0).count();
@@ -361,7 +335,7 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
                   static_cast<uint64_t>(cfg.train.seed), slice.first, cfg.train.envs,
                   cfg.train.rollout_blocks, teacher != nullptr);
   rollout.set_bootstrap_horizon(cfg.train.bootstrap_horizon);
-  Evaluation eval(cfg, ppo.model(), opt.threads, lead);
+  TrainingEvaluation eval(cfg, ppo.model(), opt.threads, lead);
   const CheckpointHeader identity = run_identity(cfg, spec, vec.num_slots(), ppo.model());
   const std::string metric = vec.env(0).scenario().paper_metric;
   const std::string select = cfg.train.select_by == "paper" ? metric : cfg.train.select_by;
