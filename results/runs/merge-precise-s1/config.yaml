@@ -1,6 +1,7 @@
 # mtc run config (resolved): environment and trainer
 env: merge  # environment name
 network:
+  randomize: false  # draw the inflow per reset from the paper's evaluation grid (not the paper)
   inflow_vph: 1500  # main inflow F (veh/h)
   ramp_inflow_vph: 200  # each ramp M (veh/h)
   all_hv: false  # replace RVs by HVs (baselines)
@@ -75,7 +76,7 @@ train:
   envs: 6  # rollout environments
   iterations: 90  # training iterations
   eval_every: 2  # deterministic evaluation every N iterations (0: never)
-  select_by: mean_speed_with_backlog  # what the evaluation during training and best.pt rank by: paper (the environment's metric) or mean_speed_with_backlog (waiting vehicles at speed 0)
+  select_by: grid_min_gain  # what the evaluation during training and best.pt rank by: paper (the environment's metric), mean_speed_with_backlog (waiting vehicles at speed 0), or grid_min_gain (eval_envs episodes at every setting of the evaluation grid, the worst setting's metric over all-HV's, waiting vehicles at speed 0; 1 = all-HV)
   eval_envs: 2  # episodes per evaluation
   eval_randomize: false  # evaluation networks drawn as in training (same episodes every time) instead of the evaluation setting
   eval_standstill_share: 0  # share of the evaluation's episodes whose RV is held still at the warm-up's end (train.standstill_start_s), as training's standstill starts
