@@ -17,3 +17,7 @@ train:
   # at every inflow pair, by the worst pair's ratio to all-HV: a checkpoint picked at
   # 1500/200 alone was below all-HV at other pairs (results/merge_long/README.md).
   select_by: grid_min_gain
+  # Ten episodes at each pair per evaluation (cheap for precise): the picks' honest cells below
+  # all-HV on development seeds 1000 / 2000, 3 seeds: 6 / 1 of 15, against 7 / 2 with two per
+  # pair and 9 / 5 for two episodes at 1500/200 (results/merge_long/README.md, section 6).
+  eval_envs: 10
