@@ -51,7 +51,8 @@ TrainingEvaluation::TrainingEvaluation(const RunConfig& cfg, ActorCritic model, 
     hv.all_hv = true;
     const env::BaselineRow row =
         env::run_baseline(hv, "eval", setting, kAllHvSeeds, seed + kAllHvSeedOffset);
-    sets_.back().all_hv = all_hv_mean(row, grid_metric(row.paper_metric));
+    sets_.back().metric = grid_metric(row.paper_metric);
+    sets_.back().all_hv = all_hv_mean(row, sets_.back().metric);
   }
 }
 
@@ -62,9 +63,8 @@ double TrainingEvaluation::run(const RunConfig& cfg, const std::string& metric) 
     RolloutStats es;
     s.rollout->collect(env::decisions_per_episode(s.vec->env(0).config()), 0, 0, true, batch_, es);
     if (es.episodes.empty()) return NAN;
-    const std::string m = grid ? grid_metric(s.vec->env(0).scenario().paper_metric) : metric;
     double sum = 0.0;
-    for (const auto& e : es.episodes) sum += e.metrics.value(m);
+    for (const auto& e : es.episodes) sum += e.metrics.value(grid ? s.metric : metric);
     const double mean = sum / static_cast<double>(es.episodes.size());
     if (!grid) return mean;
     worst = std::min(worst, mean / s.all_hv);

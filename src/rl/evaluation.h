@@ -31,6 +31,7 @@ class TrainingEvaluation {
   struct Set {
     std::unique_ptr<env::VecEnv> vec;
     std::unique_ptr<Rollout> rollout;
+    std::string metric;   // grid_min_gain: what this setting's episodes are scored by
     double all_hv = 0.0;  // grid_min_gain: all-HV's mean at this setting (else unused)
   };
   std::vector<Set> sets_;
