@@ -2,8 +2,10 @@
 all-HV (same rollout seeds) by the in-network mean speed (the paper's metric, the REPORT's
 goal) and by the speed with the waiting vehicles at 0 (honest). Then selection rules, each
 picking one iteration per run on the selection seed's sweeps and judged on the judge seed's:
-  python3 select.py EXP SEL_SEED JUDGE_SEED RUN...
-EXP holds sel-<seed>/<run>-it<NNNN>/sweep.json (sweep_checkpoints.sh) and <run>/best.json."""
+  python3 select_rules.py EXP SEL_SEED JUDGE_SEED RUN...
+EXP holds sel-<seed>/<run>-it<NNNN>/sweep.json (sweep_checkpoints.sh) and <run>/best.json, or
+is this folder: sweeps.csv (export.py) and runs/<run>/best.json, the committed copies."""
+import csv
 import glob
 import json
 import os
@@ -22,8 +24,20 @@ def gains(path):
     return out
 
 
+def gains_from_csv(rows):
+    g = lambda r, k: 100.0 * (float(r["policy_" + k]) / float(r["all_hv_" + k]) - 1.0)
+    return {r["setting"]: (g(r, "mean_speed"), g(r, "mean_speed_with_backlog")) for r in rows}
+
+
 def swept(exp, seed, run):
     res = {}
+    table = os.path.join(exp, "sweeps.csv")
+    if os.path.exists(table):
+        by = {}
+        for r in csv.DictReader(open(table)):
+            if r["kind"] == "sel" and r["seed"] == str(seed) and r["folder"].startswith(run + "-it"):
+                by.setdefault(int(r["folder"].split("-it")[-1]), []).append(r)
+        return {it: gains_from_csv(rows) for it, rows in by.items()}
     for f in glob.glob(os.path.join(exp, f"sel-{seed}", f"{run}-it*", "sweep.json")):
         it = int(f.split("-it")[-1].split("/")[0])
         res[it] = gains(f)
@@ -47,7 +61,8 @@ def main():
     need = set()
     for run in runs:
         sel, judge = swept(exp, sel_seed, run), swept(exp, judge_seed, run)
-        best = json.load(open(os.path.join(exp, run, "best.json")))["iteration"]
+        runs = os.path.join(exp, "runs") if os.path.exists(os.path.join(exp, "sweeps.csv")) else exp
+        best = json.load(open(os.path.join(runs, run, "best.json")))["iteration"]
         for name, rule in RULES.items():
             it = best if rule is None else rule(sel)
             if it not in judge:
