@@ -70,7 +70,7 @@ if(MTC_HAVE_SUMO)
 endif()
 
 # Evaluation (links libtorch through mtc_eval): protocol, determinism, train -> eval smoke.
-add_executable(mtc_eval_tests eval_test.cpp)
+add_executable(mtc_eval_tests eval_test.cpp rule_teacher_test.cpp)
 target_link_libraries(mtc_eval_tests PRIVATE mtc_eval GTest::gtest GTest::gtest_main)
 target_compile_definitions(mtc_eval_tests PRIVATE MTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(mtc_eval_tests DISCOVERY_TIMEOUT 60)

@@ -25,21 +25,11 @@
 #include "rl/teacher.h"
 #include "rl/trainer.h"
 #include "sim/state.h"
+#include "tiny_runs.h"
 
 namespace mtc {
 namespace {
 namespace fs = std::filesystem;
-
-rl::RunConfig tiny_config(const std::string& env, const std::string& obs) {
-  rl::RunConfig c =
-      rl::load_run_config(std::string(MTC_SOURCE_DIR) + "/configs/" + env + ".yaml", env);
-  rl::apply_profile(c.train, "fast");
-  c.env.observation = obs;
-  c.train.iterations = 1;
-  c.env.warmup_steps = 100;
-  c.env.horizon_steps = 200;
-  return c;
-}
 
 // train.standstill_start_share reaches the training envs (the weights change) but is not an
 // env key: the run's env config, which every evaluation reads, keeps the paper's warm-up.
@@ -667,16 +657,6 @@ TEST(EvalEndToEnd, TrainOneIterationEvaluateAndSweep) {
 
 // Trains r on `threads` threads into <temp>/<name>, emptied first: the folder and the
 // weights' digest.
-static auto train_in_temp(const rl::RunConfig& r, int threads, const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / name;
-  fs::remove_all(d);
-  rl::TrainOptions t;
-  t.out = d.string();
-  t.progress = false;
-  t.threads = threads;
-  return std::pair{d, rl::train(r, t).weights_digest};
-}
-
 // One deterministic rollout of a run folder's policy at its config's own setting: the metric.
 static double metric_at_setting(const fs::path& d, const rl::RunConfig& stored) {
   const auto policy = eval::load_policy(d.string(), stored);

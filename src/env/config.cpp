@@ -113,8 +113,9 @@ void observation_keys(Schema& s, EnvConfig& c, const EnvironmentSpec& spec) {
         {"corner", "mask"});
   if (spec.precise_layout_choice) {
     s.add("observation.precise_layout", T::kChoice, &c.precise_layout, 0, 0,
-          "precise observation: paper (every vehicle's speed and lap position) or ego (the RV's "
-          "next crossing and the foes approaching it; a switch for learning's sake)",
+          "precise observation (and the precise state an image run's teacher or critic reads): "
+          "paper (every vehicle's speed and lap position) or ego (the RV's next crossing and the "
+          "foes approaching it; a switch for learning's sake)",
           {"paper", "ego"});
   }
   if (spec.precise == PreciseKind::kLaneSegments) {  // the layout with an outflow entry
@@ -203,8 +204,11 @@ void check(const EnvConfig& c) {
   if (c.action_kind == "speed_cap" && c.action_range[0] <= 0.0) {
     throw std::invalid_argument("a speed cap range must be positive");
   }
-  if (c.precise_layout != "paper" && c.observation != "precise") {
-    throw std::invalid_argument("observation.precise_layout applies to precise observations only");
+  // An image run carries the precise state too, for a precise critic or a teacher.
+  if (c.precise_layout != "paper" && c.observation != "precise" && c.observation != "image") {
+    throw std::invalid_argument(
+        "observation.precise_layout applies to precise observations and to the precise state "
+        "beside image ones only");
   }
   if (c.observation != "image" && (c.history_frames != 1 || c.history_stride_steps != 1)) {
     throw std::invalid_argument(

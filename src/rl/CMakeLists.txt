@@ -3,7 +3,7 @@
 add_library(mtc_rl_core advantage.cpp checkpoint_file.cpp progress_log.cpp run_flags.cpp train_config.cpp)
 target_link_libraries(mtc_rl_core PUBLIC mtc_options mtc_env mtc_io fmt::fmt nlohmann_json::nlohmann_json)
 
-add_library(mtc_rl allocator.cpp networks.cpp shard_adam.cpp ppo.cpp rollout.cpp teacher.cpp checkpoint.cpp run_folder.cpp train_log.cpp
+add_library(mtc_rl allocator.cpp networks.cpp shard_adam.cpp ppo.cpp rollout.cpp teacher.cpp rule_teacher.cpp checkpoint.cpp run_folder.cpp train_log.cpp
                    process_group.cpp work_queue.cpp shard_reduce.cpp batch_gather.cpp evaluation.cpp trainer.cpp)
 # Distributed training (process_group.cpp) uses libtorch's c10d with Gloo; Debian builds
 # c10d's Gloo backend into libtorch but ships Gloo's headers and library in libgloo-dev.

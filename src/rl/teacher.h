@@ -12,7 +12,17 @@
 
 namespace mtc::rl {
 
-class Teacher {
+// What distillation regresses the policy onto: something that labels a batch's states with
+// a mean and log-std per slot from their precise state.
+class DistillationTeacher {
+ public:
+  virtual ~DistillationTeacher() = default;
+  // Fills b.teacher_dist [size, 2A]: the means, then the log-stds, of every sample.
+  virtual void label(SampleBatch& b) = 0;
+};
+
+// A trained precise run's policy as the teacher.
+class Teacher final : public DistillationTeacher {
  public:
   // run_dir: a precise run of the student's environment; its best.pt (the selected policy),
   // else its checkpoint.pt. vector_dim and action_dim: the student's envs' precise state and
@@ -22,7 +32,7 @@ class Teacher {
 
   // Fills b.teacher_dist [size, 2A] with the teacher's means and log-stds on b.vectors (the
   // means clipped to [-1, 1] with the student's train.teacher_clip_means).
-  void label(SampleBatch& b);
+  void label(SampleBatch& b) override;
 
   const std::string& checkpoint() const { return checkpoint_; }
   ActorCritic& model() { return model_; }

@@ -57,6 +57,18 @@ void add_distillation_fields(const TrainFields& add, TrainConfig& t) {
   add("teacher_clip_means", T::kBool, &t.teacher_clip_means, 0, 0,
       "distillation's mean targets clipped to [-1, 1], the normalised action range, where a "
       "mean beyond acts as its bound (false: the teacher's means as they are)");
+  add("teacher_rule", T::kChoice, &t.teacher_rule, 0, 0,
+      "a hand-written teacher instead of a run: crossing_yield (the figure eight's yielding "
+      "rule, read from observation.precise_layout ego), for image and precise policies; none: "
+      "teacher_run decides",
+      {"none", "crossing_yield"});
+  add("teacher_log_std", T::kDouble, &t.teacher_log_std, -5, 1,
+      "the log-std (normalised action units) a teacher_rule's labels ask for");
+  add("teacher_iterations", T::kInt, &t.teacher_iterations, 0, 1e9,
+      "distil for the first N iterations only, then PPO from the distilled policy (0: the "
+      "whole run distils)");
+  add("teacher_lr", T::kDouble, &t.teacher_lr, 0, 1,
+      "Adam's learning rate while distilling (0: train.lr)");
 }
 
 // The evaluation during training and what best.pt is chosen by.
@@ -104,6 +116,28 @@ void add_arithmetic_fields(const TrainFields& add, TrainConfig& t) {
       "Adam; same formula, different rounding)");
 }
 
+// A rule teacher reads the view its rule is written for; cloning then PPO needs a teacher.
+void check_teacher_rule(const RunConfig& r) {
+  const TrainConfig& t = r.train;
+  if (t.teacher_rule != "none") {
+    if (!t.teacher_run.empty() || t.teacher_obs != "none") {
+      throw std::invalid_argument(
+          "train.teacher_rule and train.teacher_run / teacher_obs both name a teacher: keep one");
+    }
+    // (env::precise_kind's test, which this parser-only library cannot link.)
+    if (!env::environment_spec(r.env.env).precise_layout_choice || r.env.precise_layout != "ego") {
+      throw std::invalid_argument(
+          "train.teacher_rule: crossing_yield reads the figure eight's ego view: use env "
+          "figure_eight with observation.precise_layout: ego");
+    }
+  }
+  if (t.teacher_iterations > 0 && t.teacher_rule == "none" && t.teacher_run.empty() &&
+      t.teacher_obs == "none") {
+    throw std::invalid_argument(
+        "train.teacher_iterations needs a teacher (train.teacher_rule, teacher_run or "
+        "teacher_obs)");
+  }
+}
 }  // namespace
 
 std::vector<io::ConfigField> train_schema(TrainConfig& t) {
@@ -216,6 +250,7 @@ void check(const RunConfig& r) {
       r.env.observation != "image") {
     throw std::invalid_argument("train.teacher_run: distillation is into image policies");
   }
+  check_teacher_rule(r);
   if (r.train.critic_obs == "precise" && r.train.shared_trunk) {
     throw std::invalid_argument(
         "train.critic_obs: precise needs a separate value network (train.shared_trunk: false)");

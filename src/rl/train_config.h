@@ -73,6 +73,19 @@ struct TrainConfig {
   // beyond it acts as its bound (actions are clipped), so the squared error need not charge
   // the distance beyond it (issue 13).
   bool teacher_clip_means = false;
+  // A hand-written controller as the teacher instead of a trained run (issue 13):
+  // "crossing_yield" (the figure eight's yielding rule, env/crossing_yield.h, read from the
+  // RV's ego view: observation.precise_layout ego), for image and precise policies alike;
+  // "none": teacher_run decides. Its means are the rule's actions, its log-std teacher_log_std.
+  std::string teacher_rule = "none";
+  double teacher_log_std = -1.0;
+  // > 0: only the first N iterations distil, PPO trains from there on, starting from the
+  // distilled policy and critic (the KL coefficient back at kl_coeff): cloning then PPO, which
+  // separates finding a behaviour from improving on it. 0: the whole run distils.
+  int teacher_iterations = 0;
+  // > 0: Adam's learning rate while distilling (a regression onto fixed targets takes larger
+  // steps than PPO's trust region); 0: train.lr throughout.
+  double teacher_lr = 0.0;
   // > 0: a ceiling on the policy's std (normalised action units) that falls log-linearly
   // from 1 at the first iteration to this at the last, so that the late rollouts act about
   // as the mean action will in evaluation (0: none, the reference).

@@ -25,8 +25,8 @@
 #include "rl/networks.h"
 #include "rl/ppo.h"
 #include "rl/rollout.h"
+#include "rl/rule_teacher.h"
 #include "rl/run_folder.h"
-#include "rl/teacher.h"
 #include "rl/train_log.h"
 
 namespace mtc::rl {
@@ -66,11 +66,26 @@ struct Session {
   std::string metric;  // the paper's, for progress.csv
   std::string select;  // what the evaluations and best.pt rank by
   CheckpointMeta meta;
-  ProcessGroup* group = nullptr;  // null: one process
-  Teacher* teacher = nullptr;     // distillation's (train.teacher_run); null: PPO
-  SampleBatch mine;               // with a group: this rank's slice of the rollout
+  ProcessGroup* group = nullptr;           // null: one process
+  DistillationTeacher* teacher = nullptr;  // distillation's (train.teacher_*); null: PPO
+  SampleBatch mine;                        // with a group: this rank's slice of the rollout
   bool lead() const { return !group || group->rank() == 0; }
 };
+
+// Distillation labels the batch while it lasts (train.teacher_iterations: the first N
+// iterations, 0: all); from the first PPO iteration on the batch carries no labels and the
+// KL coefficient starts again at kl_coeff (distillation adapted it to KLs PPO never saw).
+// Returns whether this iteration distils.
+bool label_or_ppo(Session& s, int64_t it, SampleBatch& batch) {
+  const int64_t n = s.cfg.train.teacher_iterations;
+  if (s.teacher && (n == 0 || it < n)) {
+    s.teacher->label(batch);
+    return true;
+  }
+  batch.teacher_dist.clear();
+  if (s.teacher && it == n) s.ppo.kl().set_coeff(s.cfg.train.kl_coeff);
+  return false;
+}
 
 IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutStats& rstats) {
   const int64_t steps = steps_per_env(s.cfg);
@@ -93,10 +108,11 @@ IterationLog run_iteration(Session& s, int64_t it, SampleBatch& batch, RolloutSt
     gather_batch(*s.group, s.cfg.train.envs, s.mine, batch);
     episodes = gather_episodes(*s.group, episodes);
   }
-  if (s.teacher) s.teacher->label(batch);
+  const bool distils = label_or_ppo(s, it, batch);
   const auto t1 = std::chrono::steady_clock::now();
   s.ppo.compute_advantages(batch);
-  const double lr = scheduled_lr(s.cfg.train, it);
+  const double lr = distils && s.cfg.train.teacher_lr > 0.0 ? s.cfg.train.teacher_lr
+                                                            : scheduled_lr(s.cfg.train, it);
   s.ppo.set_lr(lr);
   const PpoStats ps = s.ppo.update(batch, static_cast<uint64_t>(it));
   const auto t2 = std::chrono::steady_clock::now();
@@ -238,9 +254,9 @@ void check_world(const RunConfig& cfg, int world) {
     throw std::invalid_argument("training on the " + cfg.train.engine +
                                 " engine runs in one process (no --nproc)");
   }
-  if (!cfg.train.teacher_run.empty()) {
+  if (!cfg.train.teacher_run.empty() || cfg.train.teacher_rule != "none") {
     throw std::invalid_argument(
-        "distillation (train.teacher_run) runs in one process (no --nproc)");
+        "distillation (train.teacher_run, teacher_rule) runs in one process (no --nproc)");
   }
   if (cfg.train.envs < world) {
     throw std::invalid_argument(
@@ -326,11 +342,8 @@ TrainResult train(RunConfig cfg_in, const TrainOptions& opt) {
   Ppo ppo(make_actor_critic(spec, vec.num_slots(), static_cast<uint64_t>(cfg.train.seed)),
           cfg.train, opt.threads);
   if (group) ppo.set_group(group);
-  std::unique_ptr<Teacher> teacher;
-  if (!cfg.train.teacher_run.empty()) {
-    teacher =
-        std::make_unique<Teacher>(cfg.train.teacher_run, cfg, vec.vector_dim(), vec.num_slots());
-  }
+  const std::unique_ptr<DistillationTeacher> teacher =
+      make_teacher(cfg, vec.vector_dim(), vec.num_slots());
   Rollout rollout(vec, ppo.model(), cfg.env.action_range[0], cfg.env.action_range[1],
                   static_cast<uint64_t>(cfg.train.seed), slice.first, cfg.train.envs,
                   cfg.train.rollout_blocks, teacher != nullptr);

@@ -4,17 +4,20 @@
 #include <vector>
 
 #include "env/config.h"
+#include "env/crossing_yield.h"
 #include "env/environment.h"
 #include "probes.h"
 
 namespace mtc::probes {
 
 ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, double stop_m,
-                               uint64_t seed, double yield_prob, double noise_mps2) {
+                               uint64_t seed, double yield_prob, double noise_mps2,
+                               int action_repeat) {
   env::EnvConfig c = env::default_config("figure_eight");
   c.observation = "precise";  // [v_i / 30] + [x_i / L], vehicle id order
   c.randomize_network = false;
   c.radius_m = radius_m;
+  c.action_repeat = action_repeat;
   env::Env e(c, seed);
   std::vector<float> obs(e.vector_dim());
   e.reset(nullptr, obs.data());
@@ -27,6 +30,7 @@ ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, d
     const double d = std::fmod(to - from, lap);
     return d < 0.0 ? d + lap : d;
   };
+  const env::CrossingYield rule{decide_m, stop_m, 3.0};
   env::StepResult r;
   double ret = 0.0;
   // The controller's own randomness (yield coin per approach, exploration noise), seeded
@@ -49,11 +53,7 @@ ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, d
     // A new approach begins when the distance to the next crossing jumps up: toss its coin.
     if (to_mine > last_to_mine + 1.0) yields_here = coin(rng) < yield_prob;
     last_to_mine = to_mine;
-    double a = 3.0;
-    if (yields_here && foe_m > 0.0 && foe && to_mine < decide_m && to_mine > stop_m - 2.0) {
-      const double rest = to_mine - stop_m;
-      a = rest > 0.3 ? -v * v / (2.0 * rest) : -3.0;
-    }
+    double a = env::crossing_yield_accel(rule, v, to_mine, yields_here && foe_m > 0.0 && foe);
     if (noise_mps2 > 0.0) a += noise_mps2 * noise(rng);
     const float act = static_cast<float>(std::clamp(a, -3.0, 3.0));
     r = e.step(&act, nullptr, obs.data());

@@ -1,6 +1,6 @@
 // mtc_probe: hand-written RV controllers over the paper's evaluation grids, beside the
 // all-HV baseline with the same environment seeds, as CSV on stdout. Usage:
-//   mtc_probe figure_eight [FOE_M DECIDE_M STOP_M]    (default 30 40 6)
+//   mtc_probe figure_eight [FOE_M DECIDE_M STOP_M [REPEAT]]  (default 30 40 6 1)
 //   mtc_probe figure_eight_explore                    (yielding on some approaches, with noise)
 //   mtc_probe figure_eight_reward                     (the paper's reward vs its metric, r = 25)
 //   mtc_probe intersection [STOP_M HOLD_S]            (default 30 5)
@@ -29,17 +29,19 @@ double arg(int argc, char** argv, int i, double fallback) {
 constexpr int kSeeds = 10;
 using namespace mtc::probes;
 
-// The yielding controller (FOE_M DECIDE_M STOP_M) vs never yielding over the radii.
+// The yielding controller (FOE_M DECIDE_M STOP_M, one decision per REPEAT steps) vs never
+// yielding over the radii.
 int probe_figure_eight(int argc, char** argv) {
   const double foe = arg(argc, argv, 2, 30), decide = arg(argc, argv, 3, 40),
                stop = arg(argc, argv, 4, 6);
+  const int repeat = static_cast<int>(arg(argc, argv, 5, 1));
   std::printf("radius_m,never_yields_mps,yields_mps,gain_pct,collisions\n");
   for (double r = 18; r <= 32; r += 2) {
     double base = 0, ctl = 0;
     long coll = 0;
     for (int s = 0; s < kSeeds; ++s) {
       base += figure_eight_yield(r, 0, 0, 0, 1000 + s).mean_speed_mps;
-      const ProbeResult p = figure_eight_yield(r, foe, decide, stop, 1000 + s);
+      const ProbeResult p = figure_eight_yield(r, foe, decide, stop, 1000 + s, 1.0, 0.0, repeat);
       ctl += p.mean_speed_mps;
       coll += p.collisions;
     }

@@ -20,9 +20,11 @@ struct ProbeResult {
 // the whole foe platoon through instead of alternating with it. foe_m = 0: never yields.
 // yield_prob: the chance that it yields on a given approach (a coin per approach);
 // noise_mps2: std of Gaussian noise added to every acceleration command (as a stochastic
-// policy's exploration would).
+// policy's exploration would); action_repeat: simulation steps per decision (the recipes'
+// action.repeat; the never-yielding baseline decides every step).
 ProbeResult figure_eight_yield(double radius_m, double foe_m, double decide_m, double stop_m,
-                               uint64_t seed, double yield_prob = 1.0, double noise_mps2 = 0.0);
+                               uint64_t seed, double yield_prob = 1.0, double noise_mps2 = 0.0,
+                               int action_repeat = 1);
 
 // Figure eight: the RV's speed cap drawn anew every second (10 steps) as
 // clamp(mean + std N(0, 1), -1, 1) mapped onto [0.01, 15] m/s; no feedback at all.
