@@ -430,7 +430,9 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(c.train.select_by, "grid_min_gain") << obs;
   }
   // Figure eight, both observations: the mean-speed reward, one decision per second, the
-  // horizon bootstrap, gamma 0.99, the reward scale; pixels with the ring's history.
+  // horizon bootstrap, gamma 0.99, the reward scale, the ego view as the precise state;
+  // precise clones the yielding rule for 40 iterations, then PPO; pixels, with the ring's
+  // history, distil from the precise run.
   for (const std::string obs : {"image", "precise"}) {
     rl::RunConfig c = fast_config("figure_eight", obs);
     eval::apply_recipe(c, eval::recipe_path("figure_eight", obs, recipes_in_tree()));
@@ -440,7 +442,12 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_DOUBLE_EQ(c.train.gamma, 0.99) << obs;
     EXPECT_DOUBLE_EQ(c.train.reward_scale, 0.01) << obs;
     EXPECT_EQ(c.env.history_frames, obs == "image" ? 2 : 1) << obs;
-    EXPECT_EQ(c.train.episodes_per_batch, obs == "image" ? 10 : 30) << obs;
+    EXPECT_EQ(c.train.episodes_per_batch, obs == "image" ? 20 : 30) << obs;
+    EXPECT_EQ(c.env.precise_layout, "ego") << obs;
+    EXPECT_EQ(c.train.teacher_rule, obs == "image" ? "none" : "crossing_yield") << obs;
+    EXPECT_EQ(c.train.teacher_iterations, obs == "image" ? 0 : 40) << obs;
+    EXPECT_EQ(c.train.teacher_obs, obs == "image" ? "precise" : "none") << obs;
+    rl::check(c);
   }
   // Bottleneck, both observations: the reward scale; pixels also with every state's initial
   // mean at a cap of 18.4 m/s and the minibatches in chunks of 64 (results/bottleneck).

@@ -1,7 +1,7 @@
 # configs/recipes/figure_eight-image.yaml: where `mtc reproduce` trains figure_eight/image
 # differently from the paper (applied after the budget's training profile, before --set;
 # docs/evaluation.md). Every key says why it deviates. Measured in results/learning/README.md
-# ("Figure eight", rounds 1 and 2).
+# ("Figure eight", rounds 1 and 2) and results/figure_eight_clone/README.md.
 env: figure_eight
 reward:
   # The desired-velocity reward prefers equal speeds to fast ones: it ranks slower
@@ -12,12 +12,17 @@ action:
 observation:
   history_frames: 2  # a still frame shows no speeds (the ring/image recipe's history)
   history_stride_steps: 5
+  precise_layout: ego  # the precise state the teacher and the critic read (as the teacher's)
 train:
   bootstrap_horizon: true  # the horizon is not in the observation (Pardo et al. 2018)
   gamma: 0.99  # 100 decisions ahead at one per second
   reward_scale: 0.01  # returns of ~460 otherwise: the value network does not fit them
   policy_head_init: small  # mean ~0, std ~1 in every state for every seed (ring/image recipe)
   log_std_min: -1  # the ring/image recipe's floor
-  # 10 episodes (1500 samples) per batch: the quick budget's 40 iterations at ~25 s each on
-  # one core (30 episodes take ~75 s per iteration)
-  episodes_per_batch: 10
+  # Distillation instead of PPO, as on the ring: the pixel policy regresses onto the precise
+  # run of the same seed (reproduce trains it first: the yielding rule cloned, then PPO) on
+  # the states its own rollouts visit. PPO from pixels stayed at "an RV without noise".
+  teacher_obs: precise
+  teacher_lr: 0.001  # PPO's 2e-4 fits too slowly
+  critic_obs: precise  # the value net over the precise state: nothing to learn from pixels
+  episodes_per_batch: 20  # 3000 samples per batch, ~3.5 s per iteration on one core
