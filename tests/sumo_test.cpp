@@ -3,6 +3,7 @@
 // checks of issue 7: every environment's all-HV traffic within the issue's tolerances.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <libsumo/libsumo.h>
 
 #include <cmath>
 #include <set>
@@ -99,6 +100,44 @@ TEST(SumoEngine, EveryNetworkRunsWithoutTeleportsOrCollisions) {
     if (!sc.params.demand.flows.empty()) {
       EXPECT_GT(s.inserted, 0);  // inflows reached the state as new slots
     }
+  }
+}
+
+// A collision makes SUMO teleport the colliding vehicles: they leave the network, and come
+// back under their names where the next edges have room (or teleport beyond the route's end
+// and arrive). The mirror adopts the returning ones again as the vehicles they were (it
+// stopped with "belongs to no flow" when a figure-eight policy crashed on SUMO).
+TEST(SumoEngine, TeleportedVehiclesComeBackAsThemselves) {
+  sumo::SumoEngine engine;
+  const scenarios::Scenario sc = scenarios::build_scenario("figure_eight", all_hv(), 3);
+  sim::State s = sc.initial;
+  engine.reset(sc, s);
+  for (int k = 0; k < 100; ++k) engine.step(sc, s);
+  const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+  // Every vehicle whose route has the lane onto the first one's spot.
+  int moved = 0;
+  for (size_t k = 1; k < ids.size(); ++k) {
+    try {
+      libsumo::Vehicle::moveTo(ids[k], libsumo::Vehicle::getLaneID(ids[0]),
+                               libsumo::Vehicle::getLanePosition(ids[0]));
+      ++moved;
+    } catch (const libsumo::TraCIException&) {
+    }
+  }
+  ASSERT_GT(moved, 1);
+  int32_t fewest = s.num_active;
+  for (int k = 0; k < 300; ++k) {
+    engine.step(sc, s);
+    fewest = std::min(fewest, s.num_active);
+    ASSERT_EQ(s.num_active, static_cast<int32_t>(libsumo::Vehicle::getIDList().size()));
+  }
+  EXPECT_GT(engine.episode_counters().collisions, 0);
+  EXPECT_GT(engine.episode_counters().teleports, 1);
+  EXPECT_GT(s.num_active, fewest);  // some came back
+  for (int32_t id = 0; id < s.capacity(); ++id) {
+    if (!s.active[id]) continue;
+    EXPECT_EQ(s.type[id], sc.initial.type[0]);  // all-HV: every vehicle the one human type
+    EXPECT_FALSE(s.is_rv[id]);
   }
 }
 

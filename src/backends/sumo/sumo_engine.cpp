@@ -121,7 +121,8 @@ struct SumoEngine::Impl {
     return -1;
   }
 
-  // A vehicle SUMO has and the state does not: a departure (or a delayed initial vehicle).
+  // A vehicle SUMO has and the state does not: a departure (or a delayed initial vehicle, or
+  // one back from a teleport).
   int32_t adopt(const scenarios::Scenario& sc, sim::State& s, const std::string& name) {
     sim::VehicleSpec spec;
     int32_t flow = -1;
@@ -164,6 +165,13 @@ struct SumoEngine::Impl {
   }
 
   void retire(sim::State& s, int32_t id, bool arrival) {
+    // A vehicle that left without arriving was teleported (SUMO's collision action): it comes
+    // back under its name, and is adopted again as what it was.
+    if (!arrival) {
+      sim::VehicleSpec again;
+      again.type = s.type[id], again.is_rv = s.is_rv[id] != 0, again.route = s.route[id];
+      initial[name_of[id]] = again;
+    }
     s.active[id] = 0;
     s.lane[id] = -1;
     s.pos_m[id] = 0.0;
