@@ -272,6 +272,22 @@ TEST(RunFlags, SetThatContradictsAFlagIsRefused) {
             std::string::npos);
 }
 
+// --profile goes beneath --config: a recipe's own keys win over the profile's values (as
+// `mtc reproduce` applies recipes after the profile), the profile fills the keys it leaves.
+TEST(RunFlags, ConfigFileKeysWinOverTheProfile) {
+  rl::RunFlags f;
+  f.env = "figure_eight", f.obs = "precise", f.profile = "fast";
+  f.config = std::string(MTC_SOURCE_DIR) + "/configs/recipes/figure_eight-precise.yaml";
+  const rl::RunConfig c = rl::new_run_config(f);
+  EXPECT_EQ(c.train.profile, "fast");
+  EXPECT_EQ(c.train.episodes_per_batch, 30);  // the recipe's (fast: 6)
+  EXPECT_DOUBLE_EQ(c.train.lr, 5e-5);         // the recipe's (fast: 2e-4)
+  EXPECT_EQ(c.train.sgd_iters, 5);            // the profile's: the recipe names none
+  EXPECT_EQ(c.train.minibatch, 512);
+  f.set = {"train.episodes_per_batch=12"};  // --set still wins over both
+  EXPECT_EQ(rl::new_run_config(f).train.episodes_per_batch, 12);
+}
+
 TEST(RunFlags, ResumeRefusesContradictionsAndAppliesIterations) {
   rl::RunFlags make;
   make.env = "ring", make.obs = "precise", make.profile = "fast", make.seed = 2;

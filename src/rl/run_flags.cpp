@@ -97,9 +97,11 @@ RunConfig new_run_config(const RunFlags& f) {
   for (const std::string& kv : f.set) io::check_key_value(kv);  // before any message quotes it
   refuse_set_against_flags(f);
   const std::string profile = profile_of(f);
-  RunConfig c =
-      load_run_config(f.config.empty() ? env::default_config_path(f.env) : f.config, f.env);
-  for (const auto& [flag, apply] : steps_of(f, profile)) apply(c);
+  // The profile goes beneath the file: a recipe's own lr or batch (--config) wins over the
+  // profile's, as `mtc reproduce` applies recipes after the profile.
+  RunConfig c = load_run_config(f.config.empty() ? env::default_config_path(f.env) : f.config,
+                                f.env, profile);
+  for (const auto& [flag, apply] : steps_of(f, "")) apply(c);
   check(c);
   return c;
 }

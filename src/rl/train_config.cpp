@@ -260,7 +260,8 @@ void check(const RunConfig& r) {
   }
 }
 
-RunConfig load_run_config(const std::string& path, const std::string& expected_env) {
+RunConfig load_run_config(const std::string& path, const std::string& expected_env,
+                          const std::string& profile_beneath) {
   const std::string env = env::read_env_name(path, expected_env);
   RunConfig r;
   try {
@@ -268,13 +269,15 @@ RunConfig load_run_config(const std::string& path, const std::string& expected_e
   } catch (const std::invalid_argument& e) {
     throw io::ConfigError(path + ": " + e.what());
   }
-  // A profile named in the file sets its values first; explicit keys then win.
+  // A profile named in the file (or profile_beneath) sets its values first; explicit keys
+  // then win.
   io::load_yaml(path, run_schema(r));
-  const std::string profile = r.train.profile;
+  const std::string profile = profile_beneath.empty() ? r.train.profile : profile_beneath;
   RunConfig fresh;
   fresh.env = env::default_config(env);
   apply_profile(fresh.train, profile);
   io::load_yaml(path, run_schema(fresh));
+  fresh.train.profile = profile;
   if (fresh.env.env != env) throw io::ConfigError(path + ": 'env' given twice");
   check(fresh);
   return fresh;

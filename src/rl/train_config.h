@@ -179,7 +179,10 @@ std::vector<io::ConfigField> run_schema(RunConfig& r);
 
 // default config of the file's environment, then the file (env keys and `train:` keys).
 // Throws io::ConfigError with file:line:col on problems.
-RunConfig load_run_config(const std::string& path, const std::string& expected_env = "");
+// profile_beneath: a profile applied under the file's keys in place of the one it names
+// (`mtc train --profile P --config FILE`: the file's explicit keys win over P's values).
+RunConfig load_run_config(const std::string& path, const std::string& expected_env = "",
+                          const std::string& profile_beneath = "");
 // --set key=value for env or train keys.
 void apply_run_overrides(RunConfig& r, const std::vector<std::string>& key_values);
 std::string to_yaml(RunConfig r);
