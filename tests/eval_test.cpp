@@ -447,6 +447,8 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(c.train.teacher_rule, obs == "image" ? "none" : "crossing_yield") << obs;
     EXPECT_EQ(c.train.teacher_iterations, obs == "image" ? 0 : 40) << obs;
     EXPECT_EQ(c.train.teacher_obs, obs == "image" ? "precise" : "none") << obs;
+    EXPECT_EQ(c.train.select_by, obs == "image" ? "grid_min_gain" : "paper") << obs;
+    EXPECT_EQ(c.env.radius_range_m[0], obs == "image" ? 18.0 : 20.0) << obs;
     rl::check(c);
   }
   // Bottleneck, both observations: the reward scale; pixels also with every state's initial

@@ -26,3 +26,11 @@ train:
   teacher_lr: 0.001  # PPO's 2e-4 fits too slowly
   critic_obs: precise  # the value net over the precise state: nothing to learn from pixels
   episodes_per_batch: 20  # 3000 samples per batch, ~3.5 s per iteration on one core
+  # A distilled student stalls the figure eight at some radius in most evaluations (one at
+  # r = 25 did not see it): best.pt by the worst radius of the grid against all-HV, 2 episodes
+  # each, and the student trains on the grid's radii (3 seeds, dev seed 1000: worst radius
+  # +9.0 % against +2.0 % on 20-30 m; results/figure_eight_clone/README.md).
+  select_by: grid_min_gain
+  eval_envs: 2
+network:
+  radius_range_m: [18, 32]
