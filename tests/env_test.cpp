@@ -209,10 +209,13 @@ TEST(PreciseObservation, FigureEightEgoSeesItsNextCrossingAndItsFoes) {
   std::vector<float> o2(env::kCrossingEgoDim);
   env::precise_observation(env::PreciseKind::kCrossingEgo, c, f8, t, slots, 0, scratch, o2.data());
   EXPECT_NEAR((o[1] - o2[1]) * lap, 10.0, 1e-3);
-  // An image observation refuses the layout.
-  env::EnvConfig bad = c;
-  bad.observation = "image";
-  EXPECT_THROW(env::check(bad), std::invalid_argument);
+  // An image run takes the layout for the precise state beside its frames (its teacher's or
+  // precise critic's input).
+  env::EnvConfig image = c;
+  image.observation = "image";
+  EXPECT_NO_THROW(env::check(image));
+  EXPECT_EQ(env::precise_kind(image), env::PreciseKind::kCrossingEgo);
+  EXPECT_EQ(env::precise_dim(env::precise_kind(image), image, f8), env::kCrossingEgoDim);
 }
 
 TEST(PreciseObservation, DimensionsPerEnvironment) {
