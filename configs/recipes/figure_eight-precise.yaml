@@ -19,8 +19,9 @@ train:
   # PPO alone settles at "an RV without noise" (+0.6 %): a yield pays only when it is
   # consistent, which exploration noise around "never yield" does not find. So the first 40
   # iterations clone the hand-written yielding rule (env/crossing_yield.h) on the states this
-  # policy visits, then PPO trains on from the clone (3 seeds: +6 to +10 % over all-HV at
-  # every radius, the rule itself +5 to +8 % at one decision per second).
+  # policy visits, then PPO trains on from the clone (through reproduce, 3 seeds: +12 to +19 %
+  # over all-HV at every radius by the mean, every seed above; the rule itself +5 to +8 % at
+  # one decision per second).
   teacher_rule: crossing_yield
   teacher_iterations: 40
   teacher_lr: 0.003  # the regression's steps (PPO's 2e-4 fits the rule too slowly)

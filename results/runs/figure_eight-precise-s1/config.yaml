@@ -26,7 +26,7 @@ observation:
   history_stride_steps: 1  # steps between the frames of the history
   speedometer_mps: 0  # the RV's speed as the gray level of its view's top-left 8x8 corner, white at this speed (0: off, paper)
   speedometer_area: corner  # where the speedometer's gray is drawn: corner (the top-left 8x8) or mask (every pixel the circle mask leaves black)
-  precise_layout: paper  # precise observation: paper (every vehicle's speed and lap position) or ego (the RV's next crossing and the foes approaching it; a switch for learning's sake)
+  precise_layout: ego  # precise observation (and the precise state an image run's teacher or critic reads): paper (every vehicle's speed and lap position) or ego (the RV's next crossing and the foes approaching it; a switch for learning's sake)
 reward:
   kind: mean_speed  # desired_velocity (paper) or mean_speed (the paper's metric / v_des, FLOW's evaluate reward)
   desired_velocity_mps: 10  # figure eight: paper 10, reference 20; merge 20
@@ -42,7 +42,7 @@ train:
   entropy_coeff: 0  # entropy bonus
   kl_coeff: 0.2  # initial adaptive-KL coefficient
   kl_target: 0.02  # KL target
-  lr: 0.0002  # Adam learning rate
+  lr: 5e-05  # Adam learning rate
   lr_schedule: constant  # constant (reference) or linear (from lr down to 0 at train.iterations)
   grad_clip: 0  # clip each minibatch gradient's global L2 norm to this (0: off, the reference)
   kl_stop: 0  # end an iteration's SGD passes once a minibatch's mean KL exceeds this (0: off)
@@ -57,6 +57,10 @@ train:
   teacher_run: ""  # a precise run's folder: distil its policy into this image policy on the states this one visits (DAgger) instead of PPO (empty: PPO)
   teacher_obs: none  # precise: `mtc reproduce` distils from the precise run of the same environment and seed, which it trains first (sets teacher_run); none: teacher_run alone decides
   teacher_clip_means: false  # distillation's mean targets clipped to [-1, 1], the normalised action range, where a mean beyond acts as its bound (false: the teacher's means as they are)
+  teacher_rule: crossing_yield  # a hand-written teacher instead of a run: crossing_yield (the figure eight's yielding rule, read from observation.precise_layout ego), for image and precise policies; none: teacher_run decides
+  teacher_log_std: -1  # the log-std (normalised action units) a teacher_rule's labels ask for
+  teacher_iterations: 40  # distil for the first N iterations only, then PPO from the distilled policy (0: the whole run distils)
+  teacher_lr: 0.003  # Adam's learning rate while distilling (0: train.lr)
   log_std_min: -20  # floor under the policy's log-std in normalised action units (-20: none)
   std_ceiling_final: 0  # ceiling on the policy's std, falling log-linearly from 1 at the first iteration to this at the last (normalised action units; 0: none, the reference)
   standstill_start_share: 0  # ring: share of training episodes whose RV brakes and holds still for the warm-up's last standstill_start_s (0: none, the paper; evaluations never)
@@ -72,9 +76,9 @@ train:
   engine: native  # the rollouts' simulator: native, or sumo (one env, no evaluations during training)
   episodes_per_batch: 30  # train batch = horizon x this
   envs: 6  # rollout environments
-  iterations: 40  # training iterations
+  iterations: 150  # training iterations
   eval_every: 2  # deterministic evaluation every N iterations (0: never)
-  select_by: paper  # what the evaluation during training and best.pt rank by: paper (the environment's metric) or mean_speed_with_backlog (waiting vehicles at speed 0)
+  select_by: paper  # what the evaluation during training and best.pt rank by: paper (the environment's metric), mean_speed_with_backlog (waiting vehicles at speed 0), or grid_min_gain (eval_envs episodes at every setting of the evaluation grid, the worst setting's metric over all-HV's, waiting vehicles at speed 0; 1 = all-HV)
   eval_envs: 2  # episodes per evaluation
   eval_randomize: false  # evaluation networks drawn as in training (same episodes every time) instead of the evaluation setting
   eval_standstill_share: 0  # share of the evaluation's episodes whose RV is held still at the warm-up's end (train.standstill_start_s), as training's standstill starts
