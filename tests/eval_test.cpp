@@ -445,7 +445,7 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(c.train.episodes_per_batch, obs == "image" ? 20 : 30) << obs;
     EXPECT_EQ(c.env.precise_layout, "ego") << obs;
     EXPECT_EQ(c.train.teacher_rule, obs == "image" ? "none" : "crossing_yield") << obs;
-    EXPECT_EQ(c.train.teacher_iterations, obs == "image" ? 0 : 40) << obs;
+    EXPECT_EQ(c.train.teacher_iterations, obs == "image" ? 100 : 40) << obs;
     EXPECT_EQ(c.train.teacher_obs, obs == "image" ? "precise" : "none") << obs;
     EXPECT_EQ(c.train.select_by, obs == "image" ? "grid_min_gain" : "paper") << obs;
     EXPECT_EQ(c.env.radius_range_m[0], obs == "image" ? 18.0 : 20.0) << obs;

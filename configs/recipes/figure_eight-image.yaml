@@ -24,6 +24,11 @@ train:
   # the states its own rollouts visit. PPO from pixels stayed at "an RV without noise".
   teacher_obs: precise
   teacher_lr: 0.001  # PPO's 2e-4 fits too slowly
+  # Then 50 iterations of PPO from the student (3 seeds, dev seed 1000: image at 97.3 % of
+  # precise by the mean, 8 of 24 cells at 98 % or more, against 96.5 % and 3 distilling to the
+  # end; results/figure_eight_clone/README.md).
+  teacher_iterations: 100
+  lr: 0.00005
   critic_obs: precise  # the value net over the precise state: nothing to learn from pixels
   episodes_per_batch: 20  # 3000 samples per batch, ~3.5 s per iteration on one core
   # A distilled student stalls the figure eight at some radius in most evaluations (one at

@@ -79,9 +79,10 @@ EnvironmentSpec figure_eight() {
   s.paper_gap_note = "same level (figure only)";
   s.goal_share_of_precise = 0.98;
   // The recipes' (results/figure_eight_clone/README.md): the precise run clones the yielding
-  // rule for 40 iterations, then PPO (0.6 s an iteration); the image run distils from it.
+  // rule for 40 iterations, then PPO (0.6 s an iteration); the image run distils from it for
+  // 100, then PPO.
   s.quick_iterations = 150;
-  s.quick_iterations_image = 100;
+  s.quick_iterations_image = 150;
   s.figure = FigureLayout::kLinesOverDensity;
   s.figure_title = "Figure eight: mean speed over the RL period vs density (Fig. 4 left)";
   s.sumo = {.speed_mode = 1};
