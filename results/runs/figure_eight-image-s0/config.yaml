@@ -42,7 +42,7 @@ train:
   entropy_coeff: 0  # entropy bonus
   kl_coeff: 0.2  # initial adaptive-KL coefficient
   kl_target: 0.02  # KL target
-  lr: 0.0002  # Adam learning rate
+  lr: 5e-05  # Adam learning rate
   lr_schedule: constant  # constant (reference) or linear (from lr down to 0 at train.iterations)
   grad_clip: 0  # clip each minibatch gradient's global L2 norm to this (0: off, the reference)
   kl_stop: 0  # end an iteration's SGD passes once a minibatch's mean KL exceeds this (0: off)
@@ -59,7 +59,7 @@ train:
   teacher_clip_means: false  # distillation's mean targets clipped to [-1, 1], the normalised action range, where a mean beyond acts as its bound (false: the teacher's means as they are)
   teacher_rule: none  # a hand-written teacher instead of a run: crossing_yield (the figure eight's yielding rule, read from observation.precise_layout ego), for image and precise policies; none: teacher_run decides
   teacher_log_std: -1  # the log-std (normalised action units) a teacher_rule's labels ask for
-  teacher_iterations: 0  # distil for the first N iterations only, then PPO from the distilled policy (0: the whole run distils)
+  teacher_iterations: 100  # distil for the first N iterations only, then PPO from the distilled policy (0: the whole run distils)
   teacher_lr: 0.001  # Adam's learning rate while distilling (0: train.lr)
   log_std_min: -1  # floor under the policy's log-std in normalised action units (-20: none)
   std_ceiling_final: 0  # ceiling on the policy's std, falling log-linearly from 1 at the first iteration to this at the last (normalised action units; 0: none, the reference)
@@ -76,7 +76,7 @@ train:
   engine: native  # the rollouts' simulator: native, or sumo (one env, no evaluations during training)
   episodes_per_batch: 20  # train batch = horizon x this
   envs: 6  # rollout environments
-  iterations: 100  # training iterations
+  iterations: 150  # training iterations
   eval_every: 2  # deterministic evaluation every N iterations (0: never)
   select_by: grid_min_gain  # what the evaluation during training and best.pt rank by: paper (the environment's metric), mean_speed_with_backlog (waiting vehicles at speed 0), or grid_min_gain (eval_envs episodes at every setting of the evaluation grid, the worst setting's metric over all-HV's, waiting vehicles at speed 0; 1 = all-HV)
   eval_envs: 2  # episodes per evaluation
