@@ -56,15 +56,4 @@ void CrossingYieldTeacher::label(SampleBatch& b) {
   }
 }
 
-std::unique_ptr<DistillationTeacher> make_teacher(const RunConfig& cfg, int64_t vector_dim,
-                                                  int64_t action_dim) {
-  if (cfg.train.teacher_rule == "crossing_yield") {
-    return std::make_unique<CrossingYieldTeacher>(cfg, vector_dim, action_dim);
-  }
-  if (!cfg.train.teacher_run.empty()) {
-    return std::make_unique<Teacher>(cfg.train.teacher_run, cfg, vector_dim, action_dim);
-  }
-  return nullptr;
-}
-
 }  // namespace mtc::rl

@@ -6,7 +6,6 @@
 // Cloning the rule first (train.teacher_iterations) asks the other half of the question:
 // whether PPO keeps, or improves on, a yielding policy it is given.
 #include <cstdint>
-#include <memory>
 
 #include "env/crossing_yield.h"
 #include "rl/teacher.h"
@@ -32,9 +31,5 @@ class CrossingYieldTeacher final : public DistillationTeacher {
   double low_, high_, log_std_;
   int64_t slots_;
 };
-
-// The run's teacher: train.teacher_rule's, else train.teacher_run's; null for PPO alone.
-std::unique_ptr<DistillationTeacher> make_teacher(const RunConfig& cfg, int64_t vector_dim,
-                                                  int64_t action_dim);
 
 }  // namespace mtc::rl

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "rl/checkpoint.h"
+#include "rl/rule_teacher.h"
 
 namespace mtc::rl {
 namespace fs = std::filesystem;
@@ -73,6 +74,17 @@ void Teacher::label(SampleBatch& b) {
     auto both = torch::cat({mean.to(torch::kFloat32), log_std.to(torch::kFloat32)}, 1).contiguous();
     std::copy_n(both.data_ptr<float>(), m * 2 * a, b.teacher_dist.data() + at * 2 * a);
   }
+}
+
+std::unique_ptr<DistillationTeacher> make_teacher(const RunConfig& cfg, int64_t vector_dim,
+                                                  int64_t action_dim) {
+  if (cfg.train.teacher_rule == "crossing_yield") {
+    return std::make_unique<CrossingYieldTeacher>(cfg, vector_dim, action_dim);
+  }
+  if (!cfg.train.teacher_run.empty()) {
+    return std::make_unique<Teacher>(cfg.train.teacher_run, cfg, vector_dim, action_dim);
+  }
+  return nullptr;
 }
 
 }  // namespace mtc::rl

@@ -4,6 +4,7 @@
 // state PPO converges to the ring's wave-damping behaviour on almost every seed, from
 // pixels it does not (results/ring_seeds/README.md); regressing the pixel policy onto the
 // precise one asks whether the CNN can represent that behaviour when it is told what to do.
+#include <memory>
 #include <string>
 
 #include "rl/networks.h"
@@ -42,5 +43,10 @@ class Teacher final : public DistillationTeacher {
   std::string checkpoint_;
   bool clip_means_ = false;
 };
+
+// The run's teacher: train.teacher_rule's (rl/rule_teacher.h), else train.teacher_run's; null
+// for PPO alone.
+std::unique_ptr<DistillationTeacher> make_teacher(const RunConfig& cfg, int64_t vector_dim,
+                                                  int64_t action_dim);
 
 }  // namespace mtc::rl

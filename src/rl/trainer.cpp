@@ -25,8 +25,8 @@
 #include "rl/networks.h"
 #include "rl/ppo.h"
 #include "rl/rollout.h"
-#include "rl/rule_teacher.h"
 #include "rl/run_folder.h"
+#include "rl/teacher.h"
 #include "rl/train_log.h"
 
 namespace mtc::rl {
