@@ -218,6 +218,76 @@ TEST(PreciseObservation, FigureEightEgoSeesItsNextCrossingAndItsFoes) {
   EXPECT_EQ(env::precise_dim(env::precise_kind(image), image, f8), env::kCrossingEgoDim);
 }
 
+// The merge's ego layout (observation.precise_layout: ego): the paper's five floats per RV,
+// then where the RV is, its next merge and the ramp vehicle nearest that merge, found from the
+// network's merge conflicts.
+TEST(PreciseObservation, MergeEgoSeesItsPositionTheNextMergeAndItsRampVehicle) {
+  const scenarios::Scenario mg = scenarios::build_scenario("merge", {}, 0);
+  env::EnvConfig c = env::default_config("merge");
+  c.observation = "precise";
+  c.precise_layout = "ego";
+  ASSERT_EQ(env::precise_kind(c), env::PreciseKind::kMergeEgo);
+  EXPECT_EQ(env::precise_dim(env::PreciseKind::kMergeEgo, c, mg), env::kMergeEgoDim * 5);
+  const sim::Network& net = mg.network;
+  // Highway lanes: inflow_highway, :left_0, left, :top_merge_0, top_merge, :center_0, center;
+  // the initial top-ramp HV is 37 m into "top", the bottom-ramp one 7 m into "bottom".
+  sim::State s = mg.initial;
+  sim::VehicleSpec rv_spec;
+  rv_spec.type = 1, rv_spec.is_rv = true, rv_spec.route = 0, rv_spec.route_pos = 2;
+  rv_spec.pos_m = 100.0, rv_spec.speed_mps = 12.0;
+  const int32_t rv = sim::add_vehicle(net, s, rv_spec);
+  ASSERT_GE(rv, 0);
+  for (int32_t id = 0; id < s.capacity(); ++id) {
+    if (s.active[id] && id != rv) s.speed_mps[id] = 4.0;
+  }
+  auto observe = [&](sim::State& st) {
+    sim::refresh(net, mg.params, st);
+    env::RvSlots slots(5, st.capacity());
+    slots.update(st);
+    EXPECT_EQ(slots.vehicle(0), rv);
+    env::PreciseScratch scratch;
+    std::vector<float> ego(env::kMergeEgoDim * 5), paper(5 * 5);
+    env::precise_observation(env::PreciseKind::kMergeEgo, c, mg, st, slots, 0, scratch, ego.data());
+    env::precise_observation(env::PreciseKind::kSlotNeighbours, c, mg, st, slots, 0, scratch,
+                             paper.data());
+    for (int32_t j = 0; j < 5; ++j) EXPECT_EQ(ego[j], paper[j]) << j;  // the paper's floats first
+    for (int32_t j = env::kMergeEgoDim; j < env::kMergeEgoDim * 5; ++j) EXPECT_EQ(ego[j], 0.0f);
+    return ego;
+  };
+  const double route_len = net.route_length_m(0);
+  std::vector<float> o = observe(s);
+  EXPECT_NEAR(o[5] * route_len, 100.0 + 0.1 + 100.0, 1e-3);
+  EXPECT_NEAR(o[6] * 200.0, 50.0 + 24.5, 1e-3);         // to the end of :top_merge_0
+  EXPECT_NEAR(o[7] * 200.0, 50.0 - 37.0 + 23.3, 1e-3);  // the top-ramp HV to its end of the merge
+  EXPECT_NEAR(o[8], 4.0 / 30.0, 1e-6);
+  // 10 m into top_merge the next merge (center) is 214.5 m ahead: none within 200 m.
+  auto place = [&](int32_t route_pos, double pos) {
+    s.route_pos[rv] = route_pos, s.lane[rv] = net.route_lane(0, route_pos), s.pos_m[rv] = pos;
+  };
+  place(4, 10.0);
+  o = observe(s);
+  EXPECT_FLOAT_EQ(o[6], 1.0f);
+  EXPECT_FLOAT_EQ(o[7], 1.0f);
+  EXPECT_FLOAT_EQ(o[8], 0.0f);
+  // 100 m in, the center merge is 124.5 m ahead and the bottom-ramp HV 66.3 m from it.
+  place(4, 100.0);
+  o = observe(s);
+  EXPECT_NEAR(o[6] * 200.0, 124.5, 1e-3);
+  EXPECT_NEAR(o[7] * 200.0, 50.0 - 7.0 + 23.3, 1e-3);
+  EXPECT_NEAR(o[8], 4.0 / 30.0, 1e-6);
+  // Inside the center's junction lane the RV still sees that merge ahead.
+  place(5, 4.5);
+  o = observe(s);
+  EXPECT_NEAR(o[6] * 200.0, 20.0, 1e-3);
+  // Every float lies within the layout's bounds.
+  std::vector<float> lo(o.size()), hi(o.size());
+  env::precise_bounds(env::PreciseKind::kMergeEgo, c, mg, lo.data(), hi.data());
+  for (size_t j = 0; j < o.size(); ++j) {
+    EXPECT_GE(o[j], lo[j]) << j;
+    EXPECT_LE(o[j], hi[j]) << j;
+  }
+}
+
 TEST(PreciseObservation, DimensionsPerEnvironment) {
   const int expected[5] = {3, 28, 40, 25, 141};
   const char* envs[5] = {"ring", "figure_eight", "intersection", "merge", "bottleneck"};

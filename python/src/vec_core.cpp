@@ -84,7 +84,9 @@ void VecCore::step_repeated(const float* actions, int64_t steps) {
 std::vector<env::FinishedEpisode> VecCore::take_finished() { return vec_->take_finished(); }
 
 int32_t VecCore::slot_vector_dim() const {
-  if (image() || env::precise_kind(cfg_) != env::PreciseKind::kSlotNeighbours) return 0;
+  const env::PreciseKind kind = env::precise_kind(cfg_);
+  if (image() || (kind != env::PreciseKind::kSlotNeighbours && kind != env::PreciseKind::kMergeEgo))
+    return 0;
   return vector_dim() / num_slots();
 }
 

@@ -113,10 +113,7 @@ void observation_keys(Schema& s, EnvConfig& c, const EnvironmentSpec& spec) {
         {"corner", "mask"});
   if (spec.precise_layout_choice) {
     s.add("observation.precise_layout", T::kChoice, &c.precise_layout, 0, 0,
-          "precise observation (and the precise state an image run's teacher or critic reads): "
-          "paper (every vehicle's speed and lap position) or ego (the RV's next crossing and the "
-          "foes approaching it; a switch for learning's sake)",
-          {"paper", "ego"});
+          std::string(spec.precise_layout_help), {"paper", "ego"});
   }
   if (spec.precise == PreciseKind::kLaneSegments) {  // the layout with an outflow entry
     s.add("observation.precise_outflow_window_s", T::kDouble, &c.precise_outflow_window_s, 0.1,

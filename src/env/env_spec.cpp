@@ -73,6 +73,11 @@ EnvironmentSpec figure_eight() {
       "reward)";
   s.precise = PreciseKind::kAllVehicles;
   s.precise_layout_choice = true;
+  s.ego_precise = PreciseKind::kCrossingEgo;
+  s.precise_layout_help =
+      "precise observation (and the precise state an image run's teacher or critic reads): "
+      "paper (every vehicle's speed and lap position) or ego (the RV's next crossing and the "
+      "foes approaching it; a switch for learning's sake)";
   s.metric_windows_span_rl_period = true;
   s.metric = PaperMetric::kMeanSpeed;
   s.grids = {{"eval", GridAxis::kRadius, points(18, 32, 2)}};
@@ -131,6 +136,14 @@ EnvironmentSpec merge() {
       "desired_velocity (paper: with the headway term below) or mean_speed (the paper's "
       "metric / v_des; a switch for learning's sake)";
   s.precise = PreciseKind::kSlotNeighbours;
+  // The paper's 5 floats per RV do not say where the RV is; its image does (the ramps in
+  // view). ego adds the RV's position and the next merge's nearest ramp vehicle.
+  s.precise_layout_choice = true;
+  s.ego_precise = PreciseKind::kMergeEgo;
+  s.precise_layout_help =
+      "precise observation (and the precise state an image run's teacher or critic reads): "
+      "paper (each RV's speed, leader and follower) or ego (those, the RV's position, the next "
+      "merge and the ramp vehicle nearest it; a switch for learning's sake)";
   s.metric_windows_span_rl_period = true;
   s.metric = PaperMetric::kMeanSpeed;
   s.grids = {{"eval",

@@ -89,9 +89,13 @@ struct EnvironmentSpec {
   // Help of the config key reward.kind, which switches the reward to kMeanSpeed ("": the
   // environment has no such key).
   std::string_view reward_kind_help;
-  PreciseKind precise;         // the paper's precise layout
-  bool position_observation;   // has observation.kind position (kRingPosition)
-  bool precise_layout_choice;  // has observation.precise_layout ego (kCrossingEgo)
+  PreciseKind precise;        // the paper's precise layout
+  bool position_observation;  // has observation.kind position (kRingPosition)
+  // observation.precise_layout ego switches the precise layout to this one (figure eight:
+  // kCrossingEgo, merge: kMergeEgo); the spec's `precise` when the environment has no such key.
+  bool precise_layout_choice;
+  PreciseKind ego_precise;
+  std::string_view precise_layout_help;  // the key's help text
   // The mean-speed and outflow windows span the whole RL period of the config's horizon
   // (false: the builder's windows, e.g. the ring's last 100 s).
   bool metric_windows_span_rl_period;

@@ -95,7 +95,7 @@ PreciseKind precise_kind(const EnvConfig& c) {
   // The spec's switches to the layouts beside the paper's: the ring's position-only
   // observation and the figure eight's ego view.
   if (spec->position_observation && c.observation == "position") return PreciseKind::kRingPosition;
-  if (spec->precise_layout_choice && c.precise_layout == "ego") return PreciseKind::kCrossingEgo;
+  if (spec->precise_layout_choice && c.precise_layout == "ego") return spec->ego_precise;
   return spec->precise;
 }
 
@@ -116,6 +116,8 @@ int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
     }
     case PreciseKind::kSlotNeighbours:
       return 5 * c.slots;
+    case PreciseKind::kMergeEgo:
+      return kMergeEgoDim * c.slots;
     case PreciseKind::kLaneSegments: {
       int32_t n = 0;
       for (int32_t k : group(sc, scenarios::kObsSegments).segments) n += k;
@@ -173,17 +175,23 @@ void approaches_bounds(const scenarios::Scenario& sc, int32_t dim, double vmax, 
 
 // Speeds over 30 m/s; a missing leader reads as one at 30 m/s; gaps over the total lane
 // length, which no gap along a route exceeds.
-void slot_neighbours_bounds(const EnvConfig& c, double vmax, float* lo, float* hi) {
+// The merge's ego floats 5-8 are shares of the route and of 200 m, and a speed over 30 m/s.
+void slot_neighbours_bounds(const EnvConfig& c, double vmax, int32_t stride, float* lo, float* hi) {
   const double v = vmax / 30.0;
   for (int32_t k = 0; k < c.slots; ++k) {
-    float* l = lo + 5 * k;
-    float* h = hi + 5 * k;
-    const float b[5][2] = {{0.0f, static_cast<float>(v)},
-                           {static_cast<float>(-v), static_cast<float>(std::max(v, 1.0))},
-                           {-1.0f, 1.0f},
-                           {static_cast<float>(-v), static_cast<float>(v)},
-                           {-1.0f, 1.0f}};
-    for (int32_t j = 0; j < 5; ++j) l[j] = b[j][0], h[j] = b[j][1];
+    float* l = lo + stride * k;
+    float* h = hi + stride * k;
+    const float b[kMergeEgoDim][2] = {
+        {0.0f, static_cast<float>(v)},
+        {static_cast<float>(-v), static_cast<float>(std::max(v, 1.0))},
+        {-1.0f, 1.0f},
+        {static_cast<float>(-v), static_cast<float>(v)},
+        {-1.0f, 1.0f},
+        {0.0f, 1.0f},
+        {0.0f, 1.0f},
+        {0.0f, 1.0f},
+        {0.0f, static_cast<float>(v)}};
+    for (int32_t j = 0; j < stride; ++j) l[j] = b[j][0], h[j] = b[j][1];
   }
 }
 
@@ -228,7 +236,10 @@ void precise_bounds(PreciseKind kind, const EnvConfig& c, const scenarios::Scena
       approaches_bounds(sc, dim, vmax, lo, hi);
       return;
     case PreciseKind::kSlotNeighbours:
-      slot_neighbours_bounds(c, vmax, lo, hi);
+      slot_neighbours_bounds(c, vmax, 5, lo, hi);
+      return;
+    case PreciseKind::kMergeEgo:
+      slot_neighbours_bounds(c, vmax, kMergeEgoDim, lo, hi);
       return;
     case PreciseKind::kLaneSegments: {
       const int32_t nseg = (dim - 1) / 4;
@@ -303,10 +314,11 @@ void approaches_observation(const scenarios::Scenario& sc, const sim::State& s, 
   }
 }
 
-// Per slot: [v, v_lead - v, lead gap, v - v_follow, follow gap] / (30, 30, L, 30, L).
+// Per slot: [v, v_lead - v, lead gap, v - v_follow, follow gap] / (30, 30, L, 30, L), the
+// slot's floats starting at out + stride * slot.
 void slot_neighbours_observation(const EnvConfig& c, const scenarios::Scenario& sc,
                                  const sim::State& s, const RvSlots& slots, PreciseScratch& scratch,
-                                 float* out) {
+                                 int32_t stride, float* out) {
   scratch.follower.assign(s.capacity(), -1);
   scratch.follower_gap.assign(s.capacity(), 0.0);
   for (int32_t id = 0; id < s.capacity(); ++id) {
@@ -323,12 +335,69 @@ void slot_neighbours_observation(const EnvConfig& c, const scenarios::Scenario& 
     if (id < 0) continue;
     const double v = s.speed_mps[id];
     const int32_t lead = s.leader[id], fol = scratch.follower[id];
-    float* o = out + 5 * k;
+    float* o = out + stride * k;
     o[0] = static_cast<float>(v / vmax);
     o[1] = static_cast<float>(((lead >= 0 ? s.speed_mps[lead] : vmax) - v) / vmax);
     o[2] = static_cast<float>((lead >= 0 ? s.gap_m[id] : lnet) / lnet);
     o[3] = static_cast<float>((v - (fol >= 0 ? s.speed_mps[fol] : 0.0)) / vmax);
     o[4] = static_cast<float>((fol >= 0 ? scratch.follower_gap[id] : lnet) / lnet);
+  }
+}
+
+// Distance along vehicle id's route from its front to the point `along` metres into its route.
+double to_point(const sim::Network& net, const sim::State& s, int32_t id, double along) {
+  return along - (net.route_offset(s.route[id], s.route_pos[id]) + s.pos_m[id]);
+}
+
+// The merge's ego layout: the slot neighbours, then per slot [x / route length, distance to
+// the next merge / 200 m, the nearest vehicle approaching that merge on the other link: its
+// distance to it / 200 m, its speed / 30]; 1, 1, 0 where there is none within 200 m. A merge
+// is a link pair whose lanes end in one lane (Conflict::merge), at the end of the link's
+// junction lane, so no lane is looked up by name. The x and the merge tell the RV where it is
+// (which merge yields to whom), as its image does.
+void merge_ego_observation(const EnvConfig& c, const scenarios::Scenario& sc, const sim::State& s,
+                           const RvSlots& slots, PreciseScratch& scratch, float* out) {
+  slot_neighbours_observation(c, sc, s, slots, scratch, kMergeEgoDim, out);
+  const sim::Network& net = sc.network;
+  const double window_m = 200.0;
+  for (int32_t k = 0; k < c.slots; ++k) {
+    const int32_t rv = slots.vehicle(k);
+    if (rv < 0) continue;
+    float* o = out + kMergeEgoDim * k;
+    const int32_t r = s.route[rv];
+    o[5] = static_cast<float>(-to_point(net, s, rv, 0.0) / net.route_length_m(r));
+    // The next merge point ahead, starting at the link into the RV's lane (it may be on the
+    // junction lane before the point).
+    double next = window_m, foe_along = 0.0;
+    int32_t foe_link = -1;
+    const int32_t nlanes = net.routes[r].lanes.count;
+    for (int32_t p = std::max(0, s.route_pos[rv] - 1); p + 1 < nlanes && foe_link < 0; ++p) {
+      const int32_t link = net.route_link(r, p);
+      if (link < 0) continue;
+      const sim::Range cfs = net.links[link].conflicts;
+      for (int32_t j = cfs.begin; j < cfs.end(); ++j) {
+        const sim::Conflict& cf = net.conflicts[j];
+        const double d = to_point(net, s, rv, net.route_offset(r, p + 1) + cf.distance_m);
+        if (!cf.merge || d < 0.0 || d >= next) continue;
+        next = d, foe_link = cf.other_link, foe_along = cf.other_distance_m;
+      }
+    }
+    double foe_d = window_m, foe_v = 0.0;
+    if (foe_link >= 0) {
+      for (int32_t id = 0; id < s.capacity(); ++id) {
+        if (id == rv || !s.active[id]) continue;
+        const int32_t rj = s.route[id], nj = net.routes[rj].lanes.count;
+        for (int32_t q = 0; q + 1 < nj; ++q) {
+          if (net.route_link(rj, q) != foe_link) continue;
+          const double d = to_point(net, s, id, net.route_offset(rj, q + 1) + foe_along);
+          if (d >= 0.0 && d < foe_d) foe_d = d, foe_v = s.speed_mps[id];
+          break;
+        }
+      }
+    }
+    o[6] = static_cast<float>(next / window_m);
+    o[7] = static_cast<float>(foe_d / window_m);
+    o[8] = static_cast<float>(foe_v / 30.0);
   }
 }
 
@@ -386,7 +455,10 @@ void precise_observation(PreciseKind kind, const EnvConfig& c, const scenarios::
       approaches_observation(sc, s, out);
       return;
     case PreciseKind::kSlotNeighbours:
-      slot_neighbours_observation(c, sc, s, slots, scratch, out);
+      slot_neighbours_observation(c, sc, s, slots, scratch, 5, out);
+      return;
+    case PreciseKind::kMergeEgo:
+      merge_ego_observation(c, sc, s, slots, scratch, out);
       return;
     case PreciseKind::kLaneSegments:
       lane_segments_observation(c, sc, s, outflow_vph, out);

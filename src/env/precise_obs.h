@@ -17,6 +17,7 @@ enum class PreciseKind {
   kCrossingEgo,
   kApproaches,
   kSlotNeighbours,
+  kMergeEgo,
   kLaneSegments
 };
 
@@ -24,6 +25,8 @@ PreciseKind precise_kind(const EnvConfig& c);
 
 // Floats per slot of the figure eight's ego layout (observation.precise_layout: ego).
 inline constexpr int32_t kCrossingEgoDim = 9;
+// Floats per slot of the merge's ego layout: kSlotNeighbours' 5, then 4 of the next merge.
+inline constexpr int32_t kMergeEgoDim = 9;
 
 // Number of floats of the precise observation (figure eight: 2 per initial vehicle).
 int32_t precise_dim(PreciseKind kind, const EnvConfig& c, const scenarios::Scenario& sc);

@@ -125,7 +125,8 @@ void check_teacher_rule(const RunConfig& r) {
           "train.teacher_rule and train.teacher_run / teacher_obs both name a teacher: keep one");
     }
     // (env::precise_kind's test, which this parser-only library cannot link.)
-    if (!env::environment_spec(r.env.env).precise_layout_choice || r.env.precise_layout != "ego") {
+    if (env::environment_spec(r.env.env).ego_precise != env::PreciseKind::kCrossingEgo ||
+        r.env.precise_layout != "ego") {
       throw std::invalid_argument(
           "train.teacher_rule: crossing_yield reads the figure eight's ego view: use env "
           "figure_eight with observation.precise_layout: ego");
