@@ -421,13 +421,16 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(env::decisions_per_episode(c.env) * c.train.episodes_per_batch, 2400) << obs;
   }
   // Merge, both observations: the mean-speed reward (backlog counted at 0) at 1/100 scale, best.pt
-  // ranked by the worst inflow pair's speed with the backlog over all-HV's.
+  // ranked by the worst inflow pair's speed with the backlog over all-HV's; precise with the
+  // ego layout (the RV's position and its next merge).
   for (const std::string obs : {"image", "precise"}) {
     rl::RunConfig c = fast_config("merge", obs);
     eval::apply_recipe(c, eval::recipe_path("merge", obs, recipes_in_tree()));
     EXPECT_EQ(c.env.reward_kind, "mean_speed") << obs;
     EXPECT_DOUBLE_EQ(c.train.reward_scale, 0.01) << obs;
     EXPECT_EQ(c.train.select_by, "grid_min_gain") << obs;
+    EXPECT_EQ(c.env.precise_layout, obs == "precise" ? "ego" : "paper") << obs;
+    rl::check(c);
   }
   // Figure eight, both observations: the mean-speed reward, one decision per second, the
   // horizon bootstrap, gamma 0.99, the reward scale, the ego view as the precise state;

@@ -2,6 +2,13 @@
 # paper (applied after the budget's training profile, before --set; docs/evaluation.md).
 # Every key says why it deviates. Measured in results/learning/README.md ("Merge").
 env: merge
+observation:
+  # The paper's five floats per RV (its speed, leader and follower) do not say where the RV is
+  # or what the ramps hold; its image shows both. With the RV's position, its next merge and the
+  # ramp vehicle nearest that merge, on development seeds 1000 / 2000, 3 seeds: cells below
+  # all-HV (paper's metric) 1 / 0 of 15 against 6 / 1, mean gain with the waiting vehicles at 0
+  # +6.6 / +8.4 % against +1.1 / +3.5 % (results/merge_ego/README.md).
+  precise_layout: ego
 reward:
   # The paper's desired-velocity reward is highest for equal speeds and its headway term
   # rewards gaps, so it ranks some slower controllers above faster ones (tools/probes:
