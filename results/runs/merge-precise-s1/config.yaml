@@ -26,6 +26,7 @@ observation:
   history_stride_steps: 1  # steps between the frames of the history
   speedometer_mps: 0  # the RV's speed as the gray level of its view's top-left 8x8 corner, white at this speed (0: off, paper)
   speedometer_area: corner  # where the speedometer's gray is drawn: corner (the top-left 8x8) or mask (every pixel the circle mask leaves black)
+  precise_layout: ego  # precise observation (and the precise state an image run's teacher or critic reads): paper (each RV's speed, leader and follower) or ego (those, the RV's position, the next merge and the ramp vehicle nearest it; a switch for learning's sake)
 reward:
   kind: mean_speed  # desired_velocity (paper: with the headway term below) or mean_speed (the paper's metric / v_des; a switch for learning's sake)
   desired_velocity_mps: 20  # figure eight: paper 10, reference 20; merge 20
@@ -59,6 +60,10 @@ train:
   teacher_run: ""  # a precise run's folder: distil its policy into this image policy on the states this one visits (DAgger) instead of PPO (empty: PPO)
   teacher_obs: none  # precise: `mtc reproduce` distils from the precise run of the same environment and seed, which it trains first (sets teacher_run); none: teacher_run alone decides
   teacher_clip_means: false  # distillation's mean targets clipped to [-1, 1], the normalised action range, where a mean beyond acts as its bound (false: the teacher's means as they are)
+  teacher_rule: none  # a hand-written teacher instead of a run: crossing_yield (the figure eight's yielding rule, read from observation.precise_layout ego), for image and precise policies; none: teacher_run decides
+  teacher_log_std: -1  # the log-std (normalised action units) a teacher_rule's labels ask for
+  teacher_iterations: 0  # distil for the first N iterations only, then PPO from the distilled policy (0: the whole run distils)
+  teacher_lr: 0  # Adam's learning rate while distilling (0: train.lr)
   log_std_min: -20  # floor under the policy's log-std in normalised action units (-20: none)
   std_ceiling_final: 0  # ceiling on the policy's std, falling log-linearly from 1 at the first iteration to this at the last (normalised action units; 0: none, the reference)
   standstill_start_share: 0  # ring: share of training episodes whose RV brakes and holds still for the warm-up's last standstill_start_s (0: none, the paper; evaluations never)
