@@ -87,3 +87,24 @@ def test_parallel_env_is_deterministic():
 
     assert run(3) == run(3)
     assert run(3) != run(4)
+
+
+def test_merge_ego_layout_gives_each_agent_nine_floats_led_by_the_papers_five():
+    paper = mtc.parallel_env("merge", obs="precise")
+    ego = mtc.parallel_env("merge", obs="precise",
+                           overrides={"observation.precise_layout": "ego"})
+    assert paper.observation_space("rl_0").shape == (5,)
+    assert ego.observation_space("rl_0").shape == (9,)
+    obs_p, _ = paper.reset(seed=3)
+    obs_e, _ = ego.reset(seed=3)
+    compared = 0
+    for _ in range(200):
+        assert paper.agents == ego.agents  # the observation does not change the traffic
+        for a in paper.agents:
+            assert obs_e[a] in ego.observation_space(a)
+            np.testing.assert_array_equal(obs_e[a][:5], obs_p[a])
+            compared += 1
+        actions = {a: np.full(1, 0.5, np.float32) for a in paper.agents}
+        obs_p, *_ = paper.step(actions)
+        obs_e, *_ = ego.step(actions)
+    assert compared > 100
