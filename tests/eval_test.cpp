@@ -452,6 +452,9 @@ TEST(EvalRecipes, TodaysDeviations) {
     EXPECT_EQ(c.train.teacher_obs, obs == "image" ? "precise" : "none") << obs;
     EXPECT_EQ(c.train.select_by, obs == "image" ? "grid_min_gain" : "paper") << obs;
     EXPECT_EQ(c.env.radius_range_m[0], obs == "image" ? 18.0 : 20.0) << obs;
+    // The student's view is wider than the paper's 21.25 m; best.pt by 6 episodes per radius.
+    EXPECT_DOUBLE_EQ(c.env.camera_radius_m, obs == "image" ? 32.0 : 21.25) << obs;
+    if (obs == "image") EXPECT_EQ(c.train.eval_envs, 6);
     rl::check(c);
   }
   // Bottleneck, both observations: the reward scale; pixels also with every state's initial

@@ -13,6 +13,12 @@ observation:
   history_frames: 2  # a still frame shows no speeds (the ring/image recipe's history)
   history_stride_steps: 5
   precise_layout: ego  # the precise state the teacher and the critic read (as the teacher's)
+  # The teacher yields from 40 m before the crossing for foes within 30 m of it; the paper's
+  # 21.25 m view shows neither from there. A 32 m view, 3 seeds, dev seed 1000: image at 98 %
+  # of precise at 7 of 8 radii against 2, 98.9 % by the mean against 97.3 %
+  # (results/figure_eight_clone/README.md, cam32-e6).
+  camera:
+    radius_m: 32
 train:
   bootstrap_horizon: true  # the horizon is not in the observation (Pardo et al. 2018)
   gamma: 0.99  # 100 decisions ahead at one per second
@@ -32,10 +38,11 @@ train:
   critic_obs: precise  # the value net over the precise state: nothing to learn from pixels
   episodes_per_batch: 20  # 3000 samples per batch, ~3.5 s per iteration on one core
   # A distilled student stalls the figure eight at some radius in most evaluations (one at
-  # r = 25 did not see it): best.pt by the worst radius of the grid against all-HV, 2 episodes
-  # each, and the student trains on the grid's radii (3 seeds, dev seed 1000: worst radius
-  # +9.0 % against +2.0 % on 20-30 m; results/figure_eight_clone/README.md).
+  # r = 25 did not see it): best.pt by the worst radius of the grid against all-HV, and the
+  # student trains on the grid's radii (3 seeds, dev seed 1000: worst radius +9.0 % against
+  # +2.0 % on 20-30 m). 6 episodes per radius: with 2, the 32 m view's seed 1 kept a
+  # checkpoint that jams 3 of 10 rollouts at r = 30 (results/figure_eight_clone/README.md).
   select_by: grid_min_gain
-  eval_envs: 2
+  eval_envs: 6
 network:
   radius_range_m: [18, 32]
