@@ -18,7 +18,7 @@ action:
 observation:
   kind: image  # image, precise or position
   camera:
-    radius_m: 21.25  # mask radius (m); fixed view: half side
+    radius_m: 32  # mask radius (m); fixed view: half side
     mask: true  # zero pixels outside the circle
     fixed: false  # fixed view at the junction centre
     anchor: center  # centre the view on the RV's centre or its front bumper (reference)
@@ -79,7 +79,7 @@ train:
   iterations: 150  # training iterations
   eval_every: 2  # deterministic evaluation every N iterations (0: never)
   select_by: grid_min_gain  # what the evaluation during training and best.pt rank by: paper (the environment's metric), mean_speed_with_backlog (waiting vehicles at speed 0), or grid_min_gain (eval_envs episodes at every setting of the evaluation grid, the worst setting's metric over all-HV's, waiting vehicles at speed 0; 1 = all-HV)
-  eval_envs: 2  # episodes per evaluation
+  eval_envs: 6  # episodes per evaluation
   eval_randomize: false  # evaluation networks drawn as in training (same episodes every time) instead of the evaluation setting
   eval_standstill_share: 0  # share of the evaluation's episodes whose RV is held still at the warm-up's end (train.standstill_start_s), as training's standstill starts
   keep_eval_checkpoints: false  # keep each evaluated iteration's checkpoint as checkpoints/it<NNNN>.pt
