@@ -168,14 +168,21 @@ TEST(PreciseObservation, FigureEightAllVehiclesAndIntersectionApproaches) {
   }
 }
 
-// The figure eight's ego layout (observation.precise_layout: ego): the RV's distance to the
-// crossing it drives to, the foes approaching that crossing from the other side, its leader
-// and the lap length, computed from the route's conflicts, not from lane names.
-TEST(PreciseObservation, FigureEightEgoSeesItsNextCrossingAndItsFoes) {
-  const scenarios::Scenario f8 = scenarios::build_scenario("figure_eight", {}, 0);
-  env::EnvConfig c = env::default_config("figure_eight");
+// env's default config with the precise observation in its ego layout
+// (observation.precise_layout: ego).
+env::EnvConfig ego_config(const std::string& env) {
+  env::EnvConfig c = env::default_config(env);
   c.observation = "precise";
   c.precise_layout = "ego";
+  return c;
+}
+
+// The figure eight's ego layout: the RV's distance to the crossing it drives to, the foes
+// approaching that crossing from the other side, its leader and the lap length, computed from
+// the route's conflicts, not from lane names.
+TEST(PreciseObservation, FigureEightEgoSeesItsNextCrossingAndItsFoes) {
+  const scenarios::Scenario f8 = scenarios::build_scenario("figure_eight", {}, 0);
+  const env::EnvConfig c = ego_config("figure_eight");
   EXPECT_EQ(env::precise_kind(c), env::PreciseKind::kCrossingEgo);
   EXPECT_EQ(env::precise_dim(env::PreciseKind::kCrossingEgo, c, f8), env::kCrossingEgoDim);
   sim::State s = f8.initial;
@@ -223,9 +230,7 @@ TEST(PreciseObservation, FigureEightEgoSeesItsNextCrossingAndItsFoes) {
 // network's merge conflicts.
 TEST(PreciseObservation, MergeEgoSeesItsPositionTheNextMergeAndItsRampVehicle) {
   const scenarios::Scenario mg = scenarios::build_scenario("merge", {}, 0);
-  env::EnvConfig c = env::default_config("merge");
-  c.observation = "precise";
-  c.precise_layout = "ego";
+  const env::EnvConfig c = ego_config("merge");
   ASSERT_EQ(env::precise_kind(c), env::PreciseKind::kMergeEgo);
   EXPECT_EQ(env::precise_dim(env::PreciseKind::kMergeEgo, c, mg), env::kMergeEgoDim * 5);
   const sim::Network& net = mg.network;
@@ -260,10 +265,10 @@ TEST(PreciseObservation, MergeEgoSeesItsPositionTheNextMergeAndItsRampVehicle) {
   EXPECT_NEAR(o[6] * 200.0, 50.0 + 24.5, 1e-3);         // to the end of :top_merge_0
   EXPECT_NEAR(o[7] * 200.0, 50.0 - 37.0 + 23.3, 1e-3);  // the top-ramp HV to its end of the merge
   EXPECT_NEAR(o[8], 4.0 / 30.0, 1e-6);
-  // 10 m into top_merge the next merge (center) is 214.5 m ahead: none within 200 m.
   auto place = [&](int32_t route_pos, double pos) {
     s.route_pos[rv] = route_pos, s.lane[rv] = net.route_lane(0, route_pos), s.pos_m[rv] = pos;
   };
+  // 10 m into top_merge the next merge (center) is 214.5 m ahead: none within 200 m.
   place(4, 10.0);
   o = observe(s);
   EXPECT_FLOAT_EQ(o[6], 1.0f);

@@ -91,8 +91,8 @@ struct EnvironmentSpec {
   std::string_view reward_kind_help;
   PreciseKind precise;        // the paper's precise layout
   bool position_observation;  // has observation.kind position (kRingPosition)
-  // observation.precise_layout ego switches the precise layout to this one (figure eight:
-  // kCrossingEgo, merge: kMergeEgo); the spec's `precise` when the environment has no such key.
+  // Has the key observation.precise_layout, whose value ego switches the precise layout to
+  // ego_precise (figure eight: kCrossingEgo, merge: kMergeEgo; unused without the key).
   bool precise_layout_choice;
   PreciseKind ego_precise;
   std::string_view precise_layout_help;  // the key's help text

@@ -93,7 +93,7 @@ PreciseKind precise_kind(const EnvConfig& c) {
   const EnvironmentSpec* spec = find_environment_spec(c.env);
   if (!spec) return PreciseKind::kLaneSegments;
   // The spec's switches to the layouts beside the paper's: the ring's position-only
-  // observation and the figure eight's ego view.
+  // observation and the figure eight's and the merge's ego views.
   if (spec->position_observation && c.observation == "position") return PreciseKind::kRingPosition;
   if (spec->precise_layout_choice && c.precise_layout == "ego") return spec->ego_precise;
   return spec->precise;
