@@ -346,7 +346,7 @@ void slot_neighbours_observation(const EnvConfig& c, const scenarios::Scenario& 
 
 // Distance along vehicle id's route from its front to the point `along` metres into its route.
 double to_point(const sim::Network& net, const sim::State& s, int32_t id, double along) {
-  return along - (net.route_offset(s.route[id], s.route_pos[id]) + s.pos_m[id]);
+  return along - route_position(net, s, id, 0.0);
 }
 
 // The merge's ego layout: the slot neighbours, then per slot [x / route length, distance to
@@ -365,7 +365,7 @@ void merge_ego_observation(const EnvConfig& c, const scenarios::Scenario& sc, co
     if (rv < 0) continue;
     float* o = out + kMergeEgoDim * k;
     const int32_t r = s.route[rv];
-    o[5] = static_cast<float>(-to_point(net, s, rv, 0.0) / net.route_length_m(r));
+    o[5] = static_cast<float>(route_position(net, s, rv, 0.0) / net.route_length_m(r));
     // The next merge point ahead, starting at the link into the RV's lane (it may be on the
     // junction lane before the point).
     double next = window_m, foe_along = 0.0;
