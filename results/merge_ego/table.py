@@ -29,12 +29,13 @@ def main():
     for arg in sys.argv[2:]:
         arm, prefix = arg.split("=", 1)
         d, run = os.path.split(prefix)
-        cells, below_p, below_h, mean_h, worst_h = [], 0, 0, [], []
+        seeds, below_p, below_h, mean_h, worst_h = [], 0, 0, [], []
         for s in range(3):
             path = os.path.join(d, f"{run}-s{s}", f"sweep-{seed}.json")
             if not os.path.exists(path):
                 path = os.path.join(d, f"picks-{seed}", f"{run}-s{s}", "sweep.json")
             g = gains(path)
+            seeds.append(g)
             if header is None:
                 header = len(g)
                 print("| arm | seed | " + " | ".join(name for name, _, _ in g) + " |")
@@ -44,6 +45,9 @@ def main():
             below_h += sum(h < 0 for _, _, h in g)
             mean_h += [h for _, _, h in g]
             worst_h.append(min(h for _, _, h in g))
+        per_pair = [(sum(seeds[s][i][1] for s in range(3)) / 3, sum(seeds[s][i][2] for s in range(3)) / 3)
+                    for i in range(len(seeds[0]))]
+        print(f"| {arm} | mean | " + " | ".join(f"{p:+.1f} / {h:+.1f}" for p, h in per_pair) + " |")
         summary.append((arm, below_p, below_h, sum(mean_h) / len(mean_h), worst_h))
     print("\n| arm | cells below all-HV, paper / honest (of 15) | mean honest gain | worst pair per seed, honest |")
     print("|---|---|---|---|")
